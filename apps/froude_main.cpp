@@ -1,0 +1,101 @@
+// The froude command line: `froude run` and `froude bench`.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "froude/setup/case_reader.hpp"
+#include "froude/setup/input_error.hpp"
+#include "froude/solver/run_loop.hpp"
+
+namespace {
+
+struct CaseArgs {
+  std::string case_file;
+  int threads = 0;
+  double dp = 0;
+  double end_time = 0;
+  std::vector<std::string> sets;
+
+  void add_to(CLI::App* cmd) {
+    cmd->add_option("case", case_file, "case file (YAML)")->required();
+    cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--dp", dp, "particle spacing (m), overrides the case's dp");
+    cmd->add_option("--end-time", end_time, "simulated end time (s), overrides the case's end_time");
+    cmd->add_option("--set", sets, "override a case key: --set physics.alpha=0.02 (repeatable)");
+  }
+  froude::CaseConfig read() const {
+    std::vector<std::string> o = sets;
+    if (dp != 0) o.push_back(fmt::format("dp={}", dp));
+    if (end_time != 0) o.push_back(fmt::format("end_time={}", end_time));
+    return froude::read_case(case_file, o);
+  }
+};
+
+int run_command(const CaseArgs& a, const std::string& out_dir) {
+  const froude::CaseConfig c = a.read();
+  froude::RunOptions o;
+  o.output_dir = out_dir.empty() ? (std::filesystem::path("out") / c.name).string() : out_dir;
+  o.threads = a.threads;
+  const froude::RunReport r = froude::run_case(c, o);
+  std::printf("results: %s (summary.json, gauges/, snapshots/particles.pvd, run.log)\n", o.output_dir.c_str());
+  return r.status == "finished" ? 0 : 1;
+}
+
+int bench_command(const CaseArgs& a, long steps, const std::string& json_out) {
+  froude::CaseConfig c = a.read();
+  froude::RunOptions o;
+  o.write_output = false;
+  o.max_steps = steps;
+  o.threads = a.threads;
+  c.end_time = 1e30; // run a fixed number of steps
+  const froude::RunReport r = froude::run_case(c, o);
+  const double loop = r.step_loop_s > 0 ? r.step_loop_s : 1;
+  std::printf("case                  %s\n", c.file.c_str());
+  std::printf("particles             %zu (%zu fluid, %zu boundary)\n", r.particles, r.fluid_particles, r.boundary_particles);
+  std::printf("threads               %d\n", r.threads);
+  std::printf("steps                 %lld (to t = %.6g s)\n", static_cast<long long>(r.steps), r.sim_time_s);
+  std::printf("steps/s               %.2f\n", r.steps_per_s);
+  std::printf("particle-steps/s      %.4g\n", r.particle_steps_per_s);
+  std::printf("interactions/s        %.4g\n", r.interactions_per_s);
+  std::printf("bytes per particle    %.1f\n", r.bytes_per_particle);
+  std::printf("phases                neighbour search %.1f %%, forces %.1f %%, integration %.1f %%, other %.1f %%\n",
+              100 * r.neighbour_s / loop, 100 * r.forces_s / loop, 100 * r.integration_s / loop, 100 * r.other_s / loop);
+  if (!json_out.empty()) r.summary().write(json_out);
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"froude: weakly compressible SPH for free-surface flows and the numerical towing tank"};
+  app.require_subcommand(1);
+  CaseArgs run_args, bench_args;
+  std::string out_dir, json_out;
+  long steps = 200;
+  CLI::App* run = app.add_subcommand("run", "run a case to its end time");
+  run_args.add_to(run);
+  run->add_option("-o,--output", out_dir, "output folder (default: out/<case name>)");
+  CLI::App* bench = app.add_subcommand("bench", "time a fixed number of steps with no output");
+  bench_args.add_to(bench);
+  bench->add_option("--steps", steps, "number of steps")->check(CLI::PositiveNumber);
+  bench->add_option("--json", json_out, "also write the numbers to this JSON file");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    if (*run) return run_command(run_args, out_dir);
+    return bench_command(bench_args, steps, json_out);
+  } catch (const froude::InputError& e) {
+    std::fprintf(stderr, "froude: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "froude: error: %s\n", e.what());
+    return 1;
+  }
+}

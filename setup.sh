@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# froude quick start, step 1: install what a fresh Debian 12 machine lacks (apt), build, and run
+# the default demo case. Idempotent: quick when everything is already there.
+#   ./setup.sh             install + build + demo
+#   ./setup.sh --no-demo   install + build only (what CI runs)
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PACKAGES=(build-essential cmake libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
+          libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake --preset release > /dev/null
+cmake --build --preset release
+
+if [ "${1:-}" != "--no-demo" ]; then
+  echo "setup: running the demo (cases/dambreak-lobovsky-2d.yaml, about a minute)"
+  ./build/apps/froude run cases/dambreak-lobovsky-2d.yaml -o out/dambreak-lobovsky-2d
+  echo "setup: demo results in $(pwd)/out/dambreak-lobovsky-2d (open snapshots/particles.pvd in ParaView)"
+fi

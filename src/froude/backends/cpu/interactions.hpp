@@ -1,0 +1,40 @@
+#pragma once
+// The CPU driver of the pair terms: one gather-form pass per particle over the cells around it,
+// OpenMP over particles. Fluid particles take momentum, continuity and density diffusion from
+// fluid and wall neighbours; wall particles (DBC) take continuity from fluid neighbours only.
+#include <cstddef>
+#include <cstdint>
+
+#include "froude/neighbours/cell_grid.hpp"
+#include "froude/particles/particle_store.hpp"
+#include "froude/solver/physics_params.hpp"
+
+namespace froude::cpu {
+
+struct InteractionInput {
+  ParticleView p;
+  const float* press;             // pressure of every particle
+  std::size_t n_boundary;
+  std::size_t n;
+  const std::uint32_t* fluid_cell; // cell of each fluid particle (indexed from n_boundary)
+  const CellRanges* fluid_cells;   // ranges are offsets from n_boundary
+  const CellRanges* wall_cells;    // ranges are offsets from 0
+  const CellGrid* grid;
+};
+
+struct InteractionOutput {
+  float* ax;
+  float* ay;
+  float* az;
+  float* drho;
+};
+
+struct InteractionStats {
+  float max_visc_dt = 0.f;         // max_ab |h v_ab . r_ab| / (r^2 + eta^2)   (seed eq. 10)
+  std::uint64_t pairs = 0;          // neighbour interactions evaluated (within the support)
+};
+
+InteractionStats compute_interactions(const PhysicsParams& prm, const InteractionInput& in,
+                                      const InteractionOutput& out);
+
+} // namespace froude::cpu

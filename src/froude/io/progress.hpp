@@ -1,0 +1,32 @@
+#pragma once
+// The progress report of a run: a self-overwriting line on a terminal, plain periodic lines
+// otherwise (logs, CI).
+#include <chrono>
+#include <functional>
+#include <string>
+
+namespace froude::io {
+
+class Progress {
+public:
+  // `log` receives the periodic lines when stderr is not a terminal.
+  Progress(double end_time, std::function<void(const std::string&)> log, double log_every_s = 10.0);
+  void update(double sim_time, long steps);
+  void finish();
+
+private:
+  std::string line(double sim_time, long steps, double elapsed) const;
+
+  double end_time_;
+  std::function<void(const std::string&)> log_;
+  double log_every_;
+  bool tty_;
+  std::chrono::steady_clock::time_point start_, last_;
+  long last_steps_ = 0;
+  double rate_ = 0;
+  bool drawn_ = false;
+};
+
+std::string format_duration(double seconds);
+
+} // namespace froude::io

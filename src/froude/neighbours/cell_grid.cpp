@@ -1,0 +1,44 @@
+#include "froude/neighbours/cell_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace froude {
+
+CellGrid CellGrid::make(int dim, const double lo[3], const double hi[3], double cell_size) {
+  CellGrid g;
+  g.dim = dim;
+  g.cell_size = cell_size;
+  g.inv_cell = 1.0 / cell_size;
+  for (int a = 0; a < 3; ++a) {
+    g.origin[a] = lo[a];
+    const bool used = a != 1 || dim == 3;
+    g.n[a] = used ? std::max(1, int(std::ceil((hi[a] - lo[a]) / cell_size))) : 1;
+  }
+  return g;
+}
+
+std::size_t CellSorter::sort(const CellGrid& grid, const double* x, const double* y, const double* z,
+                             std::size_t n, const std::uint8_t* excluded, CellRanges& ranges) {
+  const std::size_t ncell = grid.cell_count();
+  cell_.resize(n);
+  perm_.resize(n);
+  // One extra bucket (index ncell) collects the excluded particles after every real cell.
+  ranges.begin.assign(ncell + 2, 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    cell_[i] = (excluded && excluded[i]) ? std::uint32_t(ncell) : grid.cell_of(x[i], y[i], z[i]);
+  // Histogram, exclusive prefix sum, stable scatter: O(n + cells), deterministic.
+  std::uint32_t* count = ranges.begin.data() + 1;
+  for (std::size_t i = 0; i < n; ++i) ++count[cell_[i]];
+  for (std::size_t c = 0; c <= ncell; ++c) ranges.begin[c + 1] += ranges.begin[c];
+  next_.assign(ranges.begin.begin(), ranges.begin.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) perm_[next_[cell_[i]]++] = std::uint32_t(i);
+  const std::size_t kept = ranges.begin[ncell];
+  sorted_cell_.resize(kept);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < kept; ++k) sorted_cell_[k] = cell_[perm_[k]];
+  return kept;
+}
+
+} // namespace froude

@@ -1,0 +1,49 @@
+#include "froude/particles/particle_store.hpp"
+
+
+namespace froude {
+
+ParticleStore::ParticleStore(const std::vector<ParticleRecord>& boundary,
+                             const std::vector<ParticleRecord>& fluid)
+    : n_boundary_(boundary.size()) {
+  const std::size_t n = boundary.size() + fluid.size();
+  x.reserve(n); y.reserve(n); z.reserve(n);
+  vx.reserve(n); vy.reserve(n); vz.reserve(n); rho.reserve(n);
+  id.reserve(n); kind.reserve(n);
+  auto push = [&](const ParticleRecord& r) {
+    id.push_back(std::uint32_t(x.size()));
+    x.push_back(r.x); y.push_back(r.y); z.push_back(r.z);
+    vx.push_back(r.vx); vy.push_back(r.vy); vz.push_back(r.vz);
+    rho.push_back(r.rho);
+    kind.push_back(std::uint8_t(r.kind));
+  };
+  for (const auto& r : boundary) push(r);
+  for (const auto& r : fluid) push(r);
+}
+
+ParticleView ParticleStore::view() {
+  return {x.data(), y.data(), z.data(), vx.data(), vy.data(), vz.data(), rho.data(), id.data(), kind.data()};
+}
+
+void ParticleStore::permute(std::size_t begin, std::span<const std::uint32_t> perm,
+                            std::vector<double>& scratch) {
+  gather_range(x, begin, perm, scratch); gather_range(y, begin, perm, scratch);
+  gather_range(z, begin, perm, scratch); gather_range(vx, begin, perm, scratch);
+  gather_range(vy, begin, perm, scratch); gather_range(vz, begin, perm, scratch);
+  gather_range(rho, begin, perm, scratch); gather_range(id, begin, perm, scratch);
+  gather_range(kind, begin, perm, scratch);
+}
+
+void ParticleStore::truncate_fluid(std::size_t count) {
+  const std::size_t w = size() - count;
+  for (auto* v : {&x, &y, &z}) v->resize(w);
+  for (auto* v : {&vx, &vy, &vz, &rho}) v->resize(w);
+  id.resize(w);
+  kind.resize(w);
+}
+
+std::size_t ParticleStore::bytes_per_particle() const {
+  return 3 * sizeof(double) + 4 * sizeof(float) + sizeof(std::uint32_t) + sizeof(std::uint8_t);
+}
+
+} // namespace froude

@@ -1,0 +1,87 @@
+#pragma once
+// The particle store: the persistent state of every particle as a structure of arrays.
+// Boundary particles occupy [0, boundary_count) and fluid particles [boundary_count, size()),
+// so loops can address each set as one contiguous range. Positions are double (they are
+// differenced before use in float pair terms); everything else is float.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace froude {
+
+enum class ParticleKind : std::uint8_t { fluid = 0, fixed_wall = 1 };
+
+struct ParticleRecord {
+  double x = 0, y = 0, z = 0;
+  float vx = 0, vy = 0, vz = 0;
+  float rho = 0;
+  ParticleKind kind = ParticleKind::fluid;
+};
+
+// Raw views handed to the loops (no ownership, no bounds).
+struct ParticleView {
+  double* x;
+  double* y;
+  double* z;
+  float* vx;
+  float* vy;
+  float* vz;
+  float* rho;
+  std::uint32_t* id;
+  std::uint8_t* kind;
+};
+
+// Gathers v[begin + perm[k]] into v[begin + k] through a scratch buffer of doubles; used for the
+// store's arrays and for any per-particle array a solver keeps in the same order.
+template <class T>
+void gather_range(std::vector<T>& v, std::size_t begin, std::span<const std::uint32_t> perm,
+                  std::vector<double>& scratch);
+
+class ParticleStore {
+public:
+  // Builds the store from boundary and fluid records; ids are assigned in that order.
+  ParticleStore(const std::vector<ParticleRecord>& boundary, const std::vector<ParticleRecord>& fluid);
+  ParticleStore() = default;
+
+  std::size_t size() const { return x.size(); }
+  std::size_t boundary_count() const { return n_boundary_; }
+  std::size_t fluid_count() const { return size() - n_boundary_; }
+  std::size_t fluid_begin() const { return n_boundary_; }
+
+  ParticleView view();
+
+  // Reorders the range [begin, begin + perm.size()): slot begin+k takes old slot begin+perm[k].
+  // scratch is resized to perm.size() doubles and reused for every array.
+  void permute(std::size_t begin, std::span<const std::uint32_t> perm, std::vector<double>& scratch);
+
+  // Drops the last `count` fluid particles (the sort moves excluded particles there).
+  void truncate_fluid(std::size_t count);
+
+  std::size_t bytes_per_particle() const;
+
+  std::vector<double> x, y, z;
+  std::vector<float> vx, vy, vz, rho;
+  std::vector<std::uint32_t> id;
+  std::vector<std::uint8_t> kind;
+
+private:
+  std::size_t n_boundary_ = 0;
+};
+
+template <class T>
+void gather_range(std::vector<T>& v, std::size_t begin, std::span<const std::uint32_t> perm,
+                  std::vector<double>& scratch) {
+  static_assert(sizeof(T) <= sizeof(double));
+  if (scratch.size() < perm.size()) scratch.resize(perm.size());
+  T* tmp = reinterpret_cast<T*>(scratch.data());
+  const T* src = v.data() + begin;
+  const std::size_t n = perm.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) tmp[k] = src[perm[k]];
+  T* dst = v.data() + begin;
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) dst[k] = tmp[k];
+}
+
+} // namespace froude

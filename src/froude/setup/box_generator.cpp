@@ -1,0 +1,129 @@
+#include "froude/setup/box_generator.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <unordered_set>
+
+namespace froude {
+namespace {
+
+struct Lattice3 {
+  double origin[3];
+  double dp;
+  double shift; // 0.5 centred, 0 nodes
+  int dim;
+  double coord(int axis, long i) const { return origin[axis] + (double(i) + shift) * dp; }
+  // Lattice indices whose coordinate lies in [lo, hi] (with a tolerance of 1e-6 dp).
+  void index_range(int axis, double lo, double hi, long& i0, long& i1) const {
+    const double e = 1e-6;
+    i0 = long(std::ceil((lo - origin[axis]) / dp - shift - e));
+    i1 = long(std::floor((hi - origin[axis]) / dp - shift + e));
+  }
+};
+
+std::uint64_t site_key(long i, long j, long k) {
+  const auto u = [](long v) { return std::uint64_t(v + (1L << 20)) & ((1ULL << 21) - 1); };
+  return u(i) | (u(j) << 21) | (u(k) << 42);
+}
+
+// Calls f(i, j, k, x, y, z) for every lattice site inside the box [lo, hi].
+template <class F>
+void for_sites(const Lattice3& L, const double lo[3], const double hi[3], F&& f) {
+  long r[3][2];
+  for (int a = 0; a < 3; ++a) {
+    if (L.dim == 2 && a == 1) { r[a][0] = r[a][1] = 0; continue; }
+    L.index_range(a, lo[a], hi[a], r[a][0], r[a][1]);
+  }
+  for (long k = r[2][0]; k <= r[2][1]; ++k)
+    for (long j = r[1][0]; j <= r[1][1]; ++j)
+      for (long i = r[0][0]; i <= r[0][1]; ++i)
+        f(i, j, k, L.coord(0, i), L.dim == 3 ? L.coord(1, j) : 0.0, L.coord(2, k));
+}
+
+bool inside(const Box& b, double x, double y, double z, int dim, double tol) {
+  return x > b.min[0] - tol && x < b.max[0] + tol && z > b.min[2] - tol && z < b.max[2] + tol &&
+         (dim == 2 || (y > b.min[1] - tol && y < b.max[1] + tol));
+}
+
+// Face bit for the low and high side of each axis.
+constexpr unsigned kLowFace[3] = {face_left, face_front, face_bottom};
+constexpr unsigned kHighFace[3] = {face_right, face_back, face_top};
+
+// The sites of a wall (layers outside the chosen faces) or an obstacle (layers inside them).
+template <class F>
+void for_wall_sites(const Lattice3& L, const GeometryItem& g, F&& f) {
+  const double thick = g.layers * L.dp;
+  // On the nodes lattice the first layer lies on the face; on the centred one dp/2 off it.
+  const double half = L.shift == 0 ? 0.5 * L.dp : 0.0;
+  const bool outward = g.kind == GeometryKind::wall;
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = g.box.min[a];
+    hi[a] = g.box.max[a];
+    if (outward) {
+      if (g.faces & kLowFace[a]) lo[a] -= thick - half;
+      if (g.faces & kHighFace[a]) hi[a] += thick - half;
+    }
+  }
+  for_sites(L, lo, hi, [&](long i, long j, long k, double x, double y, double z) {
+    const double p[3] = {x, y, z};
+    bool in_slab = false;
+    for (int a = 0; a < 3 && !in_slab; ++a) {
+      if (L.dim == 2 && a == 1) continue;
+      if (outward) {
+        in_slab = ((g.faces & kLowFace[a]) && p[a] < g.box.min[a] + half) ||
+                  ((g.faces & kHighFace[a]) && p[a] > g.box.max[a] - half);
+      } else {
+        in_slab = ((g.faces & kLowFace[a]) && p[a] < g.box.min[a] + thick - half) ||
+                  ((g.faces & kHighFace[a]) && p[a] > g.box.max[a] - thick + half);
+      }
+    }
+    if (in_slab) f(i, j, k, x, y, z);
+  });
+}
+
+} // namespace
+
+GeneratedParticles generate_box_particles(const CaseConfig& c) {
+  const Lattice3 L{{c.lattice_origin[0], c.lattice_origin[1], c.lattice_origin[2]},
+                   c.dp, c.lattice == Lattice::centred ? 0.5 : 0.0, c.dim};
+  const double tol = 1e-6 * c.dp;
+  auto in_void = [&](double x, double y, double z) {
+    for (const auto& g : c.geometry)
+      if (g.kind == GeometryKind::cut && inside(g.box, x, y, z, c.dim, tol)) return true;
+    return false;
+  };
+  GeneratedParticles out;
+  std::unordered_set<std::uint64_t> wall_sites;
+  for (const auto& g : c.geometry) {
+    if (g.kind != GeometryKind::wall && g.kind != GeometryKind::obstacle) continue;
+    for_wall_sites(L, g, [&](long i, long j, long k, double x, double y, double z) {
+      if (in_void(x, y, z) || !wall_sites.insert(site_key(i, j, k)).second) return;
+      ParticleRecord r;
+      r.x = x; r.y = y; r.z = z;
+      r.rho = float(c.rho0);
+      r.kind = ParticleKind::fixed_wall;
+      out.walls.push_back(r);
+    });
+  }
+  std::unordered_set<std::uint64_t> fluid_sites;
+  for (const auto& g : c.geometry) {
+    if (g.kind != GeometryKind::fluid) continue;
+    for_sites(L, g.box.min, g.box.max, [&](long i, long j, long k, double x, double y, double z) {
+      const std::uint64_t key = site_key(i, j, k);
+      if (wall_sites.count(key) || in_void(x, y, z)) return;
+      for (const auto& o : c.geometry)
+        if (o.kind == GeometryKind::obstacle && inside(o.box, x, y, z, c.dim, -tol)) return;
+      if (!fluid_sites.insert(key).second) return;
+      ParticleRecord r;
+      r.x = x; r.y = y; r.z = z;
+      r.vx = float(g.velocity[0]); r.vy = float(g.velocity[1]); r.vz = float(g.velocity[2]);
+      r.rho = float(c.rho0);
+      r.kind = ParticleKind::fluid;
+      out.fluid.push_back(r);
+    });
+  }
+  return out;
+}
+
+} // namespace froude

@@ -1,0 +1,20 @@
+#pragma once
+// Particle generation from the case's boxes on one lattice (origin + (i + s) dp, s = 1/2 for the
+// centred lattice and 0 for the nodes lattice). Walls put their layers outside the box faces,
+// obstacles inside; fluid is removed inside obstacles and void boxes and where a wall particle
+// sits on the same lattice site.
+#include <vector>
+
+#include "froude/particles/particle_store.hpp"
+#include "froude/setup/case_config.hpp"
+
+namespace froude {
+
+struct GeneratedParticles {
+  std::vector<ParticleRecord> walls;
+  std::vector<ParticleRecord> fluid;
+};
+
+GeneratedParticles generate_box_particles(const CaseConfig& c);
+
+} // namespace froude

@@ -1,0 +1,116 @@
+#include "froude/setup/case_builder.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "froude/setup/box_generator.hpp"
+#include "froude/setup/input_error.hpp"
+
+namespace froude {
+namespace {
+
+FluidExtent measure_fluid(const CaseConfig& c, const std::vector<ParticleRecord>& fluid) {
+  FluidExtent e;
+  double xmin = std::numeric_limits<double>::max(), xmax = -xmin, zmin = xmin, zmax = -xmin;
+  for (const auto& r : fluid) {
+    xmin = std::min(xmin, r.x); xmax = std::max(xmax, r.x);
+    zmin = std::min(zmin, r.z); zmax = std::max(zmax, r.z);
+  }
+  // Centred lattice: particles sit dp/2 inside the faces. Nodes lattice (DualSPHysics' layout):
+  // walls lie on the faces, the first fluid particle one dp off them, and the free surface and
+  // far face pass through the outermost fluid particles.
+  const bool centred = c.lattice == Lattice::centred;
+  const double inset = centred ? 0.5 * c.dp : c.dp;
+  const double outset = centred ? 0.5 * c.dp : 0.0;
+  e.x_min = xmin - inset;
+  e.x_max = xmax + outset;
+  e.z_floor = zmin - inset;
+  e.z_surface = zmax + outset;
+  return e;
+}
+
+PhysicsParams derive_physics(const CaseConfig& c, double depth) {
+  PhysicsParams p;
+  p.dim = c.dim;
+  p.dp = c.dp;
+  p.h = c.coefh > 0 ? c.coefh * std::sqrt(double(c.dim)) * c.dp : c.h_over_dp * c.dp;
+  p.kernel = c.kernel;
+  const double g = std::sqrt(c.gravity[0] * c.gravity[0] + c.gravity[1] * c.gravity[1] + c.gravity[2] * c.gravity[2]);
+  const double uref = std::max(std::sqrt(g * depth), c.reference_speed);
+  const double c0 = c.coefsound * uref;
+  if (!(c0 > 0))
+    throw InputError(fmt::format("{}: key 'physics.reference_speed': expected a positive speed when there "
+                                 "is no gravity (c0 = coefsound x reference speed)", c.file));
+  p.eos = sph::TaitEos::make(c.rho0, c0, c.gamma);
+  for (int a = 0; a < 3; ++a) p.gravity[a] = float(c.gravity[a]);
+  const double vol = std::pow(c.dp, c.dim);
+  p.mass_fluid = float(c.rho0 * vol);
+  p.mass_boundary = float(c.rho0 * vol);
+  p.viscosity = c.viscosity;
+  p.alpha = float(c.alpha);
+  p.nu = float(c.nu);
+  p.wall_viscosity_factor = float(c.wall_viscosity_factor);
+  p.eta2 = float(0.01 * p.h * p.h);
+  p.diffusion = c.diffusion;
+  p.delta = float(c.delta);
+  p.diffusion_with_walls = c.diffusion_with_walls;
+  p.integrator = c.integrator;
+  p.verlet_euler_every = c.verlet_euler_every;
+  p.cfl = c.cfl;
+  p.dtmin = c.dtmin;
+  p.fixed_dt = c.fixed_dt;
+  p.rho_min = float(c.rho_min);
+  p.rho_max = float(c.rho_max);
+  return p;
+}
+
+// Hydrostatic density below the initial surface: P = rho0 |g_z| (z_s - z), rho from Tait.
+void set_hydrostatic(const PhysicsParams& p, double z_surface, std::vector<ParticleRecord>& rs) {
+  const double gz = std::fabs(double(p.gravity[2]));
+  for (auto& r : rs) {
+    const double press = std::max(0.0, double(p.eos.rho0) * gz * (z_surface - r.z));
+    r.rho = float(p.eos.density(press));
+  }
+}
+
+Domain default_domain(const CaseConfig& c, const GeneratedParticles& g, double h) {
+  Domain d;
+  for (int a = 0; a < 3; ++a) { d.lo[a] = std::numeric_limits<double>::max(); d.hi[a] = -d.lo[a]; }
+  auto grow = [&](const ParticleRecord& r) {
+    const double p[3] = {r.x, r.y, r.z};
+    for (int a = 0; a < 3; ++a) { d.lo[a] = std::min(d.lo[a], p[a]); d.hi[a] = std::max(d.hi[a], p[a]); }
+  };
+  for (const auto& r : g.walls) grow(r);
+  for (const auto& r : g.fluid) grow(r);
+  // Margin: 10 % of the extent (at least two kernel supports) on every side, so splashes stay in.
+  for (int a = 0; a < 3; ++a) {
+    const double m = std::max(0.1 * (d.hi[a] - d.lo[a]), 4.0 * h);
+    d.lo[a] -= m;
+    d.hi[a] += m;
+  }
+  if (c.dim == 2) { d.lo[1] = -1; d.hi[1] = 1; }
+  return d;
+}
+
+} // namespace
+
+BuiltCase build_case(const CaseConfig& c) {
+  GeneratedParticles g = generate_box_particles(c);
+  if (g.fluid.empty())
+    throw InputError(fmt::format("{}: key 'geometry': expected at least one fluid box that yields particles "
+                                 "at dp = {} (after walls, obstacles and voids are removed)", c.file, c.dp));
+  BuiltCase b;
+  b.fluid = measure_fluid(c, g.fluid);
+  b.reference_depth = c.reference_depth > 0 ? c.reference_depth : b.fluid.height();
+  b.physics = derive_physics(c, b.reference_depth);
+  if (c.hydrostatic_fluid) set_hydrostatic(b.physics, b.fluid.z_surface, g.fluid);
+  if (c.hydrostatic_walls) set_hydrostatic(b.physics, b.fluid.z_surface, g.walls);
+  b.domain = c.domain ? *c.domain : default_domain(c, g, b.physics.h);
+  b.particles = ParticleStore(g.walls, g.fluid);
+  return b;
+}
+
+} // namespace froude

@@ -1,0 +1,27 @@
+#pragma once
+// Turns a validated case into what a simulation starts from: particles with their initial
+// density, the derived physical constants and the domain.
+#include "froude/particles/particle_store.hpp"
+#include "froude/setup/case_config.hpp"
+#include "froude/solver/physics_params.hpp"
+#include "froude/solver/simulation.hpp"
+
+namespace froude {
+
+// Geometric facts of the initial fluid that gauges and diagnostics use as references.
+struct FluidExtent {
+  double x_min = 0, x_max = 0, z_floor = 0, z_surface = 0;
+  double height() const { return z_surface - z_floor; }
+};
+
+struct BuiltCase {
+  PhysicsParams physics;
+  ParticleStore particles;
+  Domain domain;
+  FluidExtent fluid;
+  double reference_depth = 0; // H used for c0
+};
+
+BuiltCase build_case(const CaseConfig& c);
+
+} // namespace froude

@@ -1,0 +1,90 @@
+#pragma once
+// The validated content of a case file, in SI units (degrees never appear here).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "froude/solver/physics_params.hpp"
+#include "froude/solver/simulation.hpp"
+
+namespace froude {
+
+struct Box {
+  double min[3] = {0, 0, 0};
+  double max[3] = {0, 0, 0};
+};
+
+// Faces of a box, named as seen in the x-z plane: left/right = -x/+x, bottom/top = -z/+z,
+// front/back = -y/+y (3-D only).
+enum Face : unsigned { face_left = 1, face_right = 2, face_front = 4, face_back = 8, face_bottom = 16, face_top = 32 };
+
+enum class GeometryKind { fluid, wall, obstacle, cut };
+
+struct GeometryItem {
+  GeometryKind kind = GeometryKind::fluid;
+  Box box;
+  unsigned faces = 0;       // wall / obstacle: faces that carry particles
+  int layers = 1;           // wall / obstacle: particle layers
+  double velocity[3] = {0, 0, 0}; // fluid: initial velocity
+};
+
+enum class GaugeKind { pressure, level, front, max_velocity };
+
+struct GaugeSpec {
+  std::string name;
+  GaugeKind kind = GaugeKind::pressure;
+  double point[3] = {0, 0, 0};  // pressure: sample point; level: x (and y) of the vertical line
+  double normal[3] = {0, 0, 0}; // pressure: unit normal into the fluid when the point is on a wall
+  double offset = -1;           // pressure: distance along normal (m); < 0 means dp
+  double z_min = 0, z_max = 0;  // level: extent of the line (derived when not given)
+  bool z_min_set = false, z_max_set = false;
+  double spacing = -1;          // level: sample spacing (m); < 0 means dp / 2
+  double x_origin = 0;          // front: reported x is measured from here
+  bool x_origin_set = false;
+  double interval = 0;          // sampling interval (s); 0 = every step
+};
+
+enum class Lattice { centred, nodes };
+
+struct CaseConfig {
+  std::string file;              // where the case came from (for messages)
+  std::string name;
+  int dim = 2;
+  double dp = 0.01;
+  double end_time = 1.0;
+  double output_interval = 0.1;  // snapshot interval (s); 0 = no snapshots
+  Lattice lattice = Lattice::centred;
+  double lattice_origin[3] = {0, 0, 0};
+  std::optional<Domain> domain;
+
+  // Physics as given (PhysicsParams is derived from these and the particles).
+  sph::KernelType kernel = sph::KernelType::wendland;
+  double coefh = 0;              // h = coefh sqrt(dim) dp, if > 0
+  double h_over_dp = 2.0;        // otherwise h = h_over_dp dp
+  double rho0 = 1000;
+  double gamma = 7;
+  double coefsound = 10;
+  double reference_speed = 0;    // m/s; c0 = coefsound max(sqrt(g H), reference_speed)
+  double reference_depth = 0;    // H (m); 0 = height of the fluid
+  double gravity[3] = {0, 0, -9.81};
+  ViscosityType viscosity = ViscosityType::artificial;
+  double alpha = 0.01;
+  double nu = 1e-6;
+  double wall_viscosity_factor = 1.0;
+  DiffusionType diffusion = DiffusionType::fourtakas;
+  double delta = 0.1;
+  bool diffusion_with_walls = false;
+  IntegratorType integrator = IntegratorType::symplectic;
+  int verlet_euler_every = 40;
+  double cfl = 0.2;
+  double dtmin = 1e-9;
+  double fixed_dt = 0;
+  double rho_min = 700, rho_max = 1300;
+  bool hydrostatic_fluid = true;
+  bool hydrostatic_walls = false;
+
+  std::vector<GeometryItem> geometry;
+  std::vector<GaugeSpec> gauges;
+};
+
+} // namespace froude

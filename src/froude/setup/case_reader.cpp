@@ -1,0 +1,278 @@
+#include "froude/setup/case_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "froude/setup/input_error.hpp"
+#include "froude/setup/yaml_fields.hpp"
+
+namespace froude {
+namespace {
+
+// Points are [x, z] in 2-D (the x-z plane) and [x, y, z] in 3-D; stored as x, y, z.
+void read_point(YamlFields& f, const std::string& key, int dim, double out[3]) {
+  const auto v = f.numbers(key, std::size_t(dim));
+  out[0] = v[0];
+  out[1] = dim == 3 ? v[1] : 0.0;
+  out[2] = v[std::size_t(dim) - 1];
+}
+
+void apply_override(YAML::Node& root, const std::string& file, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(fmt::format("--set '{}': expected KEY=VALUE", assignment));
+  const std::string key = assignment.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("--set '{}': value is not valid YAML: {}", assignment, e.msg));
+  }
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  YAML::Node cur = root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next;
+    if (cur.IsSequence()) {
+      std::size_t idx = 0;
+      try {
+        idx = std::stoul(parts[i]);
+      } catch (...) {
+        throw InputError(fmt::format("{}: --set '{}': '{}' is a list, expected an index", file, key, parts[i]));
+      }
+      if (idx >= cur.size())
+        throw InputError(fmt::format("{}: --set '{}': index {} is past the end of the list", file, key, idx));
+      next.reset(cur[idx]);
+    } else {
+      if (!cur[parts[i]]) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      next.reset(cur[parts[i]]);
+    }
+    cur.reset(next);
+  }
+  if (cur.IsSequence()) {
+    try {
+      cur[std::stoul(parts.back())] = value;
+    } catch (...) {
+      throw InputError(fmt::format("{}: --set '{}': expected a list index", file, key));
+    }
+  } else {
+    cur[parts.back()] = value;
+  }
+}
+
+unsigned read_faces(YamlFields& f, int dim) {
+  static const std::vector<std::pair<std::string, unsigned>> names = {
+      {"left", face_left},     {"right", face_right}, {"bottom", face_bottom},
+      {"top", face_top},       {"front", face_front}, {"back", face_back}};
+  unsigned faces = 0;
+  for (const auto& n : f.texts("faces")) {
+    unsigned bit = 0;
+    for (const auto& [name, b] : names)
+      if (n == name) bit = b;
+    if (!bit || (dim == 2 && (bit == face_front || bit == face_back)))
+      f.fail("faces", dim == 2 ? "faces among left, right, bottom, top"
+                               : "faces among left, right, front, back, bottom, top");
+    faces |= bit;
+  }
+  return faces;
+}
+
+void check_box(const CaseConfig& c, YamlFields& f, const Box& b) {
+  for (int a = 0; a < 3; ++a) {
+    if (c.dim == 2 && a == 1) continue;
+    if (!(b.max[a] > b.min[a])) f.fail("max", "a corner above 'min' on every axis");
+    if (c.domain && (b.min[a] < c.domain->lo[a] - 1e-12 || b.max[a] > c.domain->hi[a] + 1e-12))
+      f.fail("max", "a box inside the domain");
+  }
+}
+
+GeometryItem read_geometry_item(const CaseConfig& c, const YAML::Node& node, const std::string& path) {
+  if (!node.IsMap() || node.size() != 1)
+    throw InputError(fmt::format("{}: key '{}': expected one of fluid, wall, obstacle, void with its box",
+                                 c.file, path));
+  const std::string type = node.begin()->first.as<std::string>();
+  GeometryItem g;
+  if (type == "fluid") g.kind = GeometryKind::fluid;
+  else if (type == "wall") g.kind = GeometryKind::wall;
+  else if (type == "obstacle") g.kind = GeometryKind::obstacle;
+  else if (type == "void") g.kind = GeometryKind::cut;
+  else
+    throw InputError(fmt::format("{}: key '{}.{}': expected one of fluid, wall, obstacle, void", c.file, path, type));
+  YamlFields f(node.begin()->second, path + "." + type, c.file);
+  read_point(f, "min", c.dim, g.box.min);
+  read_point(f, "max", c.dim, g.box.max);
+  check_box(c, f, g.box);
+  if (g.kind == GeometryKind::wall || g.kind == GeometryKind::obstacle) {
+    g.faces = read_faces(f, c.dim);
+    g.layers = f.integer("layers", 1, 1);
+  }
+  if (g.kind == GeometryKind::fluid && f.has("velocity")) read_point(f, "velocity", c.dim, g.velocity);
+  f.reject_unknown();
+  return g;
+}
+
+bool inside_domain(const CaseConfig& c, const double p[3]) {
+  if (!c.domain) return true;
+  for (int a = 0; a < 3; ++a) {
+    if (c.dim == 2 && a == 1) continue;
+    if (p[a] < c.domain->lo[a] || p[a] > c.domain->hi[a]) return false;
+  }
+  return true;
+}
+
+GaugeSpec read_gauge(const CaseConfig& c, const YAML::Node& node, const std::string& path,
+                     std::set<std::string>& names) {
+  YamlFields f(node, path, c.file);
+  GaugeSpec g;
+  g.name = f.required_text("name");
+  if (g.name.empty() || g.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") != std::string::npos)
+    f.fail("name", "a name of letters, digits, '_', '-' or '.'");
+  if (!names.insert(g.name).second) f.fail("name", "a name not used by another gauge");
+  const std::string type = f.choice("type", "", {"pressure", "level", "front", "max_velocity"});
+  g.interval = f.non_negative("interval", 0);
+  if (type == "pressure") {
+    g.kind = GaugeKind::pressure;
+    read_point(f, "point", c.dim, g.point);
+    if (!inside_domain(c, g.point)) f.fail("point", "a point inside the domain");
+    if (f.has("normal")) {
+      read_point(f, "normal", c.dim, g.normal);
+      const double len = std::sqrt(g.normal[0] * g.normal[0] + g.normal[1] * g.normal[1] + g.normal[2] * g.normal[2]);
+      if (!(len > 0)) f.fail("normal", "a non-zero vector");
+      for (double& v : g.normal) v /= len;
+    }
+    g.offset = f.number("offset", -1);
+  } else if (type == "level") {
+    g.kind = GaugeKind::level;
+    const auto v = f.numbers("position", std::size_t(c.dim - 1));
+    g.point[0] = v[0];
+    g.point[1] = c.dim == 3 ? v[1] : 0.0;
+    if (f.has("z_min")) { g.z_min = f.number("z_min", 0); g.z_min_set = true; }
+    if (f.has("z_max")) { g.z_max = f.number("z_max", 0); g.z_max_set = true; }
+    if (g.z_min_set && g.z_max_set && !(g.z_max > g.z_min)) f.fail("z_max", "a value above z_min");
+    g.spacing = f.number("spacing", -1);
+  } else if (type == "front") {
+    g.kind = GaugeKind::front;
+    if (f.has("x_origin")) { g.x_origin = f.number("x_origin", 0); g.x_origin_set = true; }
+  } else {
+    g.kind = GaugeKind::max_velocity;
+  }
+  f.reject_unknown();
+  return g;
+}
+
+void read_physics(CaseConfig& c, const YAML::Node& node) {
+  YamlFields f(node, "physics", c.file);
+  const std::string kernel = f.choice("kernel", "wendland", {"wendland", "cubic"});
+  c.kernel = kernel == "wendland" ? sph::KernelType::wendland : sph::KernelType::cubic_spline;
+  if (f.has("coefh") && f.has("h_over_dp")) f.fail("h_over_dp", "either coefh or h_over_dp, not both");
+  c.coefh = f.has("coefh") ? f.positive("coefh", 1) : 0;
+  c.h_over_dp = f.positive("h_over_dp", 2.0);
+  c.rho0 = f.positive("rho0", 1000);
+  c.gamma = f.positive("gamma", 7);
+  c.coefsound = f.positive("coefsound", 10);
+  c.reference_speed = f.non_negative("reference_speed", 0);
+  c.reference_depth = f.non_negative("reference_depth", 0);
+  if (f.has("gravity")) read_point(f, "gravity", c.dim, c.gravity);
+  const std::string visc = f.choice("viscosity", "artificial", {"artificial", "laminar"});
+  c.viscosity = visc == "artificial" ? ViscosityType::artificial : ViscosityType::laminar;
+  c.alpha = f.non_negative("alpha", 0.01);
+  c.nu = f.non_negative("nu", 1e-6);
+  c.wall_viscosity_factor = f.non_negative("wall_viscosity_factor", 1.0);
+  const std::string ddt = f.choice("density_diffusion", "fourtakas", {"fourtakas", "molteni-colagrossi", "none"});
+  c.diffusion = ddt == "fourtakas" ? DiffusionType::fourtakas
+              : ddt == "none"      ? DiffusionType::none
+                                   : DiffusionType::molteni_colagrossi;
+  c.delta = f.non_negative("delta", 0.1);
+  c.diffusion_with_walls = f.boolean("diffusion_with_walls", false);
+  const std::string integ = f.choice("integrator", "symplectic", {"symplectic", "verlet"});
+  c.integrator = integ == "symplectic" ? IntegratorType::symplectic : IntegratorType::verlet;
+  c.verlet_euler_every = f.integer("verlet_euler_every", 40, 1);
+  c.cfl = f.positive("cfl", 0.2);
+  if (c.cfl > 1) f.fail("cfl", "a CFL number in (0, 1]");
+  c.dtmin = f.positive("dtmin", 1e-9);
+  c.fixed_dt = f.non_negative("fixed_dt", 0);
+  c.rho_min = f.positive("rho_min", 0.7 * c.rho0);
+  c.rho_max = f.positive("rho_max", 1.3 * c.rho0);
+  if (!(c.rho_max > c.rho_min)) f.fail("rho_max", "a value above rho_min");
+  c.hydrostatic_fluid = f.boolean("hydrostatic_fluid", true);
+  c.hydrostatic_walls = f.boolean("hydrostatic_walls", false);
+  f.reject_unknown();
+}
+
+CaseConfig parse_root(const YAML::Node& root, const std::string& file) {
+  CaseConfig c;
+  c.file = file;
+  YamlFields f(root, "", file);
+  c.name = f.text("name", "case");
+  c.dim = f.integer("dimensions", 2, 2);
+  if (c.dim != 2 && c.dim != 3) f.fail("dimensions", "2 or 3");
+  c.dp = f.positive("dp", 0.01);
+  c.end_time = f.positive("end_time", 1.0);
+  c.output_interval = f.non_negative("output_interval", 0.1);
+  c.lattice = f.choice("lattice", "centred", {"centred", "nodes"}) == "centred" ? Lattice::centred : Lattice::nodes;
+  if (f.has("lattice_origin")) read_point(f, "lattice_origin", c.dim, c.lattice_origin);
+  if (f.has("domain")) {
+    YamlFields d(f.child("domain"), "domain", file);
+    Domain dom;
+    read_point(d, "min", c.dim, dom.lo);
+    read_point(d, "max", c.dim, dom.hi);
+    if (c.dim == 2) { dom.lo[1] = -1; dom.hi[1] = 1; }
+    for (int a = 0; a < 3; ++a)
+      if (!(dom.hi[a] > dom.lo[a])) d.fail("max", "a corner above 'min' on every axis");
+    d.reject_unknown();
+    c.domain = dom;
+  }
+  if (f.has("physics")) read_physics(c, f.child("physics"));
+  else read_physics(c, YAML::Node(YAML::NodeType::Map));
+
+  const YAML::Node geo = f.child("geometry");
+  if (!geo || !geo.IsSequence() || geo.size() == 0) f.fail("geometry", "a list of boxes (fluid, wall, obstacle, void)");
+  for (std::size_t i = 0; i < geo.size(); ++i)
+    c.geometry.push_back(read_geometry_item(c, geo[i], fmt::format("geometry.{}", i)));
+
+  std::set<std::string> names;
+  const YAML::Node gauges = f.child("gauges");
+  if (gauges) {
+    if (!gauges.IsSequence()) f.fail("gauges", "a list of gauges");
+    for (std::size_t i = 0; i < gauges.size(); ++i)
+      c.gauges.push_back(read_gauge(c, gauges[i], fmt::format("gauges.{}", i), names));
+  }
+  f.reject_unknown();
+  return c;
+}
+
+} // namespace
+
+CaseConfig parse_case(const std::string& yaml_text, const std::string& file,
+                      const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(fmt::format("{}:{}: invalid YAML: {}", file, e.mark.line + 1, e.msg));
+  }
+  if (!root || root.IsNull()) throw InputError(fmt::format("{}: the case file is empty", file));
+  if (!root.IsMap()) throw InputError(fmt::format("{}: expected a map of keys at the top level", file));
+  for (const auto& o : overrides) apply_override(root, file, o);
+  try {
+    return parse_root(root, file);
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}:{}: {}", file, e.mark.line + 1, e.msg));
+  }
+}
+
+CaseConfig read_case(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot read the case file", path));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InputError(fmt::format("{}: cannot read the case file", path));
+  return parse_case(ss.str(), path, overrides);
+}
+
+} // namespace froude

@@ -1,0 +1,17 @@
+#pragma once
+// Reads and validates a YAML case file (format: docs/case-format.md). Every problem is an
+// InputError naming the file and the key.
+#include <string>
+#include <vector>
+
+#include "froude/setup/case_config.hpp"
+
+namespace froude {
+
+// `overrides` are "dotted.key=value" strings (the CLI's --set), applied before validation; the
+// value is read as YAML, so lists like [0, 0, -9.81] work.
+CaseConfig read_case(const std::string& path, const std::vector<std::string>& overrides = {});
+CaseConfig parse_case(const std::string& yaml_text, const std::string& file_label,
+                      const std::vector<std::string>& overrides = {});
+
+} // namespace froude

@@ -1,0 +1,44 @@
+#pragma once
+// The physical and numerical constants one step needs, derived once from the case.
+#include "froude/sph/eos.hpp"
+#include "froude/sph/kernels.hpp"
+
+namespace froude {
+
+enum class ViscosityType { artificial, laminar };
+enum class DiffusionType { none, molteni_colagrossi, fourtakas };
+enum class IntegratorType { symplectic, verlet };
+
+struct PhysicsParams {
+  int dim = 2;
+  double dp = 0.01;
+  double h = 0.02;
+  sph::KernelType kernel = sph::KernelType::wendland;
+  sph::TaitEos eos;
+  float gravity[3] = {0.f, 0.f, -9.81f};
+  float mass_fluid = 0.f;
+  float mass_boundary = 0.f;
+
+  ViscosityType viscosity = ViscosityType::artificial;
+  float alpha = 0.01f;            // artificial viscosity coefficient
+  float nu = 1e-6f;               // laminar kinematic viscosity (m^2/s)
+  float wall_viscosity_factor = 1.f; // scales viscous terms between fluid and walls
+  float eta2 = 0.f;               // 0.01 h^2
+
+  DiffusionType diffusion = DiffusionType::fourtakas;
+  float delta = 0.1f;
+  bool diffusion_with_walls = false; // Fourtakas "full": also between fluid and wall particles
+
+  IntegratorType integrator = IntegratorType::symplectic;
+  int verlet_euler_every = 40;
+  double cfl = 0.2;
+  double dtmin = 1e-9;
+  double fixed_dt = 0;            // > 0 disables the variable step
+
+  float rho_min = 700.f;          // fluid outside [rho_min, rho_max] is excluded
+  float rho_max = 1300.f;
+
+  double support() const { return 2.0 * h; }
+};
+
+} // namespace froude

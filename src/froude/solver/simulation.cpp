@@ -1,0 +1,262 @@
+#include "froude/solver/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace froude {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Cell side = kernel support plus a skin, so the neighbour structure built at the end of a step
+// still finds every pair in the Symplectic corrector (particles move by at most dt/2 |v| there).
+constexpr double kSkinFraction = 0.04;
+
+} // namespace
+
+Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Domain& domain)
+    : prm_(prm), store_(std::move(store)), domain_(domain) {
+  const double cell = prm_.support() * (1.0 + kSkinFraction);
+  skin_ = cell - prm_.support();
+  grid_ = CellGrid::make(prm_.dim, domain_.lo, domain_.hi, cell);
+  // Walls are fixed: sort them by cell once.
+  CellSorter wall_sorter;
+  const std::size_t nb = store_.boundary_count();
+  wall_sorter.sort(grid_, store_.x.data(), store_.y.data(), store_.z.data(), nb, nullptr, wall_cells_);
+  store_.permute(0, wall_sorter.permutation(), scratch_);
+  flag_excluded();
+  sort_fluid();
+}
+
+void Simulation::flag_excluded() {
+  const std::size_t nb = store_.boundary_count(), n = store_.size();
+  exclude_.assign(n - nb, 0);
+  const ParticleView p = store_.view();
+  const bool three = prm_.dim == 3;
+  const Domain d = domain_;
+  const float rmin = prm_.rho_min, rmax = prm_.rho_max;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = nb; i < n; ++i) {
+    const bool inside = p.x[i] >= d.lo[0] && p.x[i] <= d.hi[0] && p.z[i] >= d.lo[2] &&
+                        p.z[i] <= d.hi[2] && (!three || (p.y[i] >= d.lo[1] && p.y[i] <= d.hi[1]));
+    const bool finite = std::isfinite(p.vx[i]) && std::isfinite(p.vy[i]) && std::isfinite(p.vz[i]);
+    const bool rho_ok = p.rho[i] >= rmin && p.rho[i] <= rmax; // false for NaN too
+    exclude_[i - nb] = std::uint8_t(!(inside && finite && rho_ok));
+  }
+}
+
+void Simulation::sort_fluid() {
+  const auto t0 = Clock::now();
+  const std::size_t nb = store_.boundary_count();
+  const std::size_t nf = store_.fluid_count();
+  const std::size_t kept = fluid_sorter_.sort(grid_, store_.x.data() + nb, store_.y.data() + nb,
+                                              store_.z.data() + nb, nf, exclude_.data(), fluid_cells_);
+  const auto perm = fluid_sorter_.permutation();
+  store_.permute(nb, perm, scratch_);
+  if (prm_.integrator == IntegratorType::verlet && !vx0_.empty()) {
+    for (auto* v : {&vx0_, &vy0_, &vz0_, &rho0_}) gather_range(*v, nb, perm, scratch_);
+  }
+  if (kept < nf) {
+    excluded_ += nf - kept;
+    store_.truncate_fluid(nf - kept);
+    if (prm_.integrator == IntegratorType::verlet && !vx0_.empty())
+      for (auto* v : {&vx0_, &vy0_, &vz0_, &rho0_}) v->resize(store_.size());
+  }
+  phase_.neighbour_search += seconds_since(t0);
+}
+
+void Simulation::compute_forces() {
+  const auto t0 = Clock::now();
+  const std::size_t n = store_.size();
+  for (auto* v : {&ax_, &ay_, &az_, &drho_, &press_}) v->resize(n);
+  const sph::TaitEos eos = prm_.eos;
+  const float* rho = store_.rho.data();
+  float* press = press_.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) press[i] = eos.pressure(rho[i]);
+  cpu::InteractionInput in{store_.view(), press_.data(), store_.boundary_count(), n,
+                           fluid_sorter_.sorted_cells().data(), &fluid_cells_, &wall_cells_, &grid_};
+  stats_ = cpu::compute_interactions(prm_, in, {ax_.data(), ay_.data(), az_.data(), drho_.data()});
+  interactions_ += stats_.pairs;
+  phase_.forces += seconds_since(t0);
+}
+
+double Simulation::compute_dt() const {
+  // Seed eq. 10: force limit sqrt(h / |f|max) and the acoustic/viscous limit
+  // h / (c0 + max |h v.r / (r^2 + eta^2)|), times the CFL number.
+  if (prm_.fixed_dt > 0) return prm_.fixed_dt;
+  const std::size_t nb = store_.boundary_count(), n = store_.size();
+  const float gx = prm_.gravity[0], gy = prm_.gravity[1], gz = prm_.gravity[2];
+  float f2max = 0.f;
+#pragma omp parallel for schedule(static) reduction(max : f2max)
+  for (std::size_t i = nb; i < n; ++i) {
+    const float fx = ax_[i] + gx, fy = ay_[i] + gy, fz = az_[i] + gz;
+    f2max = std::max(f2max, fx * fx + fy * fy + fz * fz);
+  }
+  const double h = prm_.h;
+  const double fmax = std::sqrt(double(f2max));
+  const double dt_f = fmax > 0 ? std::sqrt(h / fmax) : std::numeric_limits<double>::infinity();
+  const double dt_cv = h / (double(prm_.eos.c0) + double(stats_.max_visc_dt));
+  double dt = prm_.cfl * std::min(dt_f, dt_cv);
+  if (prm_.viscosity == ViscosityType::laminar && prm_.nu > 0)
+    dt = std::min(dt, 0.125 * h * h / double(prm_.nu));
+  return dt;
+}
+
+float Simulation::max_fluid_speed() const {
+  const std::size_t nb = store_.boundary_count(), n = store_.size();
+  float v2 = 0.f;
+#pragma omp parallel for schedule(static) reduction(max : v2)
+  for (std::size_t i = nb; i < n; ++i)
+    v2 = std::max(v2, store_.vx[i] * store_.vx[i] + store_.vy[i] * store_.vy[i] + store_.vz[i] * store_.vz[i]);
+  return std::sqrt(v2);
+}
+
+void Simulation::save_state() {
+  const std::size_t n = store_.size();
+  x0_ = store_.x; y0_ = store_.y; z0_ = store_.z;
+  vx0_.resize(n); vy0_.resize(n); vz0_.resize(n); rho0_.resize(n);
+  std::copy(store_.vx.begin(), store_.vx.end(), vx0_.begin());
+  std::copy(store_.vy.begin(), store_.vy.end(), vy0_.begin());
+  std::copy(store_.vz.begin(), store_.vz.end(), vz0_.begin());
+  std::copy(store_.rho.begin(), store_.rho.end(), rho0_.begin());
+}
+
+void Simulation::symplectic_step() {
+  // Predictor (seed eq. 8-9): forces at t^n, half step of dt/2.
+  compute_forces();
+  auto t0 = Clock::now();
+  double dt = compute_dt();
+  if (dt < prm_.dtmin) { dt = prm_.dtmin; ++dt_clamped_; }
+  dt_ = dt;
+  save_state();
+  const std::size_t nb = store_.boundary_count(), n = store_.size();
+  const float hdt = float(0.5 * dt);
+  const float gx = prm_.gravity[0], gy = prm_.gravity[1], gz = prm_.gravity[2];
+  const float rho_ref = prm_.eos.rho0;
+  ParticleView p = store_.view();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < nb; ++i) p.rho[i] = std::max(rho_ref, rho0_[i] + hdt * drho_[i]);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = nb; i < n; ++i) {
+    p.rho[i] = rho0_[i] + hdt * drho_[i];
+    p.x[i] = x0_[i] + 0.5 * dt * double(vx0_[i]);
+    p.y[i] = y0_[i] + 0.5 * dt * double(vy0_[i]);
+    p.z[i] = z0_[i] + 0.5 * dt * double(vz0_[i]);
+    p.vx[i] = vx0_[i] + hdt * (ax_[i] + gx);
+    p.vy[i] = vy0_[i] + hdt * (ay_[i] + gy);
+    p.vz[i] = vz0_[i] + hdt * (az_[i] + gz);
+  }
+  // The cell skin must cover the relative motion of two particles over the half step.
+  const bool resort = 2.0 * 0.5 * dt * double(max_fluid_speed()) > skin_;
+  phase_.integration += seconds_since(t0);
+  if (resort) {
+    // Rare: a particle outran the skin; rebin and carry the start-of-step state along.
+    exclude_.assign(store_.fluid_count(), 0);
+    sort_fluid();
+    const auto perm = fluid_sorter_.permutation();
+    for (auto* v : {&x0_, &y0_, &z0_}) gather_range(*v, nb, perm, scratch_);
+    for (auto* v : {&vx0_, &vy0_, &vz0_, &rho0_}) gather_range(*v, nb, perm, scratch_);
+  }
+
+  // Corrector: forces at t^(n+1/2), full step from the start-of-step state.
+  compute_forces();
+  t0 = Clock::now();
+  const float fdt = float(dt);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < nb; ++i) {
+    const float eps = -drho_[i] / p.rho[i] * fdt;
+    p.rho[i] = std::max(rho_ref, rho0_[i] * (2.f - eps) / (2.f + eps));
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = nb; i < n; ++i) {
+    const float eps = -drho_[i] / p.rho[i] * fdt;
+    p.rho[i] = rho0_[i] * (2.f - eps) / (2.f + eps);
+    const float vx = vx0_[i] + fdt * (ax_[i] + gx);
+    const float vy = vy0_[i] + fdt * (ay_[i] + gy);
+    const float vz = vz0_[i] + fdt * (az_[i] + gz);
+    p.x[i] = x0_[i] + 0.5 * dt * double(vx + vx0_[i]);
+    p.y[i] = y0_[i] + 0.5 * dt * double(vy + vy0_[i]);
+    p.z[i] = z0_[i] + 0.5 * dt * double(vz + vz0_[i]);
+    p.vx[i] = vx;
+    p.vy[i] = vy;
+    p.vz[i] = vz;
+  }
+  if (prm_.dim == 2) std::fill(store_.y.begin() + long(nb), store_.y.end(), 0.0);
+  phase_.integration += seconds_since(t0);
+}
+
+void Simulation::verlet_step() {
+  compute_forces();
+  const auto t0 = Clock::now();
+  double dt = compute_dt();
+  if (dt < prm_.dtmin) { dt = prm_.dtmin; ++dt_clamped_; }
+  dt_ = dt;
+  const std::size_t nb = store_.boundary_count(), n = store_.size();
+  if (vx0_.size() != n) { // first step: the previous state is the initial one
+    vx0_ = store_.vx; vy0_ = store_.vy; vz0_ = store_.vz; rho0_ = store_.rho;
+  }
+  // Every verlet_euler_every steps an Euler step decouples the leapfrog's two solutions.
+  const bool euler = prm_.verlet_euler_every > 0 && (steps_ + 1) % prm_.verlet_euler_every == 0;
+  const float gx = prm_.gravity[0], gy = prm_.gravity[1], gz = prm_.gravity[2];
+  const float rho_ref = prm_.eos.rho0;
+  const float fdt = float(dt), dt2 = float(2.0 * dt), hdt2 = float(0.5 * dt * dt);
+  ParticleView p = store_.view();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < nb; ++i) {
+    const float base = euler ? p.rho[i] : rho0_[i];
+    const float rnew = std::max(rho_ref, base + (euler ? fdt : dt2) * drho_[i]);
+    rho0_[i] = p.rho[i];
+    p.rho[i] = rnew;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = nb; i < n; ++i) {
+    const float fx = ax_[i] + gx, fy = ay_[i] + gy, fz = az_[i] + gz;
+    p.x[i] += dt * double(p.vx[i]) + double(hdt2 * fx);
+    p.y[i] += dt * double(p.vy[i]) + double(hdt2 * fy);
+    p.z[i] += dt * double(p.vz[i]) + double(hdt2 * fz);
+    const float k = euler ? fdt : dt2;
+    const float vx = (euler ? p.vx[i] : vx0_[i]) + k * fx;
+    const float vy = (euler ? p.vy[i] : vy0_[i]) + k * fy;
+    const float vz = (euler ? p.vz[i] : vz0_[i]) + k * fz;
+    const float r = (euler ? p.rho[i] : rho0_[i]) + k * drho_[i];
+    vx0_[i] = p.vx[i]; vy0_[i] = p.vy[i]; vz0_[i] = p.vz[i]; rho0_[i] = p.rho[i];
+    p.vx[i] = vx; p.vy[i] = vy; p.vz[i] = vz; p.rho[i] = r;
+  }
+  if (prm_.dim == 2) std::fill(store_.y.begin() + long(nb), store_.y.end(), 0.0);
+  phase_.integration += seconds_since(t0);
+}
+
+void Simulation::step() {
+  if (prm_.integrator == IntegratorType::symplectic) symplectic_step();
+  else verlet_step();
+  time_ += dt_;
+  ++steps_;
+  flag_excluded();
+  sort_fluid();
+}
+
+std::vector<float> Simulation::pressures() const {
+  std::vector<float> p(store_.size());
+  for (std::size_t i = 0; i < p.size(); ++i) p[i] = prm_.eos.pressure(store_.rho[i]);
+  return p;
+}
+
+double Simulation::bytes_per_particle() const {
+  const double n = double(std::max<std::size_t>(store_.size(), 1));
+  const double nf = double(std::max<std::size_t>(store_.fluid_count(), 1));
+  auto bytes = [](const auto& v) { return double(v.capacity() * sizeof(v[0])); };
+  double total = double(store_.bytes_per_particle()) * n;
+  for (const auto* v : {&ax_, &ay_, &az_, &drho_, &press_, &vx0_, &vy0_, &vz0_, &rho0_}) total += bytes(*v);
+  for (const auto* v : {&x0_, &y0_, &z0_, &scratch_}) total += bytes(*v);
+  total += bytes(exclude_) + 3.0 * 4.0 * nf; // sorter: cell, permutation, sorted cells
+  total += bytes(fluid_cells_.begin) + bytes(wall_cells_.begin);
+  return total / n;
+}
+
+} // namespace froude

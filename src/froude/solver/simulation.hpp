@@ -1,0 +1,89 @@
+#pragma once
+// A simulation: the particle store, the neighbour structure and the integrator state, advanced
+// one time step at a time. No global state: two simulations can live side by side.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "froude/backends/cpu/interactions.hpp"
+#include "froude/neighbours/cell_grid.hpp"
+#include "froude/particles/particle_store.hpp"
+#include "froude/solver/physics_params.hpp"
+
+namespace froude {
+
+struct Domain {
+  double lo[3] = {0, 0, 0};
+  double hi[3] = {1, 1, 1};
+};
+
+// Wall-clock seconds spent in each phase of the step loop.
+struct PhaseTimes {
+  double neighbour_search = 0;
+  double forces = 0;
+  double integration = 0;
+};
+
+class Simulation {
+public:
+  Simulation(const PhysicsParams& prm, ParticleStore store, const Domain& domain);
+
+  void step();
+
+  double time() const { return time_; }
+  std::int64_t steps() const { return steps_; }
+  double last_dt() const { return dt_; }
+  std::size_t excluded() const { return excluded_; }
+  std::int64_t dt_clamped_steps() const { return dt_clamped_; }
+  std::uint64_t interactions() const { return interactions_; }
+  const PhaseTimes& phase_times() const { return phase_; }
+
+  const PhysicsParams& params() const { return prm_; }
+  const Domain& domain() const { return domain_; }
+  const ParticleStore& particles() const { return store_; }
+  const CellGrid& grid() const { return grid_; }
+  const CellRanges& fluid_cells() const { return fluid_cells_; }
+  // Pressure of every particle from its density (computed on demand, for output and gauges).
+  std::vector<float> pressures() const;
+  // Working memory per particle of the whole solver (store, integrator, neighbour structure).
+  double bytes_per_particle() const;
+
+private:
+  void sort_fluid();
+  void compute_forces();
+  double compute_dt() const;
+  void symplectic_step();
+  void verlet_step();
+  void flag_excluded();
+  void save_state();
+  float max_fluid_speed() const;
+
+  PhysicsParams prm_;
+  ParticleStore store_;
+  Domain domain_;
+  CellGrid grid_;
+  double skin_ = 0;          // cell side minus kernel support
+
+  CellSorter fluid_sorter_;
+  CellRanges fluid_cells_;
+  CellRanges wall_cells_;
+  std::vector<double> scratch_;
+  std::vector<std::uint8_t> exclude_;
+
+  // Forces of the last evaluation.
+  std::vector<float> ax_, ay_, az_, drho_, press_;
+  cpu::InteractionStats stats_;
+  // Integrator state kept in particle order: Symplectic start-of-step state, Verlet previous step.
+  std::vector<double> x0_, y0_, z0_;
+  std::vector<float> vx0_, vy0_, vz0_, rho0_;
+
+  double time_ = 0;
+  double dt_ = 0;
+  std::int64_t steps_ = 0;
+  std::int64_t dt_clamped_ = 0;
+  std::size_t excluded_ = 0;
+  std::uint64_t interactions_ = 0;
+  PhaseTimes phase_;
+};
+
+} // namespace froude

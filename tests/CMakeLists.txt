@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(froude_test_support STATIC test_support.cpp)
+target_link_libraries(froude_test_support PUBLIC froude_core GTest::gtest)
+target_compile_definitions(froude_test_support PUBLIC FROUDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Fast unit tests (label "unit") and physical validations (label "validation"); CI runs both.
+function(froude_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE froude_test_support GTest::gtest_main froude_warnings)
+  target_compile_definitions(${name} PRIVATE FROUDE_BINARY="$<TARGET_FILE:froude>")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+froude_test(test_kernels unit test_kernels.cpp)
+froude_test(test_eos_and_pairs unit test_eos_and_pairs.cpp)
+froude_test(test_case_reader unit test_case_reader.cpp)
+froude_test(test_bad_input unit test_bad_input.cpp)
+add_dependencies(test_bad_input froude)
+froude_test(test_still_water validation test_still_water.cpp)
+froude_test(test_dambreak_lobovsky validation test_dambreak_lobovsky.cpp)

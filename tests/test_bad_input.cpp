@@ -1,0 +1,115 @@
+// Bad input: each case gives exactly one line on stderr naming the file, the key and what was
+// expected, exit code 2, and no output folder.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string err;
+};
+
+Result run_froude(const std::string& args) {
+  const fs::path err_file = fs::temp_directory_path() / ("froude_stderr_" + std::to_string(::getpid()) + ".txt");
+  const std::string cmd = std::string(FROUDE_BINARY) + " " + args + " > /dev/null 2> " + err_file.string();
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(err_file);
+  std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err};
+}
+
+const char* kGood = R"(name: ok
+dimensions: 2
+dp: 0.05
+end_time: 0.01
+geometry:
+  - wall: {min: [0, 0], max: [1, 1], faces: [left, right, bottom]}
+  - fluid: {min: [0, 0], max: [0.5, 0.5]}
+)";
+
+void expect_rejected(const std::string& yaml, const std::string& expected_message) {
+  const fs::path dir = fs::temp_directory_path() / ("froude_bad_input_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path file = dir / "case.yaml";
+  std::ofstream(file) << yaml;
+  const fs::path out = dir / "out";
+  const Result r = run_froude("run " + file.string() + " -o " + out.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(expected_message), std::string::npos) << "stderr: " << r.err;
+  EXPECT_NE(r.err.find(file.string()), std::string::npos) << "message must name the file: " << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "exactly one line: " << r.err;
+  EXPECT_FALSE(fs::exists(out)) << "no output folder for bad input";
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto p = s.find(from);
+  EXPECT_NE(p, std::string::npos);
+  return s.replace(p, from.size(), to);
+}
+
+} // namespace
+
+TEST(BadInput, GoodCaseRuns) {
+  const fs::path dir = fs::temp_directory_path() / "froude_good_input";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "case.yaml") << kGood;
+  const Result r = run_froude("run " + (dir / "case.yaml").string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "out" / "summary.json"));
+}
+
+TEST(BadInput, UnknownKey) {
+  expect_rejected(replace(kGood, "end_time: 0.01", "end_time: 0.01\nend_tme: 2"), "unknown key 'end_tme'");
+}
+
+TEST(BadInput, UnknownNestedKey) {
+  expect_rejected(replace(kGood, "end_time: 0.01", "end_time: 0.01\nphysics: {alpah: 0.1}"),
+                  "unknown key 'physics.alpah'");
+}
+
+TEST(BadInput, WrongType) {
+  expect_rejected(replace(kGood, "dp: 0.05", "dp: fine"), "key 'dp': expected a number, got 'fine'");
+}
+
+TEST(BadInput, NegativeDp) {
+  expect_rejected(replace(kGood, "dp: 0.05", "dp: -0.05"), "key 'dp': expected a positive number, got '-0.05'");
+}
+
+TEST(BadInput, BoxOutsideDomain) {
+  expect_rejected(replace(kGood, "end_time: 0.01", "end_time: 0.01\ndomain: {min: [-0.2, -0.2], max: [0.8, 1.2]}"),
+                  "key 'geometry.0.wall.max': expected a box inside the domain");
+}
+
+TEST(BadInput, BadChoice) {
+  expect_rejected(replace(kGood, "end_time: 0.01", "end_time: 0.01\nphysics: {kernel: gauss}"),
+                  "key 'physics.kernel': expected one of wendland, cubic, got 'gauss'");
+}
+
+TEST(BadInput, WrongPointSize) {
+  expect_rejected(replace(kGood, "max: [0.5, 0.5]", "max: [0.5, 0.5, 0.5]"),
+                  "key 'geometry.1.fluid.max': expected a list of 2 numbers");
+}
+
+TEST(BadInput, InvalidYaml) {
+  expect_rejected("name: [unclosed\n", "invalid YAML");
+}
+
+TEST(BadInput, UnreadableFile) {
+  const Result r = run_froude("run /nonexistent/dir/case.yaml -o /tmp/froude_never_written");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/dir/case.yaml: cannot read the case file"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists("/tmp/froude_never_written"));
+}

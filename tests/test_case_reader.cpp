@@ -1,0 +1,68 @@
+// Case reading and particle generation: counts on the two lattices, overrides, derived physics.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_support.hpp"
+
+using namespace froude;
+
+TEST(CaseReader, DamBreak2dBenchMatchesDualSphysicsCounts) {
+  // Issue 3: 20,000 fluid and 1,001 boundary particles, as DualSPHysics generates them.
+  const BuiltCase b = build_case(test::load_case("cases/bench/dambreak-2d-dsph.yaml"));
+  EXPECT_EQ(b.particles.fluid_count(), 20000u);
+  EXPECT_EQ(b.particles.boundary_count(), 1001u);
+  EXPECT_NEAR(b.physics.h, std::sqrt(2.0) * 0.01, 1e-12);
+  EXPECT_NEAR(b.physics.eos.c0, 20 * std::sqrt(9.81 * 2.0), 1e-3);
+}
+
+TEST(CaseReader, DamBreak3dBenchCounts) {
+  // Issue 3: about 79,200 fluid and 31,000 wall particles.
+  const BuiltCase b = build_case(test::load_case("cases/bench/dambreak-3d-dsph.yaml"));
+  EXPECT_EQ(b.particles.fluid_count(), 79200u);
+  EXPECT_NEAR(double(b.particles.boundary_count()), 31000.0, 1000.0);
+}
+
+TEST(CaseReader, StillWaterCentredLattice) {
+  const BuiltCase b = build_case(test::load_case("cases/still-water-2d.yaml"));
+  EXPECT_EQ(b.particles.fluid_count(), 100u * 50u);
+  EXPECT_NEAR(b.fluid.z_floor, 0.0, 1e-12);
+  EXPECT_NEAR(b.fluid.z_surface, 0.5, 1e-12);
+  EXPECT_NEAR(b.fluid.x_min, 0.0, 1e-12);
+  // Fluid centres from dp/2; the lowest wall layer is 2.5 dp below the floor (3 layers).
+  double zmin_wall = 1, zmin_fluid = 1;
+  for (std::size_t i = 0; i < b.particles.size(); ++i)
+    (i < b.particles.boundary_count() ? zmin_wall : zmin_fluid) =
+        std::min(i < b.particles.boundary_count() ? zmin_wall : zmin_fluid, b.particles.z[i]);
+  EXPECT_NEAR(zmin_fluid, 0.005, 1e-12);
+  EXPECT_NEAR(zmin_wall, -0.025, 1e-12);
+  // Hydrostatic initial density at the bottom: rho0 (1 + rho0 g H / B)^(1/7).
+  const double B = b.physics.eos.b;
+  float rho_bottom = 0;
+  for (std::size_t i = b.particles.fluid_begin(); i < b.particles.size(); ++i)
+    rho_bottom = std::max(rho_bottom, b.particles.rho[i]);
+  EXPECT_NEAR(rho_bottom, 1000 * std::pow(1 + 1000 * 9.81 * 0.495 / B, 1 / 7.0), 1e-2);
+}
+
+TEST(CaseReader, OverridesAndDerivedSmoothingLength) {
+  const CaseConfig c = test::load_case("cases/dambreak-lobovsky-2d.yaml",
+                                       {"dp=0.005", "physics.alpha=0.05", "geometry.1.fluid.max=[0.3, 0.3]"});
+  EXPECT_DOUBLE_EQ(c.dp, 0.005);
+  EXPECT_DOUBLE_EQ(c.alpha, 0.05);
+  EXPECT_DOUBLE_EQ(c.geometry[1].box.max[0], 0.3);
+  const BuiltCase b = build_case(c);
+  EXPECT_NEAR(b.physics.h, std::sqrt(2.0) * 0.005, 1e-12);
+  EXPECT_EQ(b.particles.fluid_count(), 60u * 60u);
+}
+
+TEST(CaseReader, DefaultsDocumented) {
+  const CaseConfig c = parse_case("geometry:\n  - fluid: {min: [0, 0], max: [1, 1]}\n", "t.yaml");
+  EXPECT_EQ(c.dim, 2);
+  EXPECT_DOUBLE_EQ(c.h_over_dp, 2.0);
+  EXPECT_DOUBLE_EQ(c.alpha, 0.01);
+  EXPECT_DOUBLE_EQ(c.delta, 0.1);
+  EXPECT_DOUBLE_EQ(c.coefsound, 10);
+  EXPECT_DOUBLE_EQ(c.cfl, 0.2);
+  EXPECT_EQ(c.integrator, IntegratorType::symplectic);
+  EXPECT_EQ(c.diffusion, DiffusionType::fourtakas);
+}
