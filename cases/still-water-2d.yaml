@@ -11,7 +11,7 @@ physics:
   alpha: 0.01
   density_diffusion: fourtakas
   delta: 0.1
-  coefsound: 10
+  coefsound: 20
   cfl: 0.2
   hydrostatic_walls: true
 geometry:

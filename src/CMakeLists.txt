@@ -2,6 +2,9 @@ add_library(froude_core
   froude/particles/particle_store.cpp
   froude/neighbours/cell_grid.cpp
   froude/backends/cpu/interactions.cpp
+  froude/backends/cpu/interactions_generic.cpp
+  froude/backends/cpu/interactions_avx2.cpp
+  froude/backends/cpu/interactions_avx512.cpp
   froude/solver/simulation.cpp
   froude/solver/run_loop.cpp
   froude/setup/yaml_fields.cpp
@@ -16,6 +19,13 @@ add_library(froude_core
   froude/io/progress.cpp
 )
 target_include_directories(froude_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# No code reads errno from math functions; without this sqrt keeps a scalar error path that
+# stops the neighbour loops from vectorising.
+target_compile_options(froude_core PRIVATE -fno-math-errno)
 target_link_libraries(froude_core
   PUBLIC OpenMP::OpenMP_CXX yaml-cpp fmt::fmt spdlog::spdlog
   PRIVATE froude_warnings)
+# The portable build stays portable: only these two files use wider instructions, and the
+# dispatcher calls them only on processors that have them.
+set_source_files_properties(froude/backends/cpu/interactions_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+set_source_files_properties(froude/backends/cpu/interactions_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512vl;-mavx2;-mfma;-mprefer-vector-width=512")

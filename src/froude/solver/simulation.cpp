@@ -20,7 +20,7 @@ constexpr double kSkinFraction = 0.04;
 } // namespace
 
 Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Domain& domain)
-    : prm_(prm), store_(std::move(store)), domain_(domain) {
+    : prm_(prm), store_(std::move(store)), domain_(domain), isa_(cpu::detect_isa()) {
   const double cell = prm_.support() * (1.0 + kSkinFraction);
   skin_ = cell - prm_.support();
   grid_ = CellGrid::make(prm_.dim, domain_.lo, domain_.hi, cell);
@@ -81,7 +81,7 @@ void Simulation::compute_forces() {
   for (std::size_t i = 0; i < n; ++i) press[i] = eos.pressure(rho[i]);
   cpu::InteractionInput in{store_.view(), press_.data(), store_.boundary_count(), n,
                            fluid_sorter_.sorted_cells().data(), &fluid_cells_, &wall_cells_, &grid_};
-  stats_ = cpu::compute_interactions(prm_, in, {ax_.data(), ay_.data(), az_.data(), drho_.data()});
+  stats_ = cpu::compute_interactions(isa_, prm_, in, {ax_.data(), ay_.data(), az_.data(), drho_.data()});
   interactions_ += stats_.pairs;
   phase_.forces += seconds_since(t0);
 }

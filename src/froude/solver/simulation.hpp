@@ -37,6 +37,7 @@ public:
   std::int64_t dt_clamped_steps() const { return dt_clamped_; }
   std::uint64_t interactions() const { return interactions_; }
   const PhaseTimes& phase_times() const { return phase_; }
+  const char* instruction_set() const { return cpu::isa_name(isa_); }
 
   const PhysicsParams& params() const { return prm_; }
   const Domain& domain() const { return domain_; }
@@ -61,6 +62,7 @@ private:
   PhysicsParams prm_;
   ParticleStore store_;
   Domain domain_;
+  cpu::Isa isa_;
   CellGrid grid_;
   double skin_ = 0;          // cell side minus kernel support
 

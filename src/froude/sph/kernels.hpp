@@ -1,6 +1,7 @@
 #pragma once
 // Smoothing kernels with compact support 2h. Each kernel gives W(r) and the factor F(r) with
 // grad_a W_ab = F(r_ab) * r_ab, the form every pair term needs (no division by r in the loops).
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -27,17 +28,16 @@ struct WendlandKernel {
     k.inv_h = float(1.0 / h_);
     return k;
   }
+  // Branch-free (t clamps to 0 outside the support) so that loops over neighbours vectorise.
   FROUDE_HD float w(float r) const {
     const float q = r * inv_h;
-    if (q >= 2.f) return 0.f;
-    const float t = 1.f - 0.5f * q;
+    const float t = std::max(0.f, 1.f - 0.5f * q);
     const float t2 = t * t;
     return norm * t2 * t2 * (2.f * q + 1.f);
   }
   FROUDE_HD float grad_factor(float r) const {
     const float q = r * inv_h;
-    if (q >= 2.f) return 0.f;
-    const float t = 1.f - 0.5f * q;
+    const float t = std::max(0.f, 1.f - 0.5f * q);
     return grad_norm * t * t * t;
   }
 };
@@ -59,19 +59,18 @@ struct CubicSplineKernel {
   }
   FROUDE_HD float w(float r) const {
     const float q = r * inv_h;
-    if (q >= 2.f) return 0.f;
-    if (q < 1.f) return norm * (1.f - 1.5f * q * q + 0.75f * q * q * q);
-    const float t = 2.f - q;
-    return norm * 0.25f * t * t * t;
+    const float t = std::max(0.f, 2.f - q);
+    const float inner = 1.f - 1.5f * q * q + 0.75f * q * q * q;
+    return norm * (q < 1.f ? inner : 0.25f * t * t * t);
   }
-  // dW/dr / r, with dW/dq = aD (-3q + 2.25 q^2) for q < 1 and -0.75 aD (2 - q)^2 beyond.
+  // dW/dr / r, with dW/dq = aD (-3q + 2.25 q^2) for q < 1 and -0.75 aD (2 - q)^2 beyond;
+  // for q < 1 this is aD (-3 + 2.25 q) / h^2, finite at r = 0.
   FROUDE_HD float grad_factor(float r) const {
     const float q = r * inv_h;
-    if (q >= 2.f || r <= 0.f) return 0.f;
-    const float inv_rh = inv_h / r;
-    if (q < 1.f) return norm * (-3.f * q + 2.25f * q * q) * inv_rh;
-    const float t = 2.f - q;
-    return -0.75f * norm * t * t * inv_rh;
+    const float t = std::max(0.f, 2.f - q);
+    const float inner = norm * (-3.f + 2.25f * q) * inv_h * inv_h;
+    const float outer = -0.75f * norm * t * t * inv_h / std::max(r, 1e-30f);
+    return q < 1.f ? inner : outer;
   }
 };
 

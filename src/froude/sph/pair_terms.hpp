@@ -18,9 +18,10 @@ FROUDE_HD float pressure_coefficient(float p_a, float p_b, float rho_a, float rh
 FROUDE_HD float artificial_viscosity_coefficient(float vr, float r2, float eta2, float h,
                                                  float alpha, float c_ab, float rho_ab,
                                                  float m_b) {
-  if (vr >= 0.f) return 0.f;
   const float mu = h * vr / (r2 + eta2);
-  return m_b * alpha * c_ab * mu / rho_ab; // = -m_b Pi_ab
+  const float value = m_b * alpha * c_ab * mu / rho_ab; // = -m_b Pi_ab
+  return vr < 0.f ? value : 0.f; // computed, then selected: no division under a branch
+
 }
 
 // Laminar viscosity of Lo and Shao (2002): dv_a/dt += c v_ab, c returned.

@@ -34,7 +34,12 @@ struct InteractionStats {
   std::uint64_t pairs = 0;          // neighbour interactions evaluated (within the support)
 };
 
-InteractionStats compute_interactions(const PhysicsParams& prm, const InteractionInput& in,
+// Instruction sets with their own compiled copy of the loops, chosen at run time.
+enum class Isa { generic, avx2, avx512 };
+Isa detect_isa();
+const char* isa_name(Isa isa);
+
+InteractionStats compute_interactions(Isa isa, const PhysicsParams& prm, const InteractionInput& in,
                                       const InteractionOutput& out);
 
 } // namespace froude::cpu

@@ -1,0 +1,3 @@
+// The interaction loops compiled for the avx512 instruction set (see interactions_impl.hpp).
+#define FROUDE_ISA_NS isa_avx512
+#include "froude/backends/cpu/interactions_impl.hpp"
