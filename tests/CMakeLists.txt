@@ -20,3 +20,7 @@ froude_test(test_bad_input unit test_bad_input.cpp)
 add_dependencies(test_bad_input froude)
 froude_test(test_still_water validation test_still_water.cpp)
 froude_test(test_dambreak_lobovsky validation test_dambreak_lobovsky.cpp)
+
+# Smoke run of the benchmark harness (issue 3): it must run and print its table; no timing check.
+add_test(NAME bench_smoke COMMAND froude bench ${PROJECT_SOURCE_DIR}/cases/bench/dambreak-2d-dsph.yaml --steps 5)
+set_tests_properties(bench_smoke PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "particle-steps/s")
