@@ -20,14 +20,15 @@ TEST(StillWater, HydrostaticPressureAndRest) {
   const double gauge[3] = {0.5, 0, 0.05};
   const double t_settle = 1.0, t_avg0 = 1.2, t_end = 1.5;
   std::unordered_map<std::uint32_t, std::pair<double, double>> at_settle;
-  double p_sum = 0, level_sum = 0;
+  double p_sum = 0, level_sum = 0, next_sample = t_avg0;
   int samples = 0;
   while (sim.time() < t_end) {
     sim.step();
     const auto& s = sim.particles();
     if (at_settle.empty() && sim.time() >= t_settle)
       for (std::size_t i = s.fluid_begin(); i < s.size(); ++i) at_settle[s.id[i]] = {s.x[i], s.z[i]};
-    if (sim.time() >= t_avg0) {
+    if (sim.time() >= next_sample) { // every 2 ms, as a gauge with interval 0.002 would
+      next_sample += 0.002;
       p_sum += sample_point(sim, gauge).pressure;
       level_sum += water_level(sim, 0.5, 0, 0.0, 0.8, 0.005);
       ++samples;
