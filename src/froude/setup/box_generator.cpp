@@ -13,11 +13,14 @@ struct Lattice3 {
   double shift; // 0.5 centred, 0 nodes
   int dim;
   double coord(int axis, long i) const { return origin[axis] + (double(i) + shift) * dp; }
-  // Lattice indices whose coordinate lies in [lo, hi] (with a tolerance of 1e-6 dp).
+  // Lattice indices whose coordinate lies in the box (tolerance 1e-6 dp). Nodes lattice: [lo, hi],
+  // DualSPHysics' convention (sites on faces belong to the box). Centred lattice: [lo, hi), so a
+  // box face that falls on a site (a size that is not a multiple of dp) does not gain a layer,
+  // and two boxes sharing a face never both fill it.
   void index_range(int axis, double lo, double hi, long& i0, long& i1) const {
     const double e = 1e-6;
     i0 = long(std::ceil((lo - origin[axis]) / dp - shift - e));
-    i1 = long(std::floor((hi - origin[axis]) / dp - shift + e));
+    i1 = long(std::floor((hi - origin[axis]) / dp - shift + (shift == 0 ? e : -e)));
   }
 };
 
