@@ -34,11 +34,7 @@ std::size_t CellSorter::sort(const CellGrid& grid, const double* x, const double
   for (std::size_t c = 0; c <= ncell; ++c) ranges.begin[c + 1] += ranges.begin[c];
   next_.assign(ranges.begin.begin(), ranges.begin.end() - 1);
   for (std::size_t i = 0; i < n; ++i) perm_[next_[cell_[i]]++] = std::uint32_t(i);
-  const std::size_t kept = ranges.begin[ncell];
-  sorted_cell_.resize(kept);
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < kept; ++k) sorted_cell_[k] = cell_[perm_[k]];
-  return kept;
+  return ranges.begin[ncell];
 }
 
 } // namespace froude

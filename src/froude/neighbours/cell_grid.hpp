@@ -44,15 +44,13 @@ public:
   // Returns the number of particles kept.
   std::size_t sort(const CellGrid& grid, const double* x, const double* y, const double* z,
                    std::size_t n, const std::uint8_t* excluded, CellRanges& ranges);
-  // Cell of each sorted particle (valid after sort, for the kept particles).
-  std::span<const std::uint32_t> sorted_cells() const { return sorted_cell_; }
+
   std::span<const std::uint32_t> permutation() const { return perm_; }
 
 private:
   std::vector<std::uint32_t> cell_;
   std::vector<std::uint32_t> perm_;
   std::vector<std::uint32_t> next_;
-  std::vector<std::uint32_t> sorted_cell_;
 };
 
 } // namespace froude

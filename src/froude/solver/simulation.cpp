@@ -80,7 +80,7 @@ void Simulation::compute_forces() {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) press[i] = eos.pressure(rho[i]);
   cpu::InteractionInput in{store_.view(), press_.data(), store_.boundary_count(), n,
-                           fluid_sorter_.sorted_cells().data(), &fluid_cells_, &wall_cells_, &grid_};
+                           &fluid_cells_, &wall_cells_, &grid_};
   stats_ = cpu::compute_interactions(isa_, prm_, in, {ax_.data(), ay_.data(), az_.data(), drho_.data()});
   interactions_ += stats_.pairs;
   phase_.forces += seconds_since(t0);
@@ -254,7 +254,7 @@ double Simulation::bytes_per_particle() const {
   double total = double(store_.bytes_per_particle()) * n;
   for (const auto* v : {&ax_, &ay_, &az_, &drho_, &press_, &vx0_, &vy0_, &vz0_, &rho0_}) total += bytes(*v);
   for (const auto* v : {&x0_, &y0_, &z0_, &scratch_}) total += bytes(*v);
-  total += bytes(exclude_) + 3.0 * 4.0 * nf; // sorter: cell, permutation, sorted cells
+  total += bytes(exclude_) + 2.0 * 4.0 * nf; // sorter: cell keys and permutation
   total += bytes(fluid_cells_.begin) + bytes(wall_cells_.begin);
   return total / n;
 }

@@ -16,7 +16,6 @@ struct InteractionInput {
   const float* press;             // pressure of every particle
   std::size_t n_boundary;
   std::size_t n;
-  const std::uint32_t* fluid_cell; // cell of each fluid particle (indexed from n_boundary)
   const CellRanges* fluid_cells;   // ranges are offsets from n_boundary
   const CellRanges* wall_cells;    // ranges are offsets from 0
   const CellGrid* grid;
