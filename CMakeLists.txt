@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(froude VERSION 0.1.0 LANGUAGES CXX)
+project(froude VERSION 0.1.0 LANGUAGES C CXX)
 
 # froude: weakly compressible SPH for free-surface flows. Dependencies are Debian packages only;
 # nothing is fetched at configure or build time.
@@ -21,6 +21,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_library(froude_warnings INTERFACE)
 target_compile_options(froude_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unknown-pragmas)

@@ -1,17 +1,37 @@
-// The froude command line: `froude run` and `froude bench`.
+// The froude command line: `froude run`, `froude check` and `froude bench`.
+// Exit codes: 0 done, 1 internal error, 2 bad input, 3 interrupted (resumable), 4 output failed
+// (disk full), 5 the simulation went unstable (docs/running-long-jobs.md).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "froude/setup/case_builder.hpp"
 #include "froude/setup/case_reader.hpp"
 #include "froude/setup/input_error.hpp"
 #include "froude/solver/run_loop.hpp"
 
 namespace {
+
+// The one piece of global state: a signal handler can only talk to the program through it.
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+void install_signal_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND; // a second Ctrl-C stops at once
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  // A file size limit makes write() fail with EFBIG (reported like a full disk) instead of
+  // killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
+}
 
 struct CaseArgs {
   std::string case_file;
@@ -27,26 +47,52 @@ struct CaseArgs {
     cmd->add_option("--end-time", end_time, "simulated end time (s), overrides the case's end_time");
     cmd->add_option("--set", sets, "override a case key: --set physics.alpha=0.02 (repeatable)");
   }
-  froude::CaseConfig read() const {
+  std::vector<std::string> overrides() const {
     std::vector<std::string> o = sets;
     if (dp != 0) o.push_back(fmt::format("dp={}", dp));
     if (end_time != 0) o.push_back(fmt::format("end_time={}", end_time));
-    return froude::read_case(case_file, o);
+    return o;
   }
+  froude::CaseSource source() const { return {case_file, froude::read_case_text(case_file), overrides()}; }
 };
 
-int run_command(const CaseArgs& a, const std::string& out_dir) {
-  const froude::CaseConfig c = a.read();
+int exit_code(froude::RunStatus s) {
+  switch (s) {
+  case froude::RunStatus::finished: return 0;
+  case froude::RunStatus::interrupted: return 3;
+  case froude::RunStatus::output_failed: return 4;
+  case froude::RunStatus::unstable: return 5;
+  }
+  return 1;
+}
+
+int run_command(const CaseArgs& a, const std::string& out_dir, bool resume, double checkpoint_every) {
   froude::RunOptions o;
+  o.source = a.source();
+  const froude::CaseConfig c = froude::parse_case(o.source.text, o.source.file, o.source.overrides);
   o.output_dir = out_dir.empty() ? (std::filesystem::path("out") / c.name).string() : out_dir;
   o.threads = a.threads;
+  o.resume = resume;
+  o.checkpoint_every = checkpoint_every;
+  o.stop_requested = [] { return int(g_stop_signal); };
+  install_signal_handlers();
   const froude::RunReport r = froude::run_case(c, o);
-  std::printf("results: %s (summary.json, gauges/, snapshots/particles.pvd, run.log)\n", o.output_dir.c_str());
-  return r.status == "finished" ? 0 : 1;
+  std::printf("results: %s (summary.json, gauges/, snapshots/particles.pvd, checkpoints/, run.log)\n",
+              o.output_dir.c_str());
+  return exit_code(r.status);
+}
+
+int check_command(const CaseArgs& a) {
+  const froude::CaseConfig c = froude::parse_case(froude::read_case_text(a.case_file), a.case_file, a.overrides());
+  const froude::BuiltCase b = froude::build_case(c);
+  std::printf("%s: valid; %zu particles (%zu fluid, %zu boundary), h = %.6g m, c0 = %.4g m/s\n", a.case_file.c_str(),
+              b.particles.size(), b.particles.fluid_count(), b.particles.boundary_count(), b.physics.h,
+              double(b.physics.eos.c0));
+  return 0;
 }
 
 int bench_command(const CaseArgs& a, long steps, const std::string& json_out) {
-  froude::CaseConfig c = a.read();
+  froude::CaseConfig c = froude::parse_case(froude::read_case_text(a.case_file), a.case_file, a.overrides());
   froude::RunOptions o;
   o.write_output = false;
   o.max_steps = steps;
@@ -65,7 +111,7 @@ int bench_command(const CaseArgs& a, long steps, const std::string& json_out) {
   std::printf("phases                neighbour search %.1f %%, forces %.1f %%, integration %.1f %%, other %.1f %%\n",
               100 * r.neighbour_s / loop, 100 * r.forces_s / loop, 100 * r.integration_s / loop, 100 * r.other_s / loop);
   if (!json_out.empty()) r.summary().write(json_out);
-  return 0;
+  return r.status == froude::RunStatus::finished ? 0 : exit_code(r.status);
 }
 
 } // namespace
@@ -73,12 +119,19 @@ int bench_command(const CaseArgs& a, long steps, const std::string& json_out) {
 int main(int argc, char** argv) {
   CLI::App app{"froude: weakly compressible SPH for free-surface flows and the numerical towing tank"};
   app.require_subcommand(1);
-  CaseArgs run_args, bench_args;
+  CaseArgs run_args, check_args, bench_args;
   std::string out_dir, json_out;
+  bool resume = false;
+  double checkpoint_every = -1;
   long steps = 200;
   CLI::App* run = app.add_subcommand("run", "run a case to its end time");
   run_args.add_to(run);
   run->add_option("-o,--output", out_dir, "output folder (default: out/<case name>)");
+  run->add_flag("--resume", resume, "continue from the newest valid checkpoint in the output folder");
+  run->add_option("--checkpoint-every", checkpoint_every, "checkpoint interval in simulated seconds (overrides the case)")
+      ->check(CLI::PositiveNumber);
+  CLI::App* check = app.add_subcommand("check", "validate a case and count its particles, without running it");
+  check_args.add_to(check);
   CLI::App* bench = app.add_subcommand("bench", "time a fixed number of steps with no output");
   bench_args.add_to(bench);
   bench->add_option("--steps", steps, "number of steps")->check(CLI::PositiveNumber);
@@ -89,7 +142,8 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    if (*run) return run_command(run_args, out_dir);
+    if (*run) return run_command(run_args, out_dir, resume, checkpoint_every);
+    if (*check) return check_command(check_args);
     return bench_command(bench_args, steps, json_out);
   } catch (const froude::InputError& e) {
     std::fprintf(stderr, "froude: error: %s\n", e.what());

@@ -7,12 +7,15 @@ add_library(froude_core
   froude/backends/cpu/interactions_avx512.cpp
   froude/solver/simulation.cpp
   froude/solver/run_loop.cpp
+  froude/solver/run_output.cpp
+  froude/solver/checkpoint.cpp
   froude/setup/yaml_fields.cpp
   froude/setup/case_reader.cpp
   froude/setup/box_generator.cpp
   froude/setup/case_builder.cpp
   froude/gauges/gauges.cpp
   froude/io/atomic_file.cpp
+  froude/io/hdf5_archive.cpp
   froude/io/vtp_writer.cpp
   froude/io/csv_series.cpp
   froude/io/summary_json.cpp
@@ -22,9 +25,10 @@ target_include_directories(froude_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # No code reads errno from math functions; without this sqrt keeps a scalar error path that
 # stops the neighbour loops from vectorising.
 target_compile_options(froude_core PRIVATE -fno-math-errno)
+target_compile_definitions(froude_core PRIVATE FROUDE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(froude_core
   PUBLIC OpenMP::OpenMP_CXX yaml-cpp fmt::fmt spdlog::spdlog
-  PRIVATE froude_warnings)
+  PRIVATE froude_warnings HDF5::HDF5)
 # The portable build stays portable: only these two files use wider instructions, and the
 # dispatcher calls them only on processors that have them.
 set_source_files_properties(froude/backends/cpu/interactions_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")

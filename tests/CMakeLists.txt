@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(froude_test_support STATIC test_support.cpp)
+add_library(froude_test_support STATIC test_support.cpp process.cpp)
 target_link_libraries(froude_test_support PUBLIC froude_core GTest::gtest)
 target_compile_definitions(froude_test_support PUBLIC FROUDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -24,3 +24,7 @@ froude_test(test_dambreak_lobovsky validation test_dambreak_lobovsky.cpp)
 # Smoke run of the benchmark harness (issue 3): it must run and print its table; no timing check.
 add_test(NAME bench_smoke COMMAND froude bench ${PROJECT_SOURCE_DIR}/cases/bench/dambreak-2d-dsph.yaml --steps 5)
 set_tests_properties(bench_smoke PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "particle-steps/s")
+
+# Checkpoint / resume, signals, instability guard, full disk (issue 7): runs the CLI.
+froude_test(test_long_runs integration test_long_runs.cpp)
+add_dependencies(test_long_runs froude)

@@ -76,6 +76,10 @@ void write_vtp(const std::string& path, const ParticleStore& s, const std::vecto
 
 void PvdSeries::add(double time, const std::string& relative_file) {
   entries_.emplace_back(time, relative_file);
+  write();
+}
+
+void PvdSeries::write() const {
   std::string xml = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
   for (const auto& [t, f] : entries_)
     xml += fmt::format("<DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", t, f);

@@ -13,13 +13,18 @@ void write_vtp(const std::string& path, const ParticleStore& s, const std::vecto
 
 class PvdSeries {
 public:
-  explicit PvdSeries(std::string path) : path_(std::move(path)) {}
+  using Entries = std::vector<std::pair<double, std::string>>;
+  // `entries`: snapshots already listed (a resumed run); the .pvd is rewritten at the next add().
+  explicit PvdSeries(std::string path, Entries entries = {}) : path_(std::move(path)), entries_(std::move(entries)) {}
   // Records a snapshot file (relative to the .pvd) and rewrites the .pvd.
   void add(double time, const std::string& relative_file);
+  // Rewrites the .pvd with the entries it holds.
+  void write() const;
+  const Entries& entries() const { return entries_; }
 
 private:
   std::string path_;
-  std::vector<std::pair<double, std::string>> entries_;
+  Entries entries_;
 };
 
 } // namespace froude::io

@@ -1,5 +1,6 @@
 #include "froude/particles/particle_store.hpp"
 
+#include <stdexcept>
 
 namespace froude {
 
@@ -44,6 +45,14 @@ void ParticleStore::truncate_fluid(std::size_t count) {
 
 std::size_t ParticleStore::bytes_per_particle() const {
   return 3 * sizeof(double) + 4 * sizeof(float) + sizeof(std::uint32_t) + sizeof(std::uint8_t);
+}
+
+void ParticleStore::set_boundary_count(std::size_t nb) {
+  const std::size_t n = x.size();
+  for (std::size_t len : {y.size(), z.size(), vx.size(), vy.size(), vz.size(), rho.size(), id.size(), kind.size()})
+    if (len != n) throw std::invalid_argument("particle arrays differ in length");
+  if (nb > n) throw std::invalid_argument("boundary count exceeds the particle count");
+  n_boundary_ = nb;
 }
 
 } // namespace froude

@@ -60,6 +60,10 @@ public:
 
   std::size_t bytes_per_particle() const;
 
+  // For a store filled array by array (checkpoints, subsets): the first nb particles are walls.
+  // Throws std::invalid_argument if the arrays differ in length or nb exceeds it.
+  void set_boundary_count(std::size_t nb);
+
   std::vector<double> x, y, z;
   std::vector<float> vx, vy, vz, rho;
   std::vector<std::uint32_t> id;

@@ -64,6 +64,8 @@ PhysicsParams derive_physics(const CaseConfig& c, double depth) {
   p.fixed_dt = c.fixed_dt;
   p.rho_min = float(c.rho_min);
   p.rho_max = float(c.rho_max);
+  p.stop_on_density_limits = c.stop_on_density_limits;
+  p.stop_on_dt_below_min = c.stop_on_dt_below_min;
   return p;
 }
 

@@ -46,6 +46,13 @@ struct GaugeSpec {
 
 enum class Lattice { centred, nodes };
 
+// When to write checkpoints (a finished or interrupted run always writes one).
+struct CheckpointSpec {
+  double every = 0;                // simulated seconds between checkpoints; 0 = not by simulated time
+  double every_wall_minutes = 30;  // wall-clock minutes between checkpoints; 0 = not by wall clock
+  int keep = 3;                    // newest checkpoints kept
+};
+
 struct CaseConfig {
   std::string file;              // where the case came from (for messages)
   std::string name;
@@ -82,6 +89,9 @@ struct CaseConfig {
   double rho_min = 700, rho_max = 1300;
   bool hydrostatic_fluid = true;
   bool hydrostatic_walls = false;
+  bool stop_on_density_limits = true; // guard.density_outside_limits: stop | exclude
+  bool stop_on_dt_below_min = true;   // guard.dt_below_min: stop | clamp
+  CheckpointSpec checkpoints;
 
   std::vector<GeometryItem> geometry;
   std::vector<GaugeSpec> gauges;

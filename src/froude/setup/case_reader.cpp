@@ -204,6 +204,21 @@ void read_physics(CaseConfig& c, const YAML::Node& node) {
   f.reject_unknown();
 }
 
+void read_guard(CaseConfig& c, const YAML::Node& node) {
+  YamlFields f(node, "guard", c.file);
+  c.stop_on_density_limits = f.choice("density_outside_limits", "stop", {"stop", "exclude"}) == "stop";
+  c.stop_on_dt_below_min = f.choice("dt_below_min", "stop", {"stop", "clamp"}) == "stop";
+  f.reject_unknown();
+}
+
+void read_checkpoints(CaseConfig& c, const YAML::Node& node) {
+  YamlFields f(node, "checkpoints", c.file);
+  c.checkpoints.every = f.non_negative("every", 0);
+  c.checkpoints.every_wall_minutes = f.non_negative("every_wall_minutes", 30);
+  c.checkpoints.keep = f.integer("keep", 3, 1);
+  f.reject_unknown();
+}
+
 CaseConfig parse_root(const YAML::Node& root, const std::string& file) {
   CaseConfig c;
   c.file = file;
@@ -229,6 +244,8 @@ CaseConfig parse_root(const YAML::Node& root, const std::string& file) {
   }
   if (f.has("physics")) read_physics(c, f.child("physics"));
   else read_physics(c, YAML::Node(YAML::NodeType::Map));
+  if (f.has("guard")) read_guard(c, f.child("guard"));
+  if (f.has("checkpoints")) read_checkpoints(c, f.child("checkpoints"));
 
   const YAML::Node geo = f.child("geometry");
   if (!geo || !geo.IsSequence() || geo.size() == 0) f.fail("geometry", "a list of boxes (fluid, wall, obstacle, void)");
@@ -266,13 +283,17 @@ CaseConfig parse_case(const std::string& yaml_text, const std::string& file,
   }
 }
 
-CaseConfig read_case(const std::string& path, const std::vector<std::string>& overrides) {
+std::string read_case_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot read the case file", path));
   std::stringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw InputError(fmt::format("{}: cannot read the case file", path));
-  return parse_case(ss.str(), path, overrides);
+  return ss.str();
+}
+
+CaseConfig read_case(const std::string& path, const std::vector<std::string>& overrides) {
+  return parse_case(read_case_text(path), path, overrides);
 }
 
 } // namespace froude

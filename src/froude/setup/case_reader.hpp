@@ -11,6 +11,8 @@ namespace froude {
 // `overrides` are "dotted.key=value" strings (the CLI's --set), applied before validation; the
 // value is read as YAML, so lists like [0, 0, -9.81] work.
 CaseConfig read_case(const std::string& path, const std::vector<std::string>& overrides = {});
+// The file's text; throws InputError if it cannot be read.
+std::string read_case_text(const std::string& path);
 CaseConfig parse_case(const std::string& yaml_text, const std::string& file_label,
                       const std::vector<std::string>& overrides = {});
 

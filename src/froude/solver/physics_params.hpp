@@ -35,8 +35,12 @@ struct PhysicsParams {
   double dtmin = 1e-9;
   double fixed_dt = 0;            // > 0 disables the variable step
 
-  float rho_min = 700.f;          // fluid outside [rho_min, rho_max] is excluded
+  float rho_min = 700.f;          // fluid density limits
   float rho_max = 1300.f;
+  // Instability guard: stop the run (true) or, as DualSPHysics does, exclude fluid outside the
+  // density limits / clamp the step to dtmin (false). Non-finite values always stop the run.
+  bool stop_on_density_limits = true;
+  bool stop_on_dt_below_min = true;
 
   double support() const { return 2.0 * h; }
 };

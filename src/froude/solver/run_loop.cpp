@@ -2,9 +2,6 @@
 
 #include <fmt/format.h>
 #include <omp.h>
-#include <spdlog/logger.h>
-#include <spdlog/sinks/basic_file_sink.h>
-#include <spdlog/sinks/stdout_sinks.h>
 
 #include <chrono>
 #include <cmath>
@@ -12,10 +9,11 @@
 #include <memory>
 
 #include "froude/gauges/gauges.hpp"
-#include "froude/io/csv_series.hpp"
+#include "froude/io/output_error.hpp"
 #include "froude/io/progress.hpp"
-#include "froude/io/vtp_writer.hpp"
 #include "froude/setup/case_builder.hpp"
+#include "froude/setup/input_error.hpp"
+#include "froude/solver/run_output.hpp"
 #include "froude/solver/simulation.hpp"
 
 namespace froude {
@@ -25,51 +23,291 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// Everything a run writes, created only once the case has been built successfully.
-class RunOutput {
+// The next multiple of `interval` strictly after t (the tolerance keeps t = k * interval, reached
+// up to rounding, from being scheduled twice).
+double next_multiple(double t, double interval) { return (std::floor(t / interval + 1e-9) + 1) * interval; }
+
+std::vector<std::string> without_end_time(const std::vector<std::string>& overrides) {
+  std::vector<std::string> v;
+  for (const auto& o : overrides)
+    if (!o.starts_with("end_time=")) v.push_back(o);
+  return v;
+}
+
+// A resume continues the same case: only the end time may differ.
+void check_same_case(const CaseSource& now, const CheckpointData& ck) {
+  if (now.text != ck.source.text)
+    throw InputError(fmt::format("{}: differs from the case file the checkpoint {} was written from ({}); resume with "
+                                 "the same case file (only --end-time may change)",
+                                 now.file, ck.path, ck.source.file));
+  if (without_end_time(now.overrides) != without_end_time(ck.source.overrides))
+    throw InputError(fmt::format("{}: the --set/--dp options differ from those of the checkpoint {} ({}); resume with "
+                                 "the same options (only --end-time may change)",
+                                 now.file, ck.path, fmt::join(ck.source.overrides, " ")));
+}
+
+// One run of a case: the simulation, its output and the schedules that drive them.
+class Runner {
 public:
-  RunOutput(const CaseConfig& c, const std::vector<std::unique_ptr<Gauge>>& gauges, const std::string& dir)
-      : dir_(dir), pvd_((fs::path(dir) / "snapshots" / "particles.pvd").string()) {
-    fs::create_directories(fs::path(dir) / "snapshots");
-    fs::create_directories(fs::path(dir) / "gauges");
-    // A rerun into the same folder must not leave files of the previous run behind.
-    for (const char* sub : {"snapshots", "gauges"})
-      for (const auto& e : fs::directory_iterator(fs::path(dir) / sub)) fs::remove_all(e.path());
-    auto file_sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>((fs::path(dir) / "run.log").string(), true);
-    auto err_sink = std::make_shared<spdlog::sinks::stderr_sink_mt>();
-    err_sink->set_pattern("%v");
-    file_sink->set_pattern("[%Y-%m-%d %H:%M:%S] %v");
-    log_ = std::make_shared<spdlog::logger>("froude", spdlog::sinks_init_list{file_sink, err_sink});
-    log_->flush_on(spdlog::level::info);
-    for (const auto& g : gauges)
-      csv_.push_back(std::make_unique<io::CsvSeries>((fs::path(dir) / "gauges" / (g->name() + ".csv")).string(),
-                                                     std::vector<std::string>{"time_s", g->column()}));
-    (void)c;
-  }
-  spdlog::logger& log() { return *log_; }
-  io::CsvSeries& csv(std::size_t i) { return *csv_[i]; }
-  void snapshot(const Simulation& sim) {
-    const std::string name = fmt::format("particles_{:05d}.vtp", count_++);
-    io::write_vtp((fs::path(dir_) / "snapshots" / name).string(), sim.particles(), sim.pressures());
-    pvd_.add(sim.time(), name);
-  }
-  void flush() {
-    for (auto& c : csv_) c->flush();
-  }
+  Runner(const CaseConfig& c, const RunOptions& o) : c_(c), o_(o) {}
+  RunReport run();
 
 private:
-  std::string dir_;
-  io::PvdSeries pvd_;
-  std::shared_ptr<spdlog::logger> log_;
-  std::vector<std::unique_ptr<io::CsvSeries>> csv_;
-  int count_ = 0;
+  void start();       // builds or restores the simulation; may throw InputError
+  void open_output(); // may throw io::OutputError
+  void step_loop();
+  void sample_gauges(bool force);
+  void snapshot_if_due(bool force);
+  void checkpoint_if_due();
+  void write_checkpoint(const char* why);
+  void on_output_error(const io::OutputError& e);
+  void on_instability();
+  void finish_report();
+  void info(const std::string& s) { if (out_) out_->log().info(s); }
+  void warn(const std::string& s) { if (out_) out_->log().warn(s); }
+
+  const CaseConfig& c_;
+  const RunOptions& o_;
+  Clock::time_point t_start_ = Clock::now();
+  PhysicsParams physics_;
+  std::vector<std::unique_ptr<Gauge>> gauges_;
+  std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<RunOutput> out_;
+  std::unique_ptr<CheckpointFolder> checkpoints_;
+  RunSchedule schedule_;
+  std::vector<std::string> warnings_; // found before the log existed
+  double checkpoint_every_ = 0;
+  double next_checkpoint_ = 0;
+  std::int64_t checkpoint_step_ = -1; // step of the last checkpoint written or resumed from
+  Clock::time_point checkpoint_wall_ = Clock::now();
+  double output_s_ = 0, step_loop_s_ = 0, particle_steps_ = 0, setup_s_ = 0;
+  std::int64_t loop_steps_ = 0; // steps taken by this run (not counting those before a resume)
+  RunReport r_;
 };
+
+void Runner::start() {
+  if (o_.threads > 0) omp_set_num_threads(o_.threads);
+  BuiltCase built = build_case(c_); // may throw InputError: nothing is written yet
+  physics_ = built.physics;
+  gauges_ = make_gauges(c_, built);
+  checkpoint_every_ = o_.checkpoint_every >= 0 ? o_.checkpoint_every : c_.checkpoints.every;
+  std::vector<std::string> warnings;
+  std::optional<CheckpointData> ck;
+  if (o_.write_output) {
+    checkpoints_ = std::make_unique<CheckpointFolder>((fs::path(o_.output_dir) / "checkpoints").string(),
+                                                      c_.checkpoints.keep);
+    if (o_.resume) {
+      ck = checkpoints_->load_newest(warnings);
+      if (ck) check_same_case(o_.source, *ck); // may throw InputError: nothing is changed yet
+      else warnings.push_back(fmt::format("no valid checkpoint in {}: starting from t = 0", checkpoints_->dir()));
+    }
+  }
+  if (ck) {
+    sim_ = std::make_unique<Simulation>(physics_, std::move(ck->particles), built.domain, ck->clock,
+                                        std::move(ck->history));
+    schedule_ = ck->schedule;
+    checkpoint_step_ = ck->clock.steps;
+    r_.resumed_from_s = ck->clock.time;
+    r_.last_checkpoint = ck->path;
+  } else {
+    sim_ = std::make_unique<Simulation>(physics_, std::move(built.particles), built.domain);
+    schedule_.next_sample.assign(gauges_.size(), 0.0);
+  }
+  warnings_ = std::move(warnings);
+}
+
+void Runner::open_output() {
+  const bool resumed = r_.resumed_from_s >= 0;
+  if (o_.write_output)
+    out_ = resumed ? std::make_unique<RunOutput>(o_.output_dir, gauges_, schedule_)
+                   : std::make_unique<RunOutput>(o_.output_dir, gauges_);
+  for (const auto& w : warnings_) warn("warning: " + w);
+  info(fmt::format("froude: case '{}' ({}), {}-D, dp = {} m, h = {:.6g} m, c0 = {:.4g} m/s", c_.name, c_.file, c_.dim,
+                   c_.dp, physics_.h, physics_.eos.c0));
+  info(fmt::format("particles: {} ({} fluid, {} boundary); end time {} s; threads {}", sim_->particles().size(),
+                   sim_->particles().fluid_count(), sim_->particles().boundary_count(), c_.end_time,
+                   omp_get_max_threads()));
+  if (resumed)
+    info(fmt::format("resumed from {} (t = {:.6g} s, step {})", r_.last_checkpoint, sim_->time(), sim_->steps()));
+  if (checkpoint_every_ > 0) next_checkpoint_ = next_multiple(sim_->time(), checkpoint_every_);
+  if (!resumed) {
+    sample_gauges(true);
+    snapshot_if_due(true);
+  }
+  setup_s_ = since(t_start_) - output_s_;
+}
+
+void Runner::sample_gauges(bool force) {
+  if (!out_) return;
+  const auto t0 = Clock::now();
+  const Simulation& sim = *sim_;
+  for (std::size_t i = 0; i < gauges_.size(); ++i) {
+    if (!force && sim.time() < schedule_.next_sample[i]) continue;
+    out_->csv(i).row({sim.time(), gauges_[i]->sample(sim)});
+    const double iv = gauges_[i]->interval();
+    if (iv > 0) schedule_.next_sample[i] = next_multiple(sim.time(), iv);
+  }
+  output_s_ += since(t0);
+}
+
+void Runner::snapshot_if_due(bool force) {
+  if (!out_ || c_.output_interval <= 0) return;
+  if (!force && sim_->time() < double(schedule_.next_snapshot) * c_.output_interval) return;
+  const auto t0 = Clock::now();
+  out_->snapshot(*sim_);
+  out_->flush();
+  schedule_.next_snapshot = std::int64_t(std::floor(sim_->time() / c_.output_interval + 1e-9)) + 1;
+  output_s_ += since(t0);
+}
+
+void Runner::write_checkpoint(const char* why) {
+  if (!out_ || checkpoint_step_ == sim_->steps()) return;
+  const auto t0 = Clock::now();
+  out_->record(schedule_);
+  r_.last_checkpoint = checkpoints_->write(o_.source, *sim_, schedule_);
+  checkpoint_step_ = sim_->steps();
+  checkpoint_wall_ = Clock::now();
+  output_s_ += since(t0);
+  info(fmt::format("checkpoint ({}): {} at t = {:.6g} s, step {}", why, r_.last_checkpoint, sim_->time(), sim_->steps()));
+}
+
+void Runner::checkpoint_if_due() {
+  if (checkpoint_every_ > 0 && sim_->time() >= next_checkpoint_) {
+    write_checkpoint("interval");
+    next_checkpoint_ = next_multiple(sim_->time(), checkpoint_every_);
+  }
+  const double wall_min = c_.checkpoints.every_wall_minutes;
+  if (wall_min > 0 && since(checkpoint_wall_) >= 60.0 * wall_min) write_checkpoint("wall clock");
+}
+
+void Runner::step_loop() {
+  io::Progress progress(c_.end_time, [this](const std::string& s) { info(s); });
+  Simulation& sim = *sim_;
+  while (sim.time() < c_.end_time && (o_.max_steps < 0 || sim.steps() < o_.max_steps) && !sim.instability()) {
+    const double n = double(sim.particles().size());
+    const auto t0 = Clock::now();
+    sim.step();
+    step_loop_s_ += since(t0);
+    if (sim.instability()) break;
+    particle_steps_ += n;
+    ++loop_steps_;
+    sample_gauges(false);
+    snapshot_if_due(false);
+    checkpoint_if_due();
+    if (out_) progress.update(sim.time(), long(sim.steps()));
+    if (const int sig = o_.stop_requested ? o_.stop_requested() : 0) {
+      r_.status = RunStatus::interrupted;
+      r_.message = fmt::format("interrupted by signal {} at t = {:.6g} s (step {})", sig, sim.time(), sim.steps());
+      break;
+    }
+  }
+  progress.finish();
+}
+
+void Runner::on_instability() {
+  const Instability& u = *sim_->instability();
+  r_.status = RunStatus::unstable;
+  r_.message = fmt::format("unstable at step {} (t = {:.6g} s): {} at particle id {}, position ({:.6g}, {:.6g}, {:.6g}) m: {}",
+                           u.step, u.time, u.what, u.id, u.position[0], u.position[1], u.position[2], u.detail);
+  if (!out_) return;
+  out_->log().error(r_.message);
+  try {
+    const std::string path = out_->write_neighbourhood(*sim_, u, 3.0 * physics_.support());
+    info(fmt::format("the particles within {:.4g} m are in {}; the last checkpoint is {}", 3.0 * physics_.support(),
+                     path, r_.last_checkpoint.empty() ? "none" : r_.last_checkpoint));
+  } catch (const io::OutputError& e) {
+    out_->log().error(fmt::format("could not write the neighbourhood snapshot: {}", e.what()));
+  }
+}
+
+void Runner::on_output_error(const io::OutputError& e) {
+  r_.status = RunStatus::output_failed;
+  r_.message = fmt::format("output failed at t = {:.6g} s (step {}): {}", sim_->time(), sim_->steps(), e.what());
+  if (!out_) return;
+  out_->log().error(r_.message);
+  if (!e.no_space()) return;
+  try {
+    write_checkpoint("disk full");
+  } catch (const io::OutputError& e2) {
+    out_->log().error(fmt::format("no checkpoint could be written either: {}; the last one is {}", e2.what(),
+                                  r_.last_checkpoint.empty() ? "none" : r_.last_checkpoint));
+  }
+}
+
+void Runner::finish_report() {
+  const Simulation& sim = *sim_;
+  r_.particles = sim.particles().size();
+  r_.fluid_particles = sim.particles().fluid_count();
+  r_.boundary_particles = sim.particles().boundary_count();
+  r_.steps = sim.steps();
+  r_.sim_time_s = sim.time();
+  r_.step_loop_s = step_loop_s_;
+  r_.setup_s = setup_s_;
+  r_.output_s = output_s_;
+  r_.particle_steps_per_s = step_loop_s_ > 0 ? particle_steps_ / step_loop_s_ : 0;
+  r_.steps_per_s = step_loop_s_ > 0 ? double(loop_steps_) / step_loop_s_ : 0;
+  r_.interactions_per_s = step_loop_s_ > 0 ? double(sim.interactions()) / step_loop_s_ : 0;
+  r_.bytes_per_particle = sim.bytes_per_particle();
+  const PhaseTimes& ph = sim.phase_times();
+  r_.neighbour_s = ph.neighbour_search;
+  r_.forces_s = ph.forces;
+  r_.integration_s = ph.integration;
+  r_.other_s = std::max(0.0, step_loop_s_ - ph.neighbour_search - ph.forces - ph.integration);
+  r_.excluded = sim.excluded();
+  r_.dt_clamped_steps = sim.dt_clamped_steps();
+  r_.c0 = physics_.eos.c0;
+  r_.h = physics_.h;
+  r_.dt_last = sim.last_dt();
+  r_.threads = omp_get_max_threads();
+  r_.wall_time_s = since(t_start_);
+}
+
+RunReport Runner::run() {
+  start();
+  try {
+    open_output();
+    if (sim_->instability()) {
+      on_instability();
+    } else {
+      step_loop();
+      if (sim_->instability()) on_instability();
+      else write_checkpoint(r_.status == RunStatus::interrupted ? "interrupted" : "end of run");
+    }
+    if (out_) out_->flush();
+  } catch (const io::OutputError& e) {
+    on_output_error(e);
+  }
+  finish_report();
+  if (!out_) return r_;
+  try {
+    r_.summary().write((fs::path(o_.output_dir) / "summary.json").string());
+  } catch (const io::OutputError& e) {
+    out_->log().error(fmt::format("summary.json not written: {}", e.what()));
+  }
+  if (r_.status == RunStatus::finished)
+    info(fmt::format("finished: {} steps to t = {:.6g} s in {:.1f} s ({:.3g} particle-steps/s), {} excluded", r_.steps,
+                     r_.sim_time_s, r_.wall_time_s, r_.particle_steps_per_s, r_.excluded));
+  else if (r_.status == RunStatus::interrupted)
+    info(fmt::format("{}; checkpoint {}; continue with --resume", r_.message, r_.last_checkpoint));
+  return r_;
+}
 
 } // namespace
 
+const char* status_name(RunStatus s) {
+  switch (s) {
+  case RunStatus::finished: return "finished";
+  case RunStatus::interrupted: return "interrupted";
+  case RunStatus::unstable: return "unstable";
+  case RunStatus::output_failed: return "output_failed";
+  }
+  return "unknown";
+}
+
 io::JsonSummary RunReport::summary() const {
   io::JsonSummary j;
-  j.set("status", status);
+  j.set("status", status_name(status));
+  if (!message.empty()) j.set("message", message);
   j.set("particles", double(particles));
   j.set("fluid_particles", double(fluid_particles));
   j.set("boundary_particles", double(boundary_particles));
@@ -93,103 +331,11 @@ io::JsonSummary RunReport::summary() const {
   j.set("h_m", h);
   j.set("last_dt_s", dt_last);
   j.set("threads", double(threads));
+  if (resumed_from_s >= 0) j.set("resumed_from_s", resumed_from_s);
+  if (!last_checkpoint.empty()) j.set("last_checkpoint", last_checkpoint);
   return j;
 }
 
-RunReport run_case(const CaseConfig& c, const RunOptions& o) {
-  const auto t_start = Clock::now();
-  if (o.threads > 0) omp_set_num_threads(o.threads);
-  BuiltCase built = build_case(c); // may throw InputError: nothing is written yet
-  const PhysicsParams physics = built.physics;
-  auto gauges = make_gauges(c, built);
-  Simulation sim(physics, std::move(built.particles), built.domain);
-
-  std::unique_ptr<RunOutput> out;
-  if (o.write_output) out = std::make_unique<RunOutput>(c, gauges, o.output_dir);
-  auto info = [&](const std::string& s) { if (out) out->log().info(s); };
-  info(fmt::format("froude: case '{}' ({}), {}-D, dp = {} m, h = {:.6g} m, c0 = {:.4g} m/s", c.name, c.file, c.dim,
-                   c.dp, physics.h, physics.eos.c0));
-  info(fmt::format("particles: {} ({} fluid, {} boundary); end time {} s; threads {}", sim.particles().size(),
-                   sim.particles().fluid_count(), sim.particles().boundary_count(), c.end_time, omp_get_max_threads()));
-
-  std::vector<double> next_sample(gauges.size(), 0.0);
-  double output_s = 0;
-  auto sample_gauges = [&](bool force) {
-    if (!out) return;
-    const auto t0 = Clock::now();
-    for (std::size_t i = 0; i < gauges.size(); ++i) {
-      if (!force && sim.time() < next_sample[i]) continue;
-      out->csv(i).row({sim.time(), gauges[i]->sample(sim)});
-      const double iv = gauges[i]->interval();
-      if (iv > 0) next_sample[i] = (std::floor(sim.time() / iv + 1e-9) + 1) * iv;
-    }
-    output_s += since(t0);
-  };
-  long next_snapshot = 1;
-  auto snapshot_if_due = [&](bool force) {
-    if (!out || c.output_interval <= 0) return;
-    if (!force && sim.time() < double(next_snapshot) * c.output_interval) return;
-    const auto t0 = Clock::now();
-    out->snapshot(sim);
-    out->flush();
-    next_snapshot = long(std::floor(sim.time() / c.output_interval + 1e-9)) + 1;
-    output_s += since(t0);
-  };
-  sample_gauges(true);
-  snapshot_if_due(true);
-  const double setup_s = since(t_start) - output_s;
-
-  io::Progress progress(c.end_time, info);
-  double step_loop_s = 0, particle_steps = 0;
-  while (sim.time() < c.end_time && (o.max_steps < 0 || sim.steps() < o.max_steps)) {
-    const double n = double(sim.particles().size());
-    const auto t0 = Clock::now();
-    sim.step();
-    step_loop_s += since(t0);
-    particle_steps += n;
-    sample_gauges(false);
-    snapshot_if_due(false);
-    if (out) progress.update(sim.time(), long(sim.steps()));
-  }
-  progress.finish();
-  if (out) {
-    const auto t0 = Clock::now();
-    out->flush();
-    output_s += since(t0);
-  }
-
-  RunReport r;
-  r.status = "finished";
-  r.particles = sim.particles().size();
-  r.fluid_particles = sim.particles().fluid_count();
-  r.boundary_particles = sim.particles().boundary_count();
-  r.steps = sim.steps();
-  r.sim_time_s = sim.time();
-  r.step_loop_s = step_loop_s;
-  r.setup_s = setup_s;
-  r.output_s = output_s;
-  r.particle_steps_per_s = step_loop_s > 0 ? particle_steps / step_loop_s : 0;
-  r.steps_per_s = step_loop_s > 0 ? double(sim.steps()) / step_loop_s : 0;
-  r.interactions_per_s = step_loop_s > 0 ? double(sim.interactions()) / step_loop_s : 0;
-  r.bytes_per_particle = sim.bytes_per_particle();
-  const PhaseTimes& ph = sim.phase_times();
-  r.neighbour_s = ph.neighbour_search;
-  r.forces_s = ph.forces;
-  r.integration_s = ph.integration;
-  r.other_s = std::max(0.0, step_loop_s - ph.neighbour_search - ph.forces - ph.integration);
-  r.excluded = sim.excluded();
-  r.dt_clamped_steps = sim.dt_clamped_steps();
-  r.c0 = physics.eos.c0;
-  r.h = physics.h;
-  r.dt_last = sim.last_dt();
-  r.threads = omp_get_max_threads();
-  r.wall_time_s = since(t_start);
-  if (out) {
-    r.summary().write((fs::path(o.output_dir) / "summary.json").string());
-    info(fmt::format("finished: {} steps to t = {:.6g} s in {:.1f} s ({:.3g} particle-steps/s), {} excluded",
-                     r.steps, r.sim_time_s, r.wall_time_s, r.particle_steps_per_s, r.excluded));
-  }
-  return r;
-}
+RunReport run_case(const CaseConfig& c, const RunOptions& o) { return Runner(c, o).run(); }
 
 } // namespace froude

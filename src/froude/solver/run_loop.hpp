@@ -1,12 +1,16 @@
 #pragma once
-// Run control: builds the simulation from a case, steps it to the end time, samples gauges and
-// writes snapshots on their own schedules, and reports. A run stops at the first step whose time
-// reaches the end time; output times never change the sequence of steps.
+// Run control: builds the simulation from a case (or resumes it from a checkpoint), steps it to
+// the end time, samples gauges, writes snapshots and checkpoints on their own schedules, stops
+// cleanly on request, on an instability or when the disk is full, and reports. A run stops at
+// the first step whose time reaches the end time; output and checkpoint times never change the
+// sequence of steps.
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "froude/io/summary_json.hpp"
 #include "froude/setup/case_config.hpp"
+#include "froude/solver/checkpoint.hpp"
 
 namespace froude {
 
@@ -15,10 +19,20 @@ struct RunOptions {
   bool write_output = true;   // false: no folder, no files (benchmarks)
   std::int64_t max_steps = -1; // stop after this many steps (benchmarks); < 0: run to end_time
   int threads = 0;            // 0: OpenMP default
+  bool resume = false;        // continue from the newest valid checkpoint in output_dir/checkpoints
+  double checkpoint_every = -1; // simulated seconds; < 0: the case's checkpoints.every
+  CaseSource source;          // stored in checkpoints; compared on resume
+  // Polled after every step; a non-zero value (the signal number) stops the run with a checkpoint.
+  std::function<int()> stop_requested;
 };
 
+// How a run ended; the CLI's exit code follows it (docs/running-long-jobs.md).
+enum class RunStatus { finished, interrupted, unstable, output_failed };
+const char* status_name(RunStatus s);
+
 struct RunReport {
-  std::string status;         // "finished"
+  RunStatus status = RunStatus::finished;
+  std::string message;        // why it stopped, if not finished
   std::size_t particles = 0, fluid_particles = 0, boundary_particles = 0;
   std::int64_t steps = 0;
   double sim_time_s = 0, wall_time_s = 0, step_loop_s = 0, setup_s = 0, output_s = 0;
@@ -29,10 +43,13 @@ struct RunReport {
   std::int64_t dt_clamped_steps = 0;
   double c0 = 0, h = 0, dt_last = 0;
   int threads = 1;
+  double resumed_from_s = -1; // simulated time of the checkpoint it resumed from; < 0: fresh start
+  std::string last_checkpoint;
   io::JsonSummary summary() const;
 };
 
-// Throws InputError for a case that cannot be built (before any output is created).
+// Throws InputError for a case that cannot be built, or a resume whose checkpoint belongs to
+// another case (before any output is changed).
 RunReport run_case(const CaseConfig& c, const RunOptions& o);
 
 } // namespace froude

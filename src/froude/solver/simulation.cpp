@@ -1,9 +1,12 @@
 #include "froude/solver/simulation.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace froude {
 namespace {
@@ -17,10 +20,31 @@ double seconds_since(Clock::time_point t0) {
 // still finds every pair in the Symplectic corrector (particles move by at most dt/2 |v| there).
 constexpr double kSkinFraction = 0.04;
 
+// Why a fluid particle is flagged after a step (exclude_); any non-zero value takes it out of the
+// neighbour structure, and the two last ones stop the run when the guard says so.
+enum Flag : std::uint8_t { keep = 0, outside_domain = 1, density_limits = 2, non_finite = 3 };
+
 } // namespace
 
 Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Domain& domain)
+    : Simulation(prm, std::move(store), domain, SimulationClock{}, VerletHistory{}) {}
+
+Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Domain& domain,
+                       const SimulationClock& clock, VerletHistory history)
     : prm_(prm), store_(std::move(store)), domain_(domain), isa_(cpu::detect_isa()) {
+  time_ = clock.time;
+  dt_ = clock.dt;
+  steps_ = clock.steps;
+  dt_clamped_ = clock.dt_clamped;
+  excluded_ = std::size_t(clock.excluded);
+  interactions_ = clock.interactions;
+  if (!history.vx.empty()) {
+    const std::size_t n = store_.size();
+    if (history.vx.size() != n || history.vy.size() != n || history.vz.size() != n || history.rho.size() != n)
+      throw std::invalid_argument("Verlet history does not match the particle count");
+    vx0_ = std::move(history.vx); vy0_ = std::move(history.vy); vz0_ = std::move(history.vz);
+    rho0_ = std::move(history.rho);
+  }
   const double cell = prm_.support() * (1.0 + kSkinFraction);
   skin_ = cell - prm_.support();
   grid_ = CellGrid::make(prm_.dim, domain_.lo, domain_.hi, cell);
@@ -35,19 +59,79 @@ Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Doma
 
 void Simulation::flag_excluded() {
   const std::size_t nb = store_.boundary_count(), n = store_.size();
-  exclude_.assign(n - nb, 0);
+  exclude_.assign(n - nb, keep);
   const ParticleView p = store_.view();
   const bool three = prm_.dim == 3;
   const Domain d = domain_;
   const float rmin = prm_.rho_min, rmax = prm_.rho_max;
-#pragma omp parallel for schedule(static)
+  const bool stop_density = prm_.stop_on_density_limits;
+  int bad = 0;
+#pragma omp parallel for schedule(static) reduction(| : bad)
   for (std::size_t i = nb; i < n; ++i) {
+    const bool finite = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.z[i]) &&
+                        std::isfinite(p.vx[i]) && std::isfinite(p.vy[i]) && std::isfinite(p.vz[i]) &&
+                        std::isfinite(p.rho[i]);
     const bool inside = p.x[i] >= d.lo[0] && p.x[i] <= d.hi[0] && p.z[i] >= d.lo[2] &&
                         p.z[i] <= d.hi[2] && (!three || (p.y[i] >= d.lo[1] && p.y[i] <= d.hi[1]));
-    const bool finite = std::isfinite(p.vx[i]) && std::isfinite(p.vy[i]) && std::isfinite(p.vz[i]);
-    const bool rho_ok = p.rho[i] >= rmin && p.rho[i] <= rmax; // false for NaN too
-    exclude_[i - nb] = std::uint8_t(!(inside && finite && rho_ok));
+    const bool rho_ok = p.rho[i] >= rmin && p.rho[i] <= rmax;
+    const Flag f = !finite ? non_finite : !rho_ok ? density_limits : !inside ? outside_domain : keep;
+    exclude_[i - nb] = f;
+    bad |= int(f == non_finite || (f == density_limits && stop_density));
   }
+#pragma omp parallel for schedule(static) reduction(| : bad)
+  for (std::size_t i = 0; i < nb; ++i) bad |= int(!std::isfinite(p.rho[i]));
+  if (bad) report_first_flagged();
+}
+
+void Simulation::report_first_flagged() {
+  const std::size_t nb = store_.boundary_count(), n = store_.size();
+  std::size_t i = 0;
+  while (i < nb && std::isfinite(store_.rho[i])) ++i;
+  if (i == nb) {
+    i = nb;
+    while (i < n && !(exclude_[i - nb] == non_finite || (exclude_[i - nb] == density_limits && prm_.stop_on_density_limits))) ++i;
+  }
+  if (i == n) return;
+  const ParticleStore& s = store_;
+  Instability r;
+  const bool finite = i >= nb && exclude_[i - nb] != non_finite;
+  r.what = i < nb || !finite ? "non-finite value" : "density outside limits";
+  r.detail = fmt::format("{} particle, velocity ({:.6g}, {:.6g}, {:.6g}) m/s, density {:.6g} kg/m3 (limits {:.6g} "
+                         "to {:.6g})",
+                         i < nb ? "boundary" : "fluid", s.vx[i], s.vy[i], s.vz[i], s.rho[i], prm_.rho_min,
+                         prm_.rho_max);
+  r.step = steps_;
+  r.time = time_;
+  r.id = s.id[i];
+  const bool pos_finite = std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && std::isfinite(s.z[i]);
+  const bool have_start = x0_.size() == n; // Symplectic keeps the start-of-step positions
+  r.position[0] = pos_finite || !have_start ? s.x[i] : x0_[i];
+  r.position[1] = pos_finite || !have_start ? s.y[i] : y0_[i];
+  r.position[2] = pos_finite || !have_start ? s.z[i] : z0_[i];
+  instability_ = r;
+}
+
+void Simulation::report_dt_below_min(double dt) {
+  const std::size_t nb = store_.boundary_count(), n = store_.size();
+  std::size_t worst = nb;
+  double f2 = -1;
+  for (std::size_t i = nb; i < n; ++i) {
+    const double fx = ax_[i] + prm_.gravity[0], fy = ay_[i] + prm_.gravity[1], fz = az_[i] + prm_.gravity[2];
+    const double a2 = fx * fx + fy * fy + fz * fz;
+    if (a2 > f2 || !std::isfinite(a2)) { f2 = a2; worst = i; }
+    if (!std::isfinite(a2)) break;
+  }
+  Instability r;
+  r.what = "time step below dtmin";
+  r.detail = fmt::format("dt = {:.4g} s < dtmin = {:.4g} s; largest acceleration {:.4g} m/s2 at this particle", dt,
+                         prm_.dtmin, std::sqrt(f2));
+  r.step = steps_ + 1;
+  r.time = time_;
+  if (worst < n) {
+    r.id = store_.id[worst];
+    r.position[0] = store_.x[worst]; r.position[1] = store_.y[worst]; r.position[2] = store_.z[worst];
+  }
+  instability_ = r;
 }
 
 void Simulation::sort_fluid() {
@@ -132,7 +216,11 @@ void Simulation::symplectic_step() {
   compute_forces();
   auto t0 = Clock::now();
   double dt = compute_dt();
-  if (dt < prm_.dtmin) { dt = prm_.dtmin; ++dt_clamped_; }
+  if (dt < prm_.dtmin || !std::isfinite(dt)) {
+    if (prm_.stop_on_dt_below_min || !std::isfinite(dt)) return report_dt_below_min(dt);
+    dt = prm_.dtmin;
+    ++dt_clamped_;
+  }
   dt_ = dt;
   save_state();
   const std::size_t nb = store_.boundary_count(), n = store_.size();
@@ -195,7 +283,11 @@ void Simulation::verlet_step() {
   compute_forces();
   const auto t0 = Clock::now();
   double dt = compute_dt();
-  if (dt < prm_.dtmin) { dt = prm_.dtmin; ++dt_clamped_; }
+  if (dt < prm_.dtmin || !std::isfinite(dt)) {
+    if (prm_.stop_on_dt_below_min || !std::isfinite(dt)) return report_dt_below_min(dt);
+    dt = prm_.dtmin;
+    ++dt_clamped_;
+  }
   dt_ = dt;
   const std::size_t nb = store_.boundary_count(), n = store_.size();
   if (vx0_.size() != n) { // first step: the previous state is the initial one
@@ -233,12 +325,24 @@ void Simulation::verlet_step() {
 }
 
 void Simulation::step() {
+  if (instability_) throw std::logic_error("Simulation::step after an instability");
   if (prm_.integrator == IntegratorType::symplectic) symplectic_step();
   else verlet_step();
+  if (instability_) return; // the step was not taken
   time_ += dt_;
   ++steps_;
   flag_excluded();
+  if (instability_) return; // keep the offending particles for the report
   sort_fluid();
+}
+
+VerletHistory Simulation::verlet_history() const {
+  if (prm_.integrator != IntegratorType::verlet) return {};
+  return {vx0_, vy0_, vz0_, rho0_};
+}
+
+SimulationClock Simulation::clock() const {
+  return {time_, dt_, steps_, dt_clamped_, std::uint64_t(excluded_), interactions_};
 }
 
 std::vector<float> Simulation::pressures() const {

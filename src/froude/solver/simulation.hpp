@@ -3,6 +3,8 @@
 // one time step at a time. No global state: two simulations can live side by side.
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "froude/backends/cpu/interactions.hpp"
@@ -24,11 +26,46 @@ struct PhaseTimes {
   double integration = 0;
 };
 
+// The counters a checkpoint carries besides the particles (everything else is rebuilt).
+struct SimulationClock {
+  double time = 0;
+  double dt = 0;                 // last step's dt
+  std::int64_t steps = 0;
+  std::int64_t dt_clamped = 0;
+  std::uint64_t excluded = 0;
+  std::uint64_t interactions = 0;
+};
+
+// Verlet's previous-step velocity and density, in particle order (empty for Symplectic, which
+// carries nothing from one step to the next).
+struct VerletHistory {
+  std::vector<float> vx, vy, vz, rho;
+};
+
+// What stopped a run that went unstable: the first offending particle (lowest index) or, for a
+// time step below dtmin, the particle with the largest acceleration.
+struct Instability {
+  std::string what;              // "non-finite value", "density outside limits", "time step below dtmin"
+  std::string detail;            // the value(s) involved
+  std::int64_t step = 0;         // the step that produced it (1-based)
+  double time = 0;               // simulated time the step reached (its start, if it was not taken)
+  std::uint32_t id = 0;
+  double position[3] = {0, 0, 0}; // where the particle is (or started the step, if not finite)
+};
+
 class Simulation {
 public:
   Simulation(const PhysicsParams& prm, ParticleStore store, const Domain& domain);
+  // Continues from a checkpoint: the store in the order it was saved, and its counters.
+  Simulation(const PhysicsParams& prm, ParticleStore store, const Domain& domain, const SimulationClock& clock,
+             VerletHistory history);
 
+  // One time step. If the step goes unstable (see PhysicsParams guards), instability() is set
+  // and the simulation must not be stepped again.
   void step();
+  const std::optional<Instability>& instability() const { return instability_; }
+  SimulationClock clock() const;
+  VerletHistory verlet_history() const; // empty for Symplectic
 
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }
@@ -56,6 +93,8 @@ private:
   void symplectic_step();
   void verlet_step();
   void flag_excluded();
+  void report_first_flagged();
+  void report_dt_below_min(double dt);
   void save_state();
   float max_fluid_speed() const;
 
@@ -70,7 +109,7 @@ private:
   CellRanges fluid_cells_;
   CellRanges wall_cells_;
   std::vector<double> scratch_;
-  std::vector<std::uint8_t> exclude_;
+  std::vector<std::uint8_t> exclude_; // per fluid particle: a Flag
 
   // Forces of the last evaluation.
   std::vector<float> ax_, ay_, az_, drho_, press_;
@@ -86,6 +125,7 @@ private:
   std::size_t excluded_ = 0;
   std::uint64_t interactions_ = 0;
   PhaseTimes phase_;
+  std::optional<Instability> instability_;
 };
 
 } // namespace froude

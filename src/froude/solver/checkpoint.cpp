@@ -1,0 +1,160 @@
+#include "froude/solver/checkpoint.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+
+#include "froude/io/hdf5_archive.hpp"
+
+#ifndef FROUDE_VERSION
+#define FROUDE_VERSION "unknown"
+#endif
+
+namespace froude {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr std::uint32_t kFormatVersion = 1;
+constexpr const char* kFormatName = "froude-checkpoint";
+
+std::string join_lines(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += x + '\n';
+  return s;
+}
+
+std::vector<std::string> split_lines(const std::string& s) {
+  std::vector<std::string> v;
+  std::istringstream in(s);
+  for (std::string line; std::getline(in, line);) v.push_back(line);
+  return v;
+}
+
+// The one list of fields, in file order, for both writing (Ar = Hdf5Writer, const data) and
+// reading (Ar = Hdf5Reader). Texts made of lines travel as one text each.
+template <class Ar, class Store, class Clock, class History, class Schedule>
+void visit_state(Ar& ar, Store& s, Clock& c, History& h, Schedule& sc, std::string& overrides, std::string& files) {
+  ar.scalar("clock/time", c.time);
+  ar.scalar("clock/dt", c.dt);
+  ar.scalar("clock/steps", c.steps);
+  ar.scalar("clock/dt_clamped", c.dt_clamped);
+  ar.scalar("clock/excluded", c.excluded);
+  ar.scalar("clock/interactions", c.interactions);
+  ar.array("particles/x", s.x);
+  ar.array("particles/y", s.y);
+  ar.array("particles/z", s.z);
+  ar.array("particles/vx", s.vx);
+  ar.array("particles/vy", s.vy);
+  ar.array("particles/vz", s.vz);
+  ar.array("particles/rho", s.rho);
+  ar.array("particles/id", s.id);
+  ar.array("particles/kind", s.kind);
+  ar.array("verlet/vx", h.vx);
+  ar.array("verlet/vy", h.vy);
+  ar.array("verlet/vz", h.vz);
+  ar.array("verlet/rho", h.rho);
+  ar.array("schedule/next_sample", sc.next_sample);
+  ar.scalar("schedule/next_snapshot", sc.next_snapshot);
+  ar.array("schedule/snapshot_times", sc.snapshot_times);
+  ar.text("schedule/snapshot_files", files);
+  ar.array("schedule/csv_bytes", sc.csv_bytes);
+  ar.text("case/overrides", overrides);
+}
+
+} // namespace
+
+void write_checkpoint(const std::string& path, const CaseSource& source, const Simulation& sim,
+                      const RunSchedule& schedule) {
+  io::Hdf5Writer w(path);
+  w.text("format", kFormatName);
+  w.scalar("format_version", kFormatVersion);
+  w.text("froude_version", FROUDE_VERSION);
+  w.text("case/file", source.file);
+  w.text("case/text", source.text);
+  const ParticleStore& store = sim.particles();
+  const std::uint64_t nb = store.boundary_count();
+  w.scalar("particles/boundary_count", nb);
+  const SimulationClock clock = sim.clock();
+  const VerletHistory history = sim.verlet_history();
+  std::string overrides = join_lines(source.overrides), files = join_lines(schedule.snapshot_files);
+  visit_state(w, store, clock, history, schedule, overrides, files);
+  w.scalar("checksum", w.checksum().value());
+  w.close();
+}
+
+CheckpointData read_checkpoint(const std::string& path) {
+  io::Hdf5Reader r(path);
+  CheckpointData d;
+  d.path = path;
+  std::string format;
+  std::uint32_t version = 0;
+  r.text("format", format);
+  r.scalar("format_version", version);
+  r.text("froude_version", d.froude_version);
+  if (format != kFormatName || version != kFormatVersion)
+    throw io::ArchiveError(fmt::format("{}: not a froude checkpoint of format {} (found '{}' version {})", path,
+                                       kFormatVersion, format, version));
+  r.text("case/file", d.source.file);
+  r.text("case/text", d.source.text);
+  std::uint64_t nb = 0;
+  r.scalar("particles/boundary_count", nb);
+  std::string overrides, files;
+  visit_state(r, d.particles, d.clock, d.history, d.schedule, overrides, files);
+  const std::uint64_t computed = r.checksum().value();
+  std::uint64_t stored = 0;
+  r.scalar("checksum", stored);
+  if (computed != stored) throw io::ArchiveError(fmt::format("{}: checksum mismatch (corrupt file)", path));
+  d.source.overrides = split_lines(overrides);
+  d.schedule.snapshot_files = split_lines(files);
+  if (d.schedule.snapshot_files.size() != d.schedule.snapshot_times.size() ||
+      d.schedule.csv_bytes.size() != d.schedule.next_sample.size())
+    throw io::ArchiveError(fmt::format("{}: inconsistent output schedule", path));
+  try {
+    d.particles.set_boundary_count(std::size_t(nb));
+  } catch (const std::invalid_argument& e) {
+    throw io::ArchiveError(fmt::format("{}: {}", path, e.what()));
+  }
+  return d;
+}
+
+std::vector<std::string> CheckpointFolder::list() const {
+  std::vector<std::string> v;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir_, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.starts_with("checkpoint_") && name.ends_with(".h5")) v.push_back(e.path().string());
+  }
+  std::sort(v.begin(), v.end()); // names carry the zero-padded step count
+  return v;
+}
+
+std::string CheckpointFolder::write(const CaseSource& source, const Simulation& sim, const RunSchedule& schedule) const {
+  fs::create_directories(dir_);
+  const std::string path = (fs::path(dir_) / fmt::format("checkpoint_{:012d}.h5", sim.steps())).string();
+  write_checkpoint(path, source, sim, schedule);
+  const auto all = list();
+  for (std::size_t i = 0; i + std::size_t(keep_) < all.size(); ++i) {
+    std::error_code ec;
+    fs::remove(all[i], ec);
+  }
+  return path;
+}
+
+std::optional<CheckpointData> CheckpointFolder::load_newest(std::vector<std::string>& warnings) const {
+  const auto all = list();
+  for (auto it = all.rbegin(); it != all.rend(); ++it) {
+    try {
+      return read_checkpoint(*it);
+    } catch (const io::ArchiveError& e) {
+      // Renamed, not deleted: kept for inspection, no longer counted among the newest.
+      std::error_code ec;
+      fs::rename(*it, *it + ".corrupt", ec);
+      warnings.push_back(fmt::format("skipping checkpoint {} (renamed to {}.corrupt)", e.what(), fs::path(*it).filename().string()));
+    }
+  }
+  return std::nullopt;
+}
+
+} // namespace froude

@@ -1,0 +1,67 @@
+#pragma once
+// Checkpoints: the full state of a run in one HDF5 file (particles in their current order, the
+// simulation's counters, Verlet's history, the output schedule and the case it came from),
+// written atomically and checked with a checksum when read. See docs/running-long-jobs.md.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "froude/particles/particle_store.hpp"
+#include "froude/solver/simulation.hpp"
+
+namespace froude {
+
+// Where the output schedule of a run stands; restoring it makes a resumed run write exactly the
+// rows and snapshots an uninterrupted run would.
+struct RunSchedule {
+  std::vector<double> next_sample;          // per gauge: next sampling time
+  std::int64_t next_snapshot = 1;           // index of the next snapshot time (x output_interval)
+  std::vector<double> snapshot_times;       // snapshots written so far (the .pvd entries)
+  std::vector<std::string> snapshot_files;
+  std::vector<std::uint64_t> csv_bytes;     // per gauge: length of its CSV file
+};
+
+// The case a run was started from: its text and command-line overrides, stored in every
+// checkpoint so a resume can check it continues the same case.
+struct CaseSource {
+  std::string file;
+  std::string text;
+  std::vector<std::string> overrides;
+};
+
+struct CheckpointData {
+  std::string path;
+  std::string froude_version;
+  CaseSource source;
+  SimulationClock clock;
+  ParticleStore particles;
+  VerletHistory history;
+  RunSchedule schedule;
+};
+
+// The checkpoints of one run, DIR/checkpoints/checkpoint_<step>.h5, newest last.
+class CheckpointFolder {
+public:
+  CheckpointFolder(std::string dir, int keep) : dir_(std::move(dir)), keep_(keep) {}
+
+  // Writes a checkpoint atomically and removes all but the newest `keep`. Returns its path;
+  // throws io::OutputError.
+  std::string write(const CaseSource& source, const Simulation& sim, const RunSchedule& schedule) const;
+  // The newest checkpoint that reads back with a matching checksum; every one skipped on the
+  // way is renamed to NAME.h5.corrupt and adds a line to `warnings`. Empty if there is none.
+  std::optional<CheckpointData> load_newest(std::vector<std::string>& warnings) const;
+  std::vector<std::string> list() const; // oldest first
+  const std::string& dir() const { return dir_; }
+
+private:
+  std::string dir_;
+  int keep_;
+};
+
+// One file; read_checkpoint throws io::ArchiveError for anything that does not check out.
+void write_checkpoint(const std::string& path, const CaseSource& source, const Simulation& sim,
+                      const RunSchedule& schedule);
+CheckpointData read_checkpoint(const std::string& path);
+
+} // namespace froude

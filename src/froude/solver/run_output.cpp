@@ -1,0 +1,114 @@
+#include "froude/solver/run_output.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_sinks.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+namespace froude {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string gauge_path(const std::string& dir, const Gauge& g) {
+  return (fs::path(dir) / "gauges" / (g.name() + ".csv")).string();
+}
+
+} // namespace
+
+RunOutput::RunOutput(const std::string& dir, const std::vector<std::unique_ptr<Gauge>>& gauges) : dir_(dir) {
+  for (const char* sub : {"snapshots", "gauges", "checkpoints"}) {
+    fs::create_directories(fs::path(dir) / sub);
+    // A rerun into the same folder must not leave files of the previous run behind.
+    for (const auto& e : fs::directory_iterator(fs::path(dir) / sub)) fs::remove_all(e.path());
+  }
+  fs::remove_all(fs::path(dir) / "instability");
+  pvd_ = std::make_unique<io::PvdSeries>((fs::path(dir) / "snapshots" / "particles.pvd").string());
+  open_log(false);
+  for (const auto& g : gauges)
+    csv_.push_back(std::make_unique<io::CsvSeries>(gauge_path(dir, *g), std::vector<std::string>{"time_s", g->column()}));
+}
+
+RunOutput::RunOutput(const std::string& dir, const std::vector<std::unique_ptr<Gauge>>& gauges, const RunSchedule& at)
+    : dir_(dir) {
+  const fs::path snaps = fs::path(dir) / "snapshots";
+  fs::create_directories(snaps);
+  io::PvdSeries::Entries entries;
+  std::set<std::string> keep{"particles.pvd"};
+  for (std::size_t i = 0; i < at.snapshot_files.size(); ++i) {
+    entries.emplace_back(at.snapshot_times[i], at.snapshot_files[i]);
+    keep.insert(at.snapshot_files[i]);
+  }
+  // Snapshots written after the checkpoint are written again, identically, by this run.
+  for (const auto& e : fs::directory_iterator(snaps))
+    if (!keep.count(e.path().filename().string())) fs::remove_all(e.path());
+  pvd_ = std::make_unique<io::PvdSeries>((snaps / "particles.pvd").string(), std::move(entries));
+  pvd_->write();
+  fs::remove_all(fs::path(dir) / "instability");
+  open_log(true);
+  for (std::size_t i = 0; i < gauges.size(); ++i)
+    csv_.push_back(std::make_unique<io::CsvSeries>(gauge_path(dir, *gauges[i]), at.csv_bytes[i]));
+}
+
+void RunOutput::open_log(bool append) {
+  auto file_sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>((fs::path(dir_) / "run.log").string(), !append);
+  auto err_sink = std::make_shared<spdlog::sinks::stderr_sink_mt>();
+  err_sink->set_pattern("%v");
+  file_sink->set_pattern("[%Y-%m-%d %H:%M:%S] %v");
+  log_ = std::make_shared<spdlog::logger>("froude", spdlog::sinks_init_list{file_sink, err_sink});
+  log_->flush_on(spdlog::level::info);
+}
+
+void RunOutput::snapshot(const Simulation& sim) {
+  const std::string name = fmt::format("particles_{:05d}.vtp", pvd_->entries().size());
+  io::write_vtp((fs::path(dir_) / "snapshots" / name).string(), sim.particles(), sim.pressures());
+  pvd_->add(sim.time(), name);
+}
+
+void RunOutput::flush() {
+  for (auto& c : csv_) c->flush();
+}
+
+void RunOutput::record(RunSchedule& s) {
+  flush();
+  s.csv_bytes.clear();
+  for (const auto& c : csv_) s.csv_bytes.push_back(c->bytes());
+  s.snapshot_times.clear();
+  s.snapshot_files.clear();
+  for (const auto& [t, f] : pvd_->entries()) {
+    s.snapshot_times.push_back(t);
+    s.snapshot_files.push_back(f);
+  }
+}
+
+std::string RunOutput::checkpoint_dir() const { return (fs::path(dir_) / "checkpoints").string(); }
+
+std::string RunOutput::write_neighbourhood(const Simulation& sim, const Instability& what, double radius) {
+  const ParticleStore& all = sim.particles();
+  const std::vector<float> p_all = sim.pressures();
+  ParticleStore near;
+  std::vector<float> press;
+  std::size_t nb = 0;
+  const double* c = what.position;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const double dx = all.x[i] - c[0], dy = all.y[i] - c[1], dz = all.z[i] - c[2];
+    // The offending particle itself is always included, even with non-finite values.
+    if (!(dx * dx + dy * dy + dz * dz <= radius * radius) && all.id[i] != what.id) continue;
+    near.x.push_back(all.x[i]); near.y.push_back(all.y[i]); near.z.push_back(all.z[i]);
+    near.vx.push_back(all.vx[i]); near.vy.push_back(all.vy[i]); near.vz.push_back(all.vz[i]);
+    near.rho.push_back(all.rho[i]); near.id.push_back(all.id[i]); near.kind.push_back(all.kind[i]);
+    press.push_back(p_all[i]);
+    if (i < all.boundary_count()) ++nb;
+  }
+  near.set_boundary_count(nb);
+  const fs::path d = fs::path(dir_) / "instability";
+  fs::create_directories(d);
+  const std::string path = (d / "neighbourhood.vtp").string();
+  io::write_vtp(path, near, press);
+  return path;
+}
+
+} // namespace froude

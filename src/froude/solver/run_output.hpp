@@ -1,0 +1,47 @@
+#pragma once
+// Everything a run writes into its folder: run.log, gauges/NAME.csv, snapshots/ (.vtp + .pvd),
+// checkpoints/ and, if the run goes unstable, instability/. Created only once the case has been
+// built, so bad input never leaves a folder behind.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <spdlog/logger.h>
+
+#include "froude/gauges/gauges.hpp"
+#include "froude/io/csv_series.hpp"
+#include "froude/io/vtp_writer.hpp"
+#include "froude/solver/checkpoint.hpp"
+#include "froude/solver/simulation.hpp"
+
+namespace froude {
+
+class RunOutput {
+public:
+  // A fresh run: creates the folder, empties what an earlier run left in it.
+  RunOutput(const std::string& dir, const std::vector<std::unique_ptr<Gauge>>& gauges);
+  // A resumed run: reopens the files and cuts them back to where `at` was recorded; removes
+  // snapshots written after it.
+  RunOutput(const std::string& dir, const std::vector<std::unique_ptr<Gauge>>& gauges, const RunSchedule& at);
+
+  spdlog::logger& log() { return *log_; }
+  io::CsvSeries& csv(std::size_t i) { return *csv_[i]; }
+  void snapshot(const Simulation& sim);
+  void flush();
+  // Records the files' state (CSV lengths, snapshot list) into a schedule for a checkpoint;
+  // flushes the CSVs first so what is recorded is on disk.
+  void record(RunSchedule& s);
+  // Writes the particles within `radius` of the instability's position to
+  // instability/neighbourhood.vtp; returns the path.
+  std::string write_neighbourhood(const Simulation& sim, const Instability& what, double radius);
+  std::string checkpoint_dir() const;
+
+private:
+  void open_log(bool append);
+  std::string dir_;
+  std::unique_ptr<io::PvdSeries> pvd_;
+  std::shared_ptr<spdlog::logger> log_;
+  std::vector<std::unique_ptr<io::CsvSeries>> csv_;
+};
+
+} // namespace froude
