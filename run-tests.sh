@@ -1,9 +1,20 @@
 #!/usr/bin/env bash
 # froude quick start, step 2: build (if needed) and run the whole test suite with ctest.
-#   ./run-tests.sh              unit tests and the coarse validations (what CI runs)
-#   ./run-tests.sh -L unit      only the fast unit tests
+#   ./run-tests.sh              unit, integration and the coarse validation tests
+#   ./run-tests.sh -L unit      only the fast unit tests (any ctest options pass through)
+#   ./run-tests.sh --sanitize   AddressSanitizer + UBSan build (build-sanitize/), short test set
+# CI (.ci/run) runs the first and the last.
 set -euo pipefail
 cd "$(dirname "$0")"
+if [ "${1:-}" = "--sanitize" ]; then
+  shift
+  cmake --preset sanitize > /dev/null
+  cmake --build --preset sanitize
+  # halt_on_error: the first report fails the test; the leak check covers the forked CLI runs too.
+  export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+  ctest --test-dir build-sanitize --output-on-failure -j2 --timeout 1500 -L "unit|integration" "$@"
+  exit
+fi
 cmake --preset release > /dev/null
 cmake --build --preset release
 ctest --test-dir build --output-on-failure -j2 --timeout 1500 "$@"

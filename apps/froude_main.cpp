@@ -1,15 +1,17 @@
-// The froude command line: `froude run`, `froude check` and `froude bench`.
+// The froude command line: `froude run`, `froude check`, `froude mesh` and `froude bench`.
 // Exit codes: 0 done, 1 internal error, 2 bad input, 3 interrupted (resumable), 4 output failed
 // (disk full), 5 the simulation went unstable (docs/running-long-jobs.md).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "froude/geometry/stl_mesh.hpp"
 #include "froude/setup/case_builder.hpp"
 #include "froude/setup/case_reader.hpp"
 #include "froude/setup/input_error.hpp"
@@ -66,14 +68,21 @@ int exit_code(froude::RunStatus s) {
   return 1;
 }
 
-int run_command(const CaseArgs& a, const std::string& out_dir, bool resume, double checkpoint_every) {
+struct CheckpointArgs {
+  bool resume = false;
+  double every = -1;        // simulated seconds; < 0: the case's
+  double wall_minutes = -1; // < 0: the case's
+};
+
+int run_command(const CaseArgs& a, const std::string& out_dir, const CheckpointArgs& ck) {
   froude::RunOptions o;
   o.source = a.source();
-  const froude::CaseConfig c = froude::parse_case(o.source.text, o.source.file, o.source.overrides);
+  froude::CaseConfig c = froude::parse_case(o.source.text, o.source.file, o.source.overrides);
+  if (ck.wall_minutes >= 0) c.checkpoints.every_wall_minutes = ck.wall_minutes;
   o.output_dir = out_dir.empty() ? (std::filesystem::path("out") / c.name).string() : out_dir;
   o.threads = a.threads;
-  o.resume = resume;
-  o.checkpoint_every = checkpoint_every;
+  o.resume = ck.resume;
+  o.checkpoint_every = ck.every;
   o.stop_requested = [] { return int(g_stop_signal); };
   install_signal_handlers();
   const froude::RunReport r = froude::run_case(c, o);
@@ -88,6 +97,27 @@ int check_command(const CaseArgs& a) {
   std::printf("%s: valid; %zu particles (%zu fluid, %zu boundary), h = %.6g m, c0 = %.4g m/s\n", a.case_file.c_str(),
               b.particles.size(), b.particles.fluid_count(), b.particles.boundary_count(), b.physics.h,
               double(b.physics.eos.c0));
+  return 0;
+}
+
+int mesh_command(const std::string& file) {
+  const froude::TriangleMesh m = froude::read_stl(file);
+  const froude::MeshProperties p = froude::mesh_properties(m);
+  std::printf("file                %s (%s STL)\n", file.c_str(), m.binary ? "binary" : "ASCII");
+  std::printf("triangles           %zu (%zu degenerate dropped)\n", m.triangles.size(), m.degenerate_dropped);
+  std::printf("vertices            %zu (after merging equal ones)\n", m.vertices.size());
+  std::printf("bounding box        [%.6g, %.6g] x [%.6g, %.6g] x [%.6g, %.6g]\n", p.lo[0], p.hi[0], p.lo[1], p.hi[1],
+              p.lo[2], p.hi[2]);
+  std::printf("surface area        %.6g\n", p.area);
+  std::printf("closed              %s (%zu open edges, %zu edges shared by more than two triangles)\n",
+              p.closed() ? "yes" : "no", p.boundary_edges, p.non_manifold_edges);
+  std::printf("oriented            %s (%zu edges walked the same way by both triangles)\n",
+              p.oriented() ? "yes" : "no", p.flipped_edges);
+  if (p.closed()) {
+    std::printf("volume              %.6g%s\n", std::abs(p.volume), p.volume < 0 ? " (normals point inwards)" : "");
+    std::printf("volume centroid     (%.6g, %.6g, %.6g)\n", p.centroid[0], p.centroid[1], p.centroid[2]);
+  }
+  std::printf("(units: those of the file)\n");
   return 0;
 }
 
@@ -121,17 +151,22 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   CaseArgs run_args, check_args, bench_args;
   std::string out_dir, json_out;
-  bool resume = false;
-  double checkpoint_every = -1;
+  CheckpointArgs ck;
   long steps = 200;
   CLI::App* run = app.add_subcommand("run", "run a case to its end time");
   run_args.add_to(run);
   run->add_option("-o,--output", out_dir, "output folder (default: out/<case name>)");
-  run->add_flag("--resume", resume, "continue from the newest valid checkpoint in the output folder");
-  run->add_option("--checkpoint-every", checkpoint_every, "checkpoint interval in simulated seconds (overrides the case)")
+  run->add_flag("--resume", ck.resume, "continue from the newest valid checkpoint in the output folder");
+  run->add_option("--checkpoint-every", ck.every, "checkpoint interval in simulated seconds (overrides the case)")
       ->check(CLI::PositiveNumber);
+  run->add_option("--checkpoint-wall-minutes", ck.wall_minutes,
+                  "checkpoint interval in wall-clock minutes, 0 = off (overrides the case)")
+      ->check(CLI::NonNegativeNumber);
   CLI::App* check = app.add_subcommand("check", "validate a case and count its particles, without running it");
   check_args.add_to(check);
+  std::string mesh_file;
+  CLI::App* mesh = app.add_subcommand("mesh", "check an STL mesh: triangles, closed, oriented, volume");
+  mesh->add_option("stl", mesh_file, "STL file (binary or ASCII)")->required();
   CLI::App* bench = app.add_subcommand("bench", "time a fixed number of steps with no output");
   bench_args.add_to(bench);
   bench->add_option("--steps", steps, "number of steps")->check(CLI::PositiveNumber);
@@ -142,8 +177,9 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    if (*run) return run_command(run_args, out_dir, resume, checkpoint_every);
+    if (*run) return run_command(run_args, out_dir, ck);
     if (*check) return check_command(check_args);
+    if (*mesh) return mesh_command(mesh_file);
     return bench_command(bench_args, steps, json_out);
   } catch (const froude::InputError& e) {
     std::fprintf(stderr, "froude: error: %s\n", e.what());

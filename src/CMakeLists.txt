@@ -14,6 +14,7 @@ add_library(froude_core
   froude/setup/box_generator.cpp
   froude/setup/case_builder.cpp
   froude/gauges/gauges.cpp
+  froude/geometry/stl_mesh.cpp
   froude/io/atomic_file.cpp
   froude/io/hdf5_archive.cpp
   froude/io/vtp_writer.cpp

@@ -35,7 +35,7 @@ Process::Process(const std::vector<std::string>& args, long file_size_limit) {
 }
 
 Process::~Process() {
-  if (pid_ > 0) {
+  if (pid_ > 0 && !ended_) {
     ::kill(pid_, SIGKILL);
     ::waitpid(pid_, nullptr, 0);
   }
@@ -43,13 +43,18 @@ Process::~Process() {
 }
 
 void Process::signal(int sig) {
-  if (pid_ > 0) ::kill(pid_, sig);
+  if (pid_ > 0 && !ended_) ::kill(pid_, sig);
+}
+
+bool Process::running() {
+  if (!ended_ && ::waitpid(pid_, &status_, WNOHANG) == pid_) ended_ = true;
+  return !ended_;
 }
 
 ProcessResult Process::wait() {
-  int status = 0;
-  ::waitpid(pid_, &status, 0);
-  pid_ = -1;
+  if (!ended_) ::waitpid(pid_, &status_, 0);
+  ended_ = true;
+  const int status = status_;
   ProcessResult r;
   if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);

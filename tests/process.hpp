@@ -21,10 +21,13 @@ public:
   explicit Process(const std::vector<std::string>& args, long file_size_limit = 0);
   ~Process();
   void signal(int sig);
+  bool running(); // false once it has ended (then wait() returns at once)
   ProcessResult wait();
 
 private:
   pid_t pid_ = -1;
+  int status_ = 0;
+  bool ended_ = false;
   std::string err_file_;
 };
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "froude/setup/input_error.hpp"
 #include "test_support.hpp"
 
 using namespace froude;
@@ -65,4 +66,53 @@ TEST(CaseReader, DefaultsDocumented) {
   EXPECT_DOUBLE_EQ(c.cfl, 0.2);
   EXPECT_EQ(c.integrator, IntegratorType::symplectic);
   EXPECT_EQ(c.diffusion, DiffusionType::fourtakas);
+}
+
+TEST(CaseReader, GuardAndCheckpointKeys) {
+  const std::string base = "geometry:\n  - fluid: {min: [0, 0], max: [1, 1]}\n";
+  const CaseConfig d = parse_case(base, "t.yaml");
+  EXPECT_TRUE(d.stop_on_density_limits); // docs/case-format.md: both default to stop
+  EXPECT_TRUE(d.stop_on_dt_below_min);
+  EXPECT_DOUBLE_EQ(d.checkpoints.every, 0);
+  EXPECT_DOUBLE_EQ(d.checkpoints.every_wall_minutes, 30);
+  EXPECT_EQ(d.checkpoints.keep, 3);
+  const CaseConfig c = parse_case(base + "guard: {density_outside_limits: exclude, dt_below_min: clamp}\n"
+                                         "checkpoints: {every: 0.5, every_wall_minutes: 0, keep: 5}\n",
+                                  "t.yaml");
+  EXPECT_FALSE(c.stop_on_density_limits);
+  EXPECT_FALSE(c.stop_on_dt_below_min);
+  EXPECT_DOUBLE_EQ(c.checkpoints.every, 0.5);
+  EXPECT_DOUBLE_EQ(c.checkpoints.every_wall_minutes, 0);
+  EXPECT_EQ(c.checkpoints.keep, 5);
+  EXPECT_FALSE(build_case(c).physics.stop_on_density_limits);
+  EXPECT_THROW(parse_case(base + "checkpoints: {keep: 0}\n", "t.yaml"), InputError);
+  EXPECT_THROW(parse_case(base + "guard: {dt_below_min: ignore}\n", "t.yaml"), InputError);
+}
+
+TEST(CaseReader, OversizedGeometryRefusedBeforeAllocating) {
+  // 1e-7 m spacing over a 1 m box: indices overflow the lattice key; 3-D at 0.2 mm: 1.25e11
+  // particles, more than 32-bit ids can number.
+  const std::string box = "geometry:\n  - fluid: {min: [0, 0], max: [1, 1]}\n";
+  try {
+    build_case(parse_case("dp: 1.0e-7\n" + box, "t.yaml"));
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("particle spacings from the lattice origin"), std::string::npos) << e.what();
+  }
+  try {
+    build_case(parse_case("dimensions: 3\ndp: 2.0e-4\ngeometry:\n  - fluid: {min: [0, 0, 0], max: [1, 1, 1]}\n", "t.yaml"));
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than the 4,294,967,295"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CaseReader, SetOverrideOnAValueIsAnInputError) {
+  // Found by fuzzing (tests/data/fuzz-regressions/README.md).
+  const std::string base = "dp: 0.1\ngeometry:\n  - fluid: {min: [0, 0], max: [1, 1]}\n";
+  EXPECT_THROW(parse_case(base, "t.yaml", {"dp.x=1"}), InputError);
+  EXPECT_THROW(parse_case(base, "t.yaml", {"geometry.x.fluid=1"}), InputError);
+  EXPECT_THROW(parse_case(base, "t.yaml", {"geometry.0.fluid.min.5=1"}), InputError);
+  EXPECT_THROW(parse_case(base, "t.yaml", {"a..b=1"}), InputError);
+  EXPECT_DOUBLE_EQ(parse_case(base, "t.yaml", {"geometry.0.fluid.max.1=2"}).geometry[0].box.max[2], 2.0);
 }

@@ -70,10 +70,10 @@ std::vector<fs::path> checkpoints(const fs::path& out) {
   return v;
 }
 
-// Waits until the run has written at least one checkpoint (or 60 s have passed).
-void wait_for_checkpoint(const fs::path& out) {
+// Waits until the run has written at least one checkpoint (or has ended, or 120 s have passed).
+void wait_for_checkpoint(const fs::path& out, Process& p) {
   const auto t0 = std::chrono::steady_clock::now();
-  while (checkpoints(out).empty() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+  while (checkpoints(out).empty() && p.running() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
 }
 
@@ -81,7 +81,7 @@ void wait_for_checkpoint(const fs::path& out) {
 // on disk (plus `delay`), and waits for the process to end.
 ProcessResult signal_after_first_checkpoint(const fs::path& out, int sig, std::chrono::milliseconds delay) {
   Process p(run_args(out, 0.4, {"--checkpoint-every", "0.05"}));
-  wait_for_checkpoint(out);
+  wait_for_checkpoint(out, p);
   std::this_thread::sleep_for(delay);
   p.signal(sig);
   return p.wait();
@@ -154,6 +154,16 @@ TEST(LongRuns, CorruptNewestCheckpointFallsBackToPrevious) {
   EXPECT_NE(r.err.find("resumed from " + all[0].string()), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(all.back().string() + ".corrupt"));
   expect_same_outputs(ref, out);
+}
+
+TEST(LongRuns, WallClockCheckpointsAndKeepLimit) {
+  // Every 0.12 s of wall time (0.002 min) during a run of about 1.5 s; only the newest 2 stay.
+  const fs::path out = test_dir("wall_clock");
+  const ProcessResult r = run_process(run_args(out, 0.2, {"--checkpoint-wall-minutes", "0.002", "--set", "checkpoints.keep=2"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("checkpoint (wall clock)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("checkpoint (end of run)"), std::string::npos) << r.err;
+  EXPECT_EQ(checkpoints(out).size(), 2u);
 }
 
 TEST(LongRuns, ResumeWithoutCheckpointStartsAtZeroWithWarning) {

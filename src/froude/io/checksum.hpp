@@ -18,7 +18,7 @@ public:
       mix(w);
     }
     std::uint64_t tail = 0;
-    std::memcpy(&tail, p + i, n - i);
+    if (n > i) std::memcpy(&tail, p + i, n - i); // (an empty range may come with a null pointer)
     mix(tail ^ (std::uint64_t(n) << 56)); // the length, so "ab" + "" differs from "a" + "b"
   }
   std::uint64_t value() const {

@@ -28,30 +28,34 @@ private:
   std::string data_;
 };
 
+template <class T> void put(char* d, T v) { std::memcpy(d, &v, sizeof v); }
+template <class T> void put3(char* d, T a, T b, T c) {
+  put(d, a);
+  put(d + sizeof(T), b);
+  put(d + 2 * sizeof(T), c);
+}
+
 } // namespace
 
 void write_vtp(const std::string& path, const ParticleStore& s, const std::vector<float>& pressure) {
   const std::size_t n = s.size();
   Appended app;
+  // The appended block is not aligned for its element types: every value goes in by memcpy.
   const std::size_t o_pos = app.add(n, 3 * sizeof(double), [&](char* d) {
-    auto* p = reinterpret_cast<double*>(d);
-    for (std::size_t i = 0; i < n; ++i) { p[3 * i] = s.x[i]; p[3 * i + 1] = s.y[i]; p[3 * i + 2] = s.z[i]; }
+    for (std::size_t i = 0; i < n; ++i) put3(d + 24 * i, s.x[i], s.y[i], s.z[i]);
   });
   const std::size_t o_vel = app.add(n, 3 * sizeof(float), [&](char* d) {
-    auto* p = reinterpret_cast<float*>(d);
-    for (std::size_t i = 0; i < n; ++i) { p[3 * i] = s.vx[i]; p[3 * i + 1] = s.vy[i]; p[3 * i + 2] = s.vz[i]; }
+    for (std::size_t i = 0; i < n; ++i) put3(d + 12 * i, s.vx[i], s.vy[i], s.vz[i]);
   });
   const std::size_t o_rho = app.add(n, sizeof(float), [&](char* d) { std::memcpy(d, s.rho.data(), n * sizeof(float)); });
   const std::size_t o_p = app.add(n, sizeof(float), [&](char* d) { std::memcpy(d, pressure.data(), n * sizeof(float)); });
   const std::size_t o_type = app.add(n, 1, [&](char* d) { std::memcpy(d, s.kind.data(), n); });
   const std::size_t o_id = app.add(n, 4, [&](char* d) { std::memcpy(d, s.id.data(), n * 4); });
   const std::size_t o_conn = app.add(n, 4, [&](char* d) {
-    auto* p = reinterpret_cast<std::uint32_t*>(d);
-    for (std::size_t i = 0; i < n; ++i) p[i] = std::uint32_t(i);
+    for (std::size_t i = 0; i < n; ++i) put(d + 4 * i, std::uint32_t(i));
   });
   const std::size_t o_off = app.add(n, 4, [&](char* d) {
-    auto* p = reinterpret_cast<std::uint32_t*>(d);
-    for (std::size_t i = 0; i < n; ++i) p[i] = std::uint32_t(i + 1);
+    for (std::size_t i = 0; i < n; ++i) put(d + 4 * i, std::uint32_t(i + 1));
   });
   std::string xml = fmt::format(
       "<?xml version=\"1.0\"?>\n"

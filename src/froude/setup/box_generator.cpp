@@ -1,8 +1,14 @@
 #include "froude/setup/box_generator.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdint>
 #include <unordered_set>
+
+#include <unistd.h>
+
+#include "froude/setup/input_error.hpp"
 
 namespace froude {
 namespace {
@@ -85,9 +91,68 @@ void for_wall_sites(const Lattice3& L, const GeometryItem& g, F&& f) {
   });
 }
 
+// Lattice sites of a box grown by `grow_lo`/`grow_hi` spacings per axis (in doubles: the
+// point is to refuse sizes before any integer could overflow).
+double site_count(const CaseConfig& c, const Box& b, const double grow_lo[3], const double grow_hi[3]) {
+  double n = 1;
+  for (int a = 0; a < 3; ++a) {
+    if (c.dim == 2 && a == 1) continue;
+    n *= std::max(0.0, std::floor((b.max[a] - b.min[a]) / c.dp + grow_lo[a] + grow_hi[a]) + 1);
+  }
+  return n;
+}
+
+// Every lattice index must fit the 21 bits per axis of site_key, and the particle count the
+// 32-bit ids and this machine's memory: refuse before allocating anything.
+void check_size(const CaseConfig& c) {
+  constexpr double kMaxIndex = double(1L << 20) - 2;
+  const char* axis[3] = {"x", "y", "z"};
+  double total = 0;
+  for (std::size_t n = 0; n < c.geometry.size(); ++n) {
+    const GeometryItem& g = c.geometry[n];
+    const double layers = g.kind == GeometryKind::wall ? g.layers : 0;
+    for (int a = 0; a < 3; ++a) {
+      if (c.dim == 2 && a == 1) continue;
+      const double lo = (g.box.min[a] - c.lattice_origin[a]) / c.dp - layers;
+      const double hi = (g.box.max[a] - c.lattice_origin[a]) / c.dp + layers;
+      if (!(std::abs(lo) < kMaxIndex && std::abs(hi) < kMaxIndex))
+        throw InputError(fmt::format("{}: key 'geometry.{}': the box lies more than {:.0f} particle spacings from the "
+                                     "lattice origin along {} (dp = {} m); use a larger dp or move lattice_origin",
+                                     c.file, n, kMaxIndex, axis[a], c.dp));
+    }
+    const double zero[3] = {0, 0, 0};
+    double out[3] = {0, 0, 0}, in[3] = {0, 0, 0};
+    for (int a = 0; a < 3; ++a) {
+      const bool lo = g.faces & kLowFace[a], hi = g.faces & kHighFace[a];
+      (g.kind == GeometryKind::wall ? out : in)[a] = (lo ? 1 : 0) + (hi ? 1 : 0);
+    }
+    if (g.kind == GeometryKind::fluid) total += site_count(c, g.box, zero, zero);
+    if (g.kind == GeometryKind::wall) {
+      for (double& v : out) v *= g.layers * 0.5;
+      total += site_count(c, g.box, out, out) - site_count(c, g.box, zero, zero);
+    }
+    if (g.kind == GeometryKind::obstacle) {
+      for (double& v : in) v *= -g.layers * 0.5;
+      total += site_count(c, g.box, zero, zero) - site_count(c, g.box, in, in);
+    }
+  }
+  if (total > 4294967295.0)
+    throw InputError(fmt::format("{}: the geometry makes about {:.3g} particles at dp = {} m, more than the 4,294,967,295 "
+                                 "a run can number",
+                                 c.file, total, c.dp));
+  // About 250 bytes per particle while the case is built (records, store, solver arrays).
+  const double need = 250.0 * total;
+  const double have = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+  if (have > 0 && need > have)
+    throw InputError(fmt::format("{}: the geometry makes about {:.3g} particles at dp = {} m, which needs about {:.3g} GB "
+                                 "of memory; this machine has {:.3g} GB",
+                                 c.file, total, c.dp, need / 1e9, have / 1e9));
+}
+
 } // namespace
 
 GeneratedParticles generate_box_particles(const CaseConfig& c) {
+  check_size(c);
   const Lattice3 L{{c.lattice_origin[0], c.lattice_origin[1], c.lattice_origin[2]},
                    c.dp, c.lattice == Lattice::centred ? 0.5 : 0.0, c.dim};
   const double tol = 1e-6 * c.dp;

@@ -15,6 +15,8 @@ struct GeneratedParticles {
   std::vector<ParticleRecord> fluid;
 };
 
+// Throws InputError, before allocating, for a geometry too large for the lattice indices, the
+// 32-bit particle ids or this machine's memory.
 GeneratedParticles generate_box_particles(const CaseConfig& c);
 
 } // namespace froude

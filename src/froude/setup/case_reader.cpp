@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -21,6 +22,16 @@ void read_point(YamlFields& f, const std::string& key, int dim, double out[3]) {
   out[2] = v[std::size_t(dim) - 1];
 }
 
+// A list index in a --set key: digits only, inside the list.
+std::size_t list_index(const YAML::Node& seq, const std::string& part, const std::string& file, const std::string& key) {
+  if (part.empty() || part.size() > 9 || part.find_first_not_of("0123456789") != std::string::npos)
+    throw InputError(fmt::format("{}: --set '{}': '{}' is a list, expected an index", file, key, part));
+  const std::size_t idx = std::stoul(part);
+  if (idx >= seq.size())
+    throw InputError(fmt::format("{}: --set '{}': index {} is past the end of the list", file, key, idx));
+  return idx;
+}
+
 void apply_override(YAML::Node& root, const std::string& file, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -35,33 +46,25 @@ void apply_override(YAML::Node& root, const std::string& file, const std::string
   std::vector<std::string> parts;
   std::stringstream ss(key);
   for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  if (key.back() == '.' || std::find(parts.begin(), parts.end(), "") != parts.end())
+    throw InputError(fmt::format("{}: --set '{}': empty part in the key", file, key));
   YAML::Node cur = root;
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node next;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const bool last = i + 1 == parts.size();
     if (cur.IsSequence()) {
-      std::size_t idx = 0;
-      try {
-        idx = std::stoul(parts[i]);
-      } catch (...) {
-        throw InputError(fmt::format("{}: --set '{}': '{}' is a list, expected an index", file, key, parts[i]));
-      }
-      if (idx >= cur.size())
-        throw InputError(fmt::format("{}: --set '{}': index {} is past the end of the list", file, key, idx));
-      next.reset(cur[idx]);
-    } else {
+      const std::size_t idx = list_index(cur, parts[i], file, key);
+      if (last) { cur[idx] = value; return; }
+      YAML::Node next = cur[idx];
+      cur.reset(next);
+    } else if (cur.IsMap() || cur.IsNull()) {
+      if (last) { cur[parts[i]] = value; return; }
       if (!cur[parts[i]]) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
-      next.reset(cur[parts[i]]);
+      YAML::Node next = cur[parts[i]];
+      cur.reset(next);
+    } else {
+      throw InputError(fmt::format("{}: --set '{}': '{}' is a value, not a section with keys", file, key,
+                                   fmt::join(parts.begin(), parts.begin() + long(i), ".")));
     }
-    cur.reset(next);
-  }
-  if (cur.IsSequence()) {
-    try {
-      cur[std::stoul(parts.back())] = value;
-    } catch (...) {
-      throw InputError(fmt::format("{}: --set '{}': expected a list index", file, key));
-    }
-  } else {
-    cur[parts.back()] = value;
   }
 }
 
@@ -275,8 +278,8 @@ CaseConfig parse_case(const std::string& yaml_text, const std::string& file,
   }
   if (!root || root.IsNull()) throw InputError(fmt::format("{}: the case file is empty", file));
   if (!root.IsMap()) throw InputError(fmt::format("{}: expected a map of keys at the top level", file));
-  for (const auto& o : overrides) apply_override(root, file, o);
   try {
+    for (const auto& o : overrides) apply_override(root, file, o);
     return parse_root(root, file);
   } catch (const YAML::Exception& e) {
     throw InputError(fmt::format("{}:{}: {}", file, e.mark.line + 1, e.msg));
