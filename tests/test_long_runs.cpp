@@ -1,8 +1,9 @@
 // Long runs that survive (issue 7): a run stopped and resumed, killed with SIGKILL, interrupted
 // with SIGTERM, or resumed past a corrupt checkpoint gives gauge CSVs and snapshot files that are
 // byte-identical to an uninterrupted run; instabilities and a full disk stop the run with a clear
-// message and exit code. The case is the 2-D dam break (cases/dambreak-2d.yaml) at dp = 0.04 m,
-// run to 0.4 s on one thread (about 3 s), as the issue's test names.
+// message and exit code. The case is the 2-D dam break (cases/dambreak-2d.yaml) at dp = 0.05 m,
+// run to 0.4 s on one thread (about 1.5 s; 20 times that in the sanitizer build), as the issue's
+// test names.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -30,7 +31,7 @@ fs::path test_dir(const std::string& name) {
 }
 
 std::vector<std::string> run_args(const fs::path& out, double end_time, std::vector<std::string> extra = {}) {
-  std::vector<std::string> a{FROUDE_BINARY, "run", froude::test::source_path("cases/dambreak-2d.yaml"), "--dp", "0.04",
+  std::vector<std::string> a{FROUDE_BINARY, "run", froude::test::source_path("cases/dambreak-2d.yaml"), "--dp", "0.05",
                              "--threads", "1", "--end-time", std::to_string(end_time), "-o", out.string()};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
@@ -157,9 +158,10 @@ TEST(LongRuns, CorruptNewestCheckpointFallsBackToPrevious) {
 }
 
 TEST(LongRuns, WallClockCheckpointsAndKeepLimit) {
-  // Every 0.12 s of wall time (0.002 min) during a run of about 1.5 s; only the newest 2 stay.
+  // Every 0.15 s of wall time (0.0025 min) during a run of about 0.4 s; only the newest 2 stay.
   const fs::path out = test_dir("wall_clock");
-  const ProcessResult r = run_process(run_args(out, 0.2, {"--checkpoint-wall-minutes", "0.002", "--set", "checkpoints.keep=2"}));
+  const ProcessResult r =
+      run_process(run_args(out, 0.1, {"--checkpoint-wall-minutes", "0.0025", "--set", "checkpoints.keep=2"}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("checkpoint (wall clock)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("checkpoint (end of run)"), std::string::npos) << r.err;
@@ -227,10 +229,10 @@ void expect_nothing_half_written(const fs::path& out) {
 }
 
 // RLIMIT_FSIZE makes a write past the limit fail (EFBIG, first a short write) as a full disk
-// would. Snapshots and checkpoints of this case are about 86 kB each.
+// would. Snapshots and checkpoints of this case are about 55 kB each.
 TEST(LongRuns, FullDiskAtFirstSnapshotStopsCleanly) {
   const fs::path out = test_dir("disk_full_snapshot");
-  const ProcessResult r = run_process(run_args(out, 0.4), 60'000);
+  const ProcessResult r = run_process(run_args(out, 0.4), 30'000);
   EXPECT_EQ(r.exit_code, 4) << r.err;
   EXPECT_NE(r.err.find("no space left"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("no checkpoint could be written either"), std::string::npos) << r.err;

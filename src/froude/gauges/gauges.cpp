@@ -16,17 +16,15 @@ void for_fluid_near(const Simulation& sim, const double p[3], F&& f) {
   const std::size_t nb = s.boundary_count();
   const double r2max = sim.params().support() * sim.params().support();
   const int ix = g.coord(0, p[0]), iy = g.dim == 3 ? g.coord(1, p[1]) : 0, iz = g.coord(2, p[2]);
-  const auto& begin = sim.fluid_cells().begin;
-  for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, g.n[2] - 1); ++z)
-    for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, g.n[1] - 1); ++y) {
-      const std::uint32_t c0 = g.index(std::max(ix - 1, 0), y, z);
-      const std::uint32_t c1 = g.index(std::min(ix + 1, g.n[0] - 1), y, z);
-      for (std::size_t b = nb + begin[c0]; b < nb + begin[c1 + 1]; ++b) {
-        const double dx = p[0] - s.x[b], dy = g.dim == 3 ? p[1] - s.y[b] : 0.0, dz = p[2] - s.z[b];
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 < r2max) f(b, std::sqrt(r2));
-      }
+  for_each_neighbour_row(g, ix, iy, iz, sim.fluid_cells().begin.data(), nb,
+                         [&](std::size_t b0, std::size_t b1, const double* sh) {
+    for (std::size_t b = b0; b < b1; ++b) {
+      if (s.kind[b] != std::uint8_t(ParticleKind::fluid)) continue; // not open-boundary buffers
+      const double dx = p[0] - s.x[b] - sh[0], dy = g.dim == 3 ? p[1] - s.y[b] - sh[1] : 0.0, dz = p[2] - s.z[b] - sh[2];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 < r2max) f(b, std::sqrt(r2));
     }
+  });
 }
 
 float kernel_w(const PhysicsParams& prm, float r) {
@@ -45,6 +43,23 @@ public:
 
 private:
   double at_[3];
+};
+
+// One component of the kernel-interpolated (Shepard) fluid velocity at a point; 0 where dry.
+class VelocityGauge final : public Gauge {
+public:
+  explicit VelocityGauge(const GaugeSpec& g)
+      : Gauge(g.name, std::string("u") + "xyz"[g.component] + "_mps", g.interval), component_(g.component) {
+    for (int a = 0; a < 3; ++a) at_[a] = g.point[a];
+  }
+  double sample(const Simulation& sim) const override {
+    const PointSample s = sample_point(sim, at_);
+    return s.fraction > 0.1 ? s.velocity[component_] : 0.0;
+  }
+
+private:
+  double at_[3];
+  int component_;
 };
 
 class LevelGauge final : public Gauge {
@@ -160,6 +175,9 @@ std::vector<std::unique_ptr<Gauge>> make_gauges(const CaseConfig& c, const Built
       break;
     case GaugeKind::max_velocity:
       out.push_back(std::make_unique<MaxVelocityGauge>(g));
+      break;
+    case GaugeKind::velocity:
+      out.push_back(std::make_unique<VelocityGauge>(g));
       break;
     }
   }

@@ -2,18 +2,29 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace froude {
 
-CellGrid CellGrid::make(int dim, const double lo[3], const double hi[3], double cell_size) {
+CellGrid CellGrid::make(int dim, const double lo[3], const double hi[3], double min_cell, const bool periodic[3]) {
   CellGrid g;
   g.dim = dim;
-  g.cell_size = cell_size;
-  g.inv_cell = 1.0 / cell_size;
   for (int a = 0; a < 3; ++a) {
     g.origin[a] = lo[a];
     const bool used = a != 1 || dim == 3;
-    g.n[a] = used ? std::max(1, int(std::ceil((hi[a] - lo[a]) / cell_size))) : 1;
+    const double len = hi[a] - lo[a];
+    g.periodic[a] = used && periodic && periodic[a];
+    if (g.periodic[a]) {
+      // Whole cells over the period, so the seam falls on a cell face.
+      g.n[a] = int(std::floor(len / min_cell * (1 + 1e-12)));
+      if (g.n[a] < 3) throw std::invalid_argument("periodic axis shorter than three cells");
+      g.cell[a] = len / g.n[a];
+      g.period[a] = len;
+    } else {
+      g.n[a] = used ? std::max(1, int(std::ceil(len / min_cell))) : 1;
+      g.cell[a] = min_cell;
+    }
+    g.inv_cell[a] = 1.0 / g.cell[a];
   }
   return g;
 }

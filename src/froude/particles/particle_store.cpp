@@ -5,8 +5,13 @@
 namespace froude {
 
 ParticleStore::ParticleStore(const std::vector<ParticleRecord>& boundary,
-                             const std::vector<ParticleRecord>& fluid)
+                             const std::vector<ParticleRecord>& fluid, bool wall_surfaces)
     : n_boundary_(boundary.size()) {
+  if (wall_surfaces)
+    for (const auto& r : boundary) {
+      wall_nx.push_back(r.wall_normal[0]); wall_ny.push_back(r.wall_normal[1]);
+      wall_nz.push_back(r.wall_normal[2]); wall_dist.push_back(r.wall_dist);
+    }
   const std::size_t n = boundary.size() + fluid.size();
   x.reserve(n); y.reserve(n); z.reserve(n);
   vx.reserve(n); vy.reserve(n); vz.reserve(n); rho.reserve(n);
@@ -33,6 +38,8 @@ void ParticleStore::permute(std::size_t begin, std::span<const std::uint32_t> pe
   gather_range(vy, begin, perm, scratch); gather_range(vz, begin, perm, scratch);
   gather_range(rho, begin, perm, scratch); gather_range(id, begin, perm, scratch);
   gather_range(kind, begin, perm, scratch);
+  if (!wall_nx.empty() && begin + perm.size() <= n_boundary_)
+    for (auto* v : {&wall_nx, &wall_ny, &wall_nz, &wall_dist}) gather_range(*v, begin, perm, scratch);
 }
 
 void ParticleStore::truncate_fluid(std::size_t count) {
@@ -52,6 +59,8 @@ void ParticleStore::set_boundary_count(std::size_t nb) {
   for (std::size_t len : {y.size(), z.size(), vx.size(), vy.size(), vz.size(), rho.size(), id.size(), kind.size()})
     if (len != n) throw std::invalid_argument("particle arrays differ in length");
   if (nb > n) throw std::invalid_argument("boundary count exceeds the particle count");
+  for (std::size_t len : {wall_nx.size(), wall_ny.size(), wall_nz.size(), wall_dist.size()})
+    if (len != 0 && len != nb) throw std::invalid_argument("wall surface arrays differ from the boundary count");
   n_boundary_ = nb;
 }
 

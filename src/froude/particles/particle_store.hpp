@@ -17,6 +17,10 @@ struct ParticleRecord {
   float vx = 0, vy = 0, vz = 0;
   float rho = 0;
   ParticleKind kind = ParticleKind::fluid;
+  // Walls: unit normal of the wall surface pointing into the fluid, and the particle's distance
+  // behind that surface (0, 0, 0 / 0 where no single face applies, e.g. corners).
+  float wall_normal[3] = {0, 0, 0};
+  float wall_dist = 0;
 };
 
 // Raw views handed to the loops (no ownership, no bounds).
@@ -40,8 +44,10 @@ void gather_range(std::vector<T>& v, std::size_t begin, std::span<const std::uin
 
 class ParticleStore {
 public:
-  // Builds the store from boundary and fluid records; ids are assigned in that order.
-  ParticleStore(const std::vector<ParticleRecord>& boundary, const std::vector<ParticleRecord>& fluid);
+  // Builds the store from boundary and fluid records; ids are assigned in that order. With
+  // wall_surfaces, the walls' normals and distances are kept too (for the no-slip extrapolation).
+  ParticleStore(const std::vector<ParticleRecord>& boundary, const std::vector<ParticleRecord>& fluid,
+                bool wall_surfaces = false);
   ParticleStore() = default;
 
   std::size_t size() const { return x.size(); }
@@ -68,6 +74,8 @@ public:
   std::vector<float> vx, vy, vz, rho;
   std::vector<std::uint32_t> id;
   std::vector<std::uint8_t> kind;
+  // Per wall particle (size boundary_count(), or empty when not needed): see ParticleRecord.
+  std::vector<float> wall_nx, wall_ny, wall_nz, wall_dist;
 
 private:
   std::size_t n_boundary_ = 0;

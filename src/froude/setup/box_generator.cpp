@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <unordered_set>
@@ -76,18 +77,31 @@ void for_wall_sites(const Lattice3& L, const GeometryItem& g, F&& f) {
   }
   for_sites(L, lo, hi, [&](long i, long j, long k, double x, double y, double z) {
     const double p[3] = {x, y, z};
-    bool in_slab = false;
-    for (int a = 0; a < 3 && !in_slab; ++a) {
+    // The slabs (faces) this site belongs to; with exactly one, its normal and depth are those of
+    // that face. Normals point into the fluid: out of the box for obstacles, into it for walls.
+    int slabs = 0;
+    float normal[3] = {0, 0, 0};
+    float depth = 0;
+    for (int a = 0; a < 3; ++a) {
       if (L.dim == 2 && a == 1) continue;
-      if (outward) {
-        in_slab = ((g.faces & kLowFace[a]) && p[a] < g.box.min[a] + half) ||
-                  ((g.faces & kHighFace[a]) && p[a] > g.box.max[a] - half);
-      } else {
-        in_slab = ((g.faces & kLowFace[a]) && p[a] < g.box.min[a] + thick - half) ||
-                  ((g.faces & kHighFace[a]) && p[a] > g.box.max[a] - thick + half);
+      const bool low = outward ? (g.faces & kLowFace[a]) && p[a] < g.box.min[a] + half
+                               : (g.faces & kLowFace[a]) && p[a] < g.box.min[a] + thick - half;
+      const bool high = outward ? (g.faces & kHighFace[a]) && p[a] > g.box.max[a] - half
+                                : (g.faces & kHighFace[a]) && p[a] > g.box.max[a] - thick + half;
+      if (low) {
+        ++slabs;
+        normal[a] = outward ? 1.f : -1.f;
+        depth = float(outward ? g.box.min[a] - p[a] : p[a] - g.box.min[a]);
+      }
+      if (high) {
+        ++slabs;
+        normal[a] = outward ? -1.f : 1.f;
+        depth = float(outward ? p[a] - g.box.max[a] : g.box.max[a] - p[a]);
       }
     }
-    if (in_slab) f(i, j, k, x, y, z);
+    if (slabs == 0) return;
+    if (slabs > 1) { normal[0] = normal[1] = normal[2] = 0.f; depth = 0.f; }
+    f(i, j, k, x, y, z, normal, std::max(depth, 0.f));
   });
 }
 
@@ -151,6 +165,16 @@ void check_size(const CaseConfig& c) {
 
 } // namespace
 
+// Along a periodic axis only [lo, hi) holds particles: a site at hi or beyond is the image of
+// one at the other end.
+bool outside_period(const CaseConfig& c, double x, double y, double z, double tol) {
+  if (!c.domain) return false;
+  const double p[3] = {x, y, z};
+  for (int a = 0; a < 3; ++a)
+    if (c.domain->periodic[a] && (p[a] < c.domain->lo[a] - tol || p[a] >= c.domain->hi[a] - tol)) return true;
+  return false;
+}
+
 GeneratedParticles generate_box_particles(const CaseConfig& c) {
   check_size(c);
   const Lattice3 L{{c.lattice_origin[0], c.lattice_origin[1], c.lattice_origin[2]},
@@ -165,10 +189,12 @@ GeneratedParticles generate_box_particles(const CaseConfig& c) {
   std::unordered_set<std::uint64_t> wall_sites;
   for (const auto& g : c.geometry) {
     if (g.kind != GeometryKind::wall && g.kind != GeometryKind::obstacle) continue;
-    for_wall_sites(L, g, [&](long i, long j, long k, double x, double y, double z) {
-      if (in_void(x, y, z) || !wall_sites.insert(site_key(i, j, k)).second) return;
+    for_wall_sites(L, g, [&](long i, long j, long k, double x, double y, double z, const float* normal, float depth) {
+      if (in_void(x, y, z) || outside_period(c, x, y, z, tol) || !wall_sites.insert(site_key(i, j, k)).second) return;
       ParticleRecord r;
       r.x = x; r.y = y; r.z = z;
+      for (int a = 0; a < 3; ++a) r.wall_normal[a] = normal[a];
+      r.wall_dist = depth;
       r.rho = float(c.rho0);
       r.kind = ParticleKind::fixed_wall;
       out.walls.push_back(r);
@@ -179,7 +205,7 @@ GeneratedParticles generate_box_particles(const CaseConfig& c) {
     if (g.kind != GeometryKind::fluid) continue;
     for_sites(L, g.box.min, g.box.max, [&](long i, long j, long k, double x, double y, double z) {
       const std::uint64_t key = site_key(i, j, k);
-      if (wall_sites.count(key) || in_void(x, y, z)) return;
+      if (wall_sites.count(key) || in_void(x, y, z) || outside_period(c, x, y, z, tol)) return;
       for (const auto& o : c.geometry)
         if (o.kind == GeometryKind::obstacle && inside(o.box, x, y, z, c.dim, -tol)) return;
       if (!fluid_sites.insert(key).second) return;

@@ -54,6 +54,7 @@ PhysicsParams derive_physics(const CaseConfig& c, double depth) {
   p.nu = float(c.nu);
   p.wall_viscosity_factor = float(c.wall_viscosity_factor);
   p.eta2 = float(0.01 * p.h * p.h);
+  p.morris_no_slip = c.morris_no_slip && c.viscosity == ViscosityType::laminar;
   p.diffusion = c.diffusion;
   p.delta = float(c.delta);
   p.diffusion_with_walls = c.diffusion_with_walls;
@@ -97,6 +98,25 @@ Domain default_domain(const CaseConfig& c, const GeneratedParticles& g, double h
   return d;
 }
 
+// A period must hold a whole number of particle spacings (or the lattice would not join at the
+// seam) and at least three neighbour cells.
+void check_periodic(const CaseConfig& c, const PhysicsParams& p, const Domain& d) {
+  const char* axis[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    if (!d.periodic[a]) continue;
+    const double len = d.hi[a] - d.lo[a];
+    const double k = len / c.dp;
+    if (std::fabs(k - std::round(k)) > 1e-6 * std::max(1.0, k))
+      throw InputError(fmt::format("{}: key 'periodic': the domain's length along {} ({} m) must be a whole number of "
+                                   "particle spacings (dp = {} m)",
+                                   c.file, axis[a], len, c.dp));
+    if (len < 3 * p.min_cell_side() * (1 - 1e-12))
+      throw InputError(fmt::format("{}: key 'periodic': the domain's length along {} ({} m) must be at least three "
+                                   "neighbour cells, {:.6g} m (3 x 1.04 x 2h)",
+                                   c.file, axis[a], len, 3 * p.min_cell_side()));
+  }
+}
+
 } // namespace
 
 BuiltCase build_case(const CaseConfig& c) {
@@ -111,7 +131,8 @@ BuiltCase build_case(const CaseConfig& c) {
   if (c.hydrostatic_fluid) set_hydrostatic(b.physics, b.fluid.z_surface, g.fluid);
   if (c.hydrostatic_walls) set_hydrostatic(b.physics, b.fluid.z_surface, g.walls);
   b.domain = c.domain ? *c.domain : default_domain(c, g, b.physics.h);
-  b.particles = ParticleStore(g.walls, g.fluid);
+  check_periodic(c, b.physics, b.domain);
+  b.particles = ParticleStore(g.walls, g.fluid, b.physics.morris_no_slip);
   return b;
 }
 

@@ -28,12 +28,12 @@ struct GeometryItem {
   double velocity[3] = {0, 0, 0}; // fluid: initial velocity
 };
 
-enum class GaugeKind { pressure, level, front, max_velocity };
+enum class GaugeKind { pressure, level, front, max_velocity, velocity };
 
 struct GaugeSpec {
   std::string name;
   GaugeKind kind = GaugeKind::pressure;
-  double point[3] = {0, 0, 0};  // pressure: sample point; level: x (and y) of the vertical line
+  double point[3] = {0, 0, 0};  // pressure, velocity: sample point; level: x (and y) of the vertical line
   double normal[3] = {0, 0, 0}; // pressure: unit normal into the fluid when the point is on a wall
   double offset = -1;           // pressure: distance along normal (m); < 0 means dp
   double z_min = 0, z_max = 0;  // level: extent of the line (derived when not given)
@@ -41,6 +41,7 @@ struct GaugeSpec {
   double spacing = -1;          // level: sample spacing (m); < 0 means dp / 2
   double x_origin = 0;          // front: reported x is measured from here
   bool x_origin_set = false;
+  int component = 0;            // velocity: 0, 1, 2 for x, y, z
   double interval = 0;          // sampling interval (s); 0 = every step
 };
 
@@ -78,6 +79,7 @@ struct CaseConfig {
   double alpha = 0.01;
   double nu = 1e-6;
   double wall_viscosity_factor = 1.0;
+  bool morris_no_slip = true;    // physics.wall_no_slip: morris | dbc
   DiffusionType diffusion = DiffusionType::fourtakas;
   double delta = 0.1;
   bool diffusion_with_walls = false;

@@ -136,7 +136,7 @@ GaugeSpec read_gauge(const CaseConfig& c, const YAML::Node& node, const std::str
   if (g.name.empty() || g.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") != std::string::npos)
     f.fail("name", "a name of letters, digits, '_', '-' or '.'");
   if (!names.insert(g.name).second) f.fail("name", "a name not used by another gauge");
-  const std::string type = f.choice("type", "", {"pressure", "level", "front", "max_velocity"});
+  const std::string type = f.choice("type", "", {"pressure", "level", "front", "max_velocity", "velocity"});
   g.interval = f.non_negative("interval", 0);
   if (type == "pressure") {
     g.kind = GaugeKind::pressure;
@@ -158,6 +158,13 @@ GaugeSpec read_gauge(const CaseConfig& c, const YAML::Node& node, const std::str
     if (f.has("z_max")) { g.z_max = f.number("z_max", 0); g.z_max_set = true; }
     if (g.z_min_set && g.z_max_set && !(g.z_max > g.z_min)) f.fail("z_max", "a value above z_min");
     g.spacing = f.number("spacing", -1);
+  } else if (type == "velocity") {
+    g.kind = GaugeKind::velocity;
+    read_point(f, "point", c.dim, g.point);
+    if (!inside_domain(c, g.point)) f.fail("point", "a point inside the domain");
+    const std::string comp = f.choice("component", "x", c.dim == 3 ? std::vector<std::string>{"x", "y", "z"}
+                                                                    : std::vector<std::string>{"x", "z"});
+    g.component = comp == "x" ? 0 : comp == "y" ? 1 : 2;
   } else if (type == "front") {
     g.kind = GaugeKind::front;
     if (f.has("x_origin")) { g.x_origin = f.number("x_origin", 0); g.x_origin_set = true; }
@@ -186,6 +193,7 @@ void read_physics(CaseConfig& c, const YAML::Node& node) {
   c.alpha = f.non_negative("alpha", 0.01);
   c.nu = f.non_negative("nu", 1e-6);
   c.wall_viscosity_factor = f.non_negative("wall_viscosity_factor", 1.0);
+  c.morris_no_slip = f.choice("wall_no_slip", "morris", {"morris", "dbc"}) == "morris";
   const std::string ddt = f.choice("density_diffusion", "fourtakas", {"fourtakas", "molteni-colagrossi", "none"});
   c.diffusion = ddt == "fourtakas" ? DiffusionType::fourtakas
               : ddt == "none"      ? DiffusionType::none
@@ -244,6 +252,14 @@ CaseConfig parse_root(const YAML::Node& root, const std::string& file) {
       if (!(dom.hi[a] > dom.lo[a])) d.fail("max", "a corner above 'min' on every axis");
     d.reject_unknown();
     c.domain = dom;
+  }
+  if (f.has("periodic")) {
+    if (!c.domain) f.fail("periodic", "a 'domain' too: the period is its extent along each periodic axis");
+    for (const auto& axis : f.texts("periodic")) {
+      const int a = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
+      if (a < 0 || (a == 1 && c.dim == 2)) f.fail("periodic", c.dim == 2 ? "axes among x, z" : "axes among x, y, z");
+      c.domain->periodic[a] = true;
+    }
   }
   if (f.has("physics")) read_physics(c, f.child("physics"));
   else read_physics(c, YAML::Node(YAML::NodeType::Map));

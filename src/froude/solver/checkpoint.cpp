@@ -16,7 +16,7 @@ namespace froude {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr std::uint32_t kFormatVersion = 1;
+constexpr std::uint32_t kFormatVersion = 2; // 2: wall surfaces, open-boundary state
 constexpr const char* kFormatName = "froude-checkpoint";
 
 std::string join_lines(const std::vector<std::string>& v) {
@@ -51,6 +51,10 @@ void visit_state(Ar& ar, Store& s, Clock& c, History& h, Schedule& sc, std::stri
   ar.array("particles/rho", s.rho);
   ar.array("particles/id", s.id);
   ar.array("particles/kind", s.kind);
+  ar.array("particles/wall_nx", s.wall_nx);
+  ar.array("particles/wall_ny", s.wall_ny);
+  ar.array("particles/wall_nz", s.wall_nz);
+  ar.array("particles/wall_dist", s.wall_dist);
   ar.array("verlet/vx", h.vx);
   ar.array("verlet/vy", h.vy);
   ar.array("verlet/vz", h.vz);

@@ -24,6 +24,9 @@ struct PhysicsParams {
   float nu = 1e-6f;               // laminar kinematic viscosity (m^2/s)
   float wall_viscosity_factor = 1.f; // scales viscous terms between fluid and walls
   float eta2 = 0.f;               // 0.01 h^2
+  // Laminar viscosity against walls: extrapolate the wall velocity behind the surface (Morris,
+  // Fox and Zhu 1997) instead of using the wall particle's own velocity (plain DBC).
+  bool morris_no_slip = true;
 
   DiffusionType diffusion = DiffusionType::fourtakas;
   float delta = 0.1f;
@@ -43,6 +46,9 @@ struct PhysicsParams {
   bool stop_on_dt_below_min = true;
 
   double support() const { return 2.0 * h; }
+  // Neighbour cell side: the support plus a 4 % skin, so the structure built at the end of a step
+  // still finds every pair in the Symplectic corrector (particles move by at most dt/2 |v| there).
+  double min_cell_side() const { return support() * 1.04; }
 };
 
 } // namespace froude

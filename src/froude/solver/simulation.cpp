@@ -16,10 +16,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Cell side = kernel support plus a skin, so the neighbour structure built at the end of a step
-// still finds every pair in the Symplectic corrector (particles move by at most dt/2 |v| there).
-constexpr double kSkinFraction = 0.04;
-
 // Why a fluid particle is flagged after a step (exclude_); any non-zero value takes it out of the
 // neighbour structure, and the two last ones stop the run when the guard says so.
 enum Flag : std::uint8_t { keep = 0, outside_domain = 1, density_limits = 2, non_finite = 3 };
@@ -45,9 +41,8 @@ Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Doma
     vx0_ = std::move(history.vx); vy0_ = std::move(history.vy); vz0_ = std::move(history.vz);
     rho0_ = std::move(history.rho);
   }
-  const double cell = prm_.support() * (1.0 + kSkinFraction);
-  skin_ = cell - prm_.support();
-  grid_ = CellGrid::make(prm_.dim, domain_.lo, domain_.hi, cell);
+  grid_ = CellGrid::make(prm_.dim, domain_.lo, domain_.hi, prm_.min_cell_side(), domain_.periodic);
+  skin_ = prm_.min_cell_side() - prm_.support(); // periodic cells may be larger: this is the least
   // Walls are fixed: sort them by cell once.
   CellSorter wall_sorter;
   const std::size_t nb = store_.boundary_count();
@@ -71,8 +66,9 @@ void Simulation::flag_excluded() {
     const bool finite = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.z[i]) &&
                         std::isfinite(p.vx[i]) && std::isfinite(p.vy[i]) && std::isfinite(p.vz[i]) &&
                         std::isfinite(p.rho[i]);
-    const bool inside = p.x[i] >= d.lo[0] && p.x[i] <= d.hi[0] && p.z[i] >= d.lo[2] &&
-                        p.z[i] <= d.hi[2] && (!three || (p.y[i] >= d.lo[1] && p.y[i] <= d.hi[1]));
+    const bool inside = (d.periodic[0] || (p.x[i] >= d.lo[0] && p.x[i] <= d.hi[0])) &&
+                        (d.periodic[2] || (p.z[i] >= d.lo[2] && p.z[i] <= d.hi[2])) &&
+                        (!three || d.periodic[1] || (p.y[i] >= d.lo[1] && p.y[i] <= d.hi[1]));
     const bool rho_ok = p.rho[i] >= rmin && p.rho[i] <= rmax;
     const Flag f = !finite ? non_finite : !rho_ok ? density_limits : !inside ? outside_domain : keep;
     exclude_[i - nb] = f;
@@ -81,6 +77,19 @@ void Simulation::flag_excluded() {
 #pragma omp parallel for schedule(static) reduction(| : bad)
   for (std::size_t i = 0; i < nb; ++i) bad |= int(!std::isfinite(p.rho[i]));
   if (bad) report_first_flagged();
+}
+
+void Simulation::wrap_periodic() {
+  const std::size_t nb = store_.boundary_count(), n = store_.size();
+  double* pos[3] = {store_.x.data(), store_.y.data(), store_.z.data()};
+  for (int a = 0; a < 3; ++a) {
+    if (!grid_.periodic[a]) continue;
+    const double lo = domain_.lo[a], hi = domain_.hi[a], len = hi - lo;
+    double* q = pos[a];
+    // A particle moves far less than a period per step: one shift brings it back.
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = nb; i < n; ++i) q[i] += q[i] < lo ? len : (q[i] >= hi ? -len : 0.0);
+  }
 }
 
 void Simulation::report_first_flagged() {
@@ -164,7 +173,8 @@ void Simulation::compute_forces() {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) press[i] = eos.pressure(rho[i]);
   cpu::InteractionInput in{store_.view(), press_.data(), store_.boundary_count(), n,
-                           &fluid_cells_, &wall_cells_, &grid_};
+                           &fluid_cells_, &wall_cells_, &grid_,
+                           {store_.wall_nx.data(), store_.wall_ny.data(), store_.wall_nz.data(), store_.wall_dist.data()}};
   stats_ = cpu::compute_interactions(isa_, prm_, in, {ax_.data(), ay_.data(), az_.data(), drho_.data()});
   interactions_ += stats_.pairs;
   phase_.forces += seconds_since(t0);
@@ -331,6 +341,7 @@ void Simulation::step() {
   if (instability_) return; // the step was not taken
   time_ += dt_;
   ++steps_;
+  wrap_periodic();
   flag_excluded();
   if (instability_) return; // keep the offending particles for the report
   sort_fluid();

@@ -14,9 +14,12 @@
 
 namespace froude {
 
+// The region the particles live in. Fluid leaving it along a non-periodic axis is excluded;
+// along a periodic axis it re-enters on the other side (the period is hi - lo).
 struct Domain {
   double lo[3] = {0, 0, 0};
   double hi[3] = {1, 1, 1};
+  bool periodic[3] = {false, false, false};
 };
 
 // Wall-clock seconds spent in each phase of the step loop.
@@ -92,6 +95,7 @@ private:
   double compute_dt() const;
   void symplectic_step();
   void verlet_step();
+  void wrap_periodic();
   void flag_excluded();
   void report_first_flagged();
   void report_dt_below_min(double dt);

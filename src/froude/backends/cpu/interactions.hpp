@@ -11,6 +11,14 @@
 
 namespace froude::cpu {
 
+// Wall normals and depths behind the surface, per wall particle (for the Morris no-slip).
+struct WallSurfaceView {
+  const float* nx = nullptr;
+  const float* ny = nullptr;
+  const float* nz = nullptr;
+  const float* dist = nullptr;
+};
+
 struct InteractionInput {
   ParticleView p;
   const float* press;             // pressure of every particle
@@ -19,6 +27,7 @@ struct InteractionInput {
   const CellRanges* fluid_cells;   // ranges are offsets from n_boundary
   const CellRanges* wall_cells;    // ranges are offsets from 0
   const CellGrid* grid;
+  WallSurfaceView walls;           // set when PhysicsParams::morris_no_slip (laminar viscosity)
 };
 
 struct InteractionOutput {

@@ -12,35 +12,12 @@
 namespace froude::cpu::FROUDE_ISA_NS {
 namespace {
 
-// Calls visit(first, last) for the contiguous index ranges (one per cell row ix-1..ix+1) of the
-// cells around cell `c`; `ranges` offsets are shifted by `base`.
-template <int Dim, class Visit>
-inline void for_each_neighbour_row(const CellGrid& g, std::uint32_t c, const CellRanges& ranges,
-                                   std::size_t base, Visit&& visit) {
-  const int nx = g.n[0], ny = g.n[1], nz = g.n[2];
-  const int ix = int(c % std::uint32_t(nx));
-  const int rest = int(c / std::uint32_t(nx));
-  const int iy = rest % ny;
-  const int iz = rest / ny;
-  const int x0 = std::max(ix - 1, 0), x1 = std::min(ix + 1, nx - 1);
-  const std::uint32_t* begin = ranges.begin.data();
-  for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, nz - 1); ++z) {
-    const int ylo = Dim == 3 ? std::max(iy - 1, 0) : 0;
-    const int yhi = Dim == 3 ? std::min(iy + 1, ny - 1) : 0;
-    for (int y = ylo; y <= yhi; ++y) {
-      const std::uint32_t row = std::uint32_t(nx * (y + ny * z));
-      const std::uint32_t first = begin[row + std::uint32_t(x0)];
-      const std::uint32_t last = begin[row + std::uint32_t(x1) + 1];
-      if (first < last) visit(base + first, base + last);
-    }
-  }
-}
-
 struct Constants {
-  float r2max, eta2, h, c0, alpha, nu, wall_visc, dhc2, rho0, inv_b, inv_gamma;
+  float r2max, eta2, h, c0, alpha, nu, wall_visc, dhc2, rho0, inv_b, inv_gamma, dp;
   float m_fluid, m_wall;
   float g[3];
   bool laminar;
+  bool morris; // laminar + extrapolated wall velocity (wall surface data present)
   DiffusionType diffusion;
   bool diffusion_with_walls;
 };
@@ -63,6 +40,8 @@ Constants make_constants(const PhysicsParams& prm) {
   k.m_wall = prm.mass_boundary;
   for (int a = 0; a < 3; ++a) k.g[a] = prm.gravity[a];
   k.laminar = prm.viscosity == ViscosityType::laminar;
+  k.morris = k.laminar && prm.morris_no_slip;
+  k.dp = float(prm.dp);
   k.diffusion = prm.diffusion;
   k.diffusion_with_walls = prm.diffusion_with_walls;
   return k;
@@ -76,15 +55,17 @@ constexpr std::size_t kPad = 16;
 
 struct Block {
   std::vector<float> x, y, z, vx, vy, vz, rho, p;
+  std::vector<float> nx, ny, nz, d; // wall blocks with the Morris no-slip: wall normal and depth
   std::size_t n = 0;
 
   void clear() { n = 0; }
   void reserve(std::size_t m) {
     if (x.size() >= m) return;
-    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &rho, &p}) v->resize(m);
+    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &rho, &p, &nx, &ny, &nz, &d}) v->resize(m);
   }
   void push(float px, float py, float pz, float pvx, float pvy, float pvz, float prho, float pp) {
     x[n] = px; y[n] = py; z[n] = pz; vx[n] = pvx; vy[n] = pvy; vz[n] = pvz; rho[n] = prho; p[n] = pp;
+    nx[n] = ny[n] = nz[n] = d[n] = 0.f;
     ++n;
   }
   void pad(float rho0) {
@@ -95,14 +76,24 @@ struct Block {
 };
 
 template <int Dim>
-void fill_block(Block& blk, const CellGrid& g, std::uint32_t c, const CellRanges& ranges, std::size_t base,
-                const ParticleView& p, const float* press, const double o[3], float rho0) {
+void fill_block(Block& blk, const CellGrid& g, const int ic[3], const CellRanges& ranges, std::size_t base,
+                const ParticleView& p, const float* press, const double o[3], float rho0,
+                const WallSurfaceView* surf = nullptr) {
   blk.clear();
-  for_each_neighbour_row<Dim>(g, c, ranges, base, [&](std::size_t b0, std::size_t b1) {
+  for_each_neighbour_row(g, ic[0], ic[1], ic[2], ranges.begin.data(), base,
+                         [&](std::size_t b0, std::size_t b1, const double* sh) {
+    // The origin moved by the periodic shift: one subtraction per particle, as without.
+    const double ox = o[0] - sh[0], oy = o[1] - sh[1], oz = o[2] - sh[2];
     blk.reserve(blk.n + (b1 - b0) + kPad);
-    for (std::size_t b = b0; b < b1; ++b)
-      blk.push(float(p.x[b] - o[0]), Dim == 3 ? float(p.y[b] - o[1]) : 0.f, float(p.z[b] - o[2]), p.vx[b],
+    for (std::size_t b = b0; b < b1; ++b) {
+      blk.push(float(p.x[b] - ox), Dim == 3 ? float(p.y[b] - oy) : 0.f, float(p.z[b] - oz), p.vx[b],
                Dim == 3 ? p.vy[b] : 0.f, p.vz[b], p.rho[b], press[b]);
+      if (surf) {
+        const std::size_t j = blk.n - 1;
+        blk.nx[j] = surf->nx[b]; blk.ny[j] = Dim == 3 ? surf->ny[b] : 0.f;
+        blk.nz[j] = surf->nz[b]; blk.d[j] = surf->dist[b];
+      }
+    }
   });
   blk.pad(rho0);
 }
@@ -114,8 +105,13 @@ struct Sums {
 
 // Contributions of a block of neighbours to fluid particle a (position relative to the same
 // corner). FromWall selects the wall mass and viscosity factor and drops density diffusion
-// unless diffusion_with_walls is set.
-template <int Dim, bool FromWall, class Kernel>
+// unless diffusion_with_walls is set. NoSlip (walls only) scales the laminar term's velocity
+// difference by Morris et al.'s (1997) beta = 1 + min(4, d_b / d_a): the wall velocity
+// extrapolated behind the surface (d: distances to the wall surface, from the block's normal and
+// depth). Morris capped beta at 1.5; with several wall layers the ratio reaches 7 for the first
+// fluid row and that cap leaves 4 % slip error in Poiseuille flow at 40 particles across, the cap
+// of 5 used here 1.7 % (docs/validation.md).
+template <int Dim, bool FromWall, bool NoSlip, class Kernel>
 inline void fluid_from_block(const Constants& k, const Kernel& kern, const Block& blk, float xa, float ya,
                              float za, float vxa, float vya, float vza, float rhoa, float pa, Sums& s) {
   const float mb = FromWall ? k.m_wall : k.m_fluid;
@@ -131,6 +127,9 @@ inline void fluid_from_block(const Constants& k, const Kernel& kern, const Block
   const float* __restrict bz = blk.z.data(); const float* __restrict bvx = blk.vx.data();
   const float* __restrict bvy = blk.vy.data(); const float* __restrict bvz = blk.vz.data();
   const float* __restrict brho = blk.rho.data(); const float* __restrict bp = blk.p.data();
+  const float* __restrict bnx = blk.nx.data(); const float* __restrict bny = blk.ny.data();
+  const float* __restrict bnz = blk.nz.data(); const float* __restrict bd = blk.d.data();
+  const float dmin = 0.05f * k.dp; // d_a floor: a particle at (or behind) the surface gets beta = 1.5
   const Kernel kl = kern;
   const float r2max = k.r2max, eta2 = k.eta2, h = k.h, alpha = k.alpha, c0 = k.c0, nu = k.nu, dhc2 = k.dhc2;
   const float rho0 = k.rho0, inv_b = k.inv_b, inv_gamma = k.inv_gamma, gx = k.g[0], gy = k.g[1], gz = k.g[2];
@@ -156,7 +155,12 @@ inline void fluid_from_block(const Constants& k, const Kernel& kern, const Block
     const float coef = sph::pressure_coefficient(pa, bp[j], rhoa, rhob, mb) +
                        w_art * sph::artificial_viscosity_coefficient(vr, r2, eta2, h, alpha, c0,
                                                                      0.5f * (rhoa + rhob), mb);
-    const float lc = w_lam * sph::laminar_viscosity_coefficient(r2, eta2, fw, nu, rhoa, rhob, mb);
+    float beta = 1.f;
+    if constexpr (NoSlip) {
+      const float da = dx * bnx[j] + dy * bny[j] + dz * bnz[j] - bd[j];
+      beta = 1.f + std::min(4.f, bd[j] / std::max(da, dmin));
+    }
+    const float lc = w_lam * beta * sph::laminar_viscosity_coefficient(r2, eta2, fw, nu, rhoa, rhob, mb);
     sx += coef * fw * dx + lc * dvx;
     sy += coef * fw * dy + lc * dvy;
     sz += coef * fw * dz + lc * dvz;
@@ -210,7 +214,8 @@ inline void wall_from_block(const Constants& k, const Kernel& kern, const Block&
 template <int Dim, class Kernel>
 InteractionStats run(const PhysicsParams& prm, const Kernel& kern, const InteractionInput& in,
                      const InteractionOutput& out) {
-  const Constants k = make_constants(prm);
+  Constants k = make_constants(prm);
+  k.morris = k.morris && in.walls.nx != nullptr; // no surface data (e.g. no walls): plain DBC
   const ParticleView p = in.p;
   const float* press = in.press;
   const std::size_t nb = in.n_boundary;
@@ -232,19 +237,24 @@ InteractionStats run(const PhysicsParams& prm, const Kernel& kern, const Interac
       const std::size_t f0 = nb + fb[c], f1 = nb + fb[c + 1];
       const std::size_t w0 = nb > 0 ? wb[c] : 0, w1 = nb > 0 ? wb[c + 1] : 0;
       if (f0 == f1 && w0 == w1) continue;
-      const int ix = int(c % std::uint32_t(grid.n[0]));
       const int rest = int(c / std::uint32_t(grid.n[0]));
-      const double o[3] = {grid.origin[0] + ix * grid.cell_size,
-                           grid.origin[1] + (rest % grid.n[1]) * grid.cell_size,
-                           grid.origin[2] + (rest / grid.n[1]) * grid.cell_size};
-      fill_block<Dim>(fluid_blk, grid, c, *in.fluid_cells, nb, p, press, o, k.rho0);
-      if (f1 > f0 && nb > 0) fill_block<Dim>(wall_blk, grid, c, *in.wall_cells, 0, p, press, o, k.rho0);
+      const int ic[3] = {int(c % std::uint32_t(grid.n[0])), rest % grid.n[1], rest / grid.n[1]};
+      const double o[3] = {grid.origin[0] + ic[0] * grid.cell[0], grid.origin[1] + ic[1] * grid.cell[1],
+                           grid.origin[2] + ic[2] * grid.cell[2]};
+      fill_block<Dim>(fluid_blk, grid, ic, *in.fluid_cells, nb, p, press, o, k.rho0);
+      if (f1 > f0 && nb > 0)
+        fill_block<Dim>(wall_blk, grid, ic, *in.wall_cells, 0, p, press, o, k.rho0, k.morris ? &in.walls : nullptr);
       for (std::size_t a = f0; a < f1; ++a) {
         const float xa = float(p.x[a] - o[0]), ya = Dim == 3 ? float(p.y[a] - o[1]) : 0.f, za = float(p.z[a] - o[2]);
         Sums s;
-        fluid_from_block<Dim, false>(k, kern, fluid_blk, xa, ya, za, p.vx[a], p.vy[a], p.vz[a], p.rho[a], press[a], s);
-        if (nb > 0)
-          fluid_from_block<Dim, true>(k, kern, wall_blk, xa, ya, za, p.vx[a], p.vy[a], p.vz[a], p.rho[a], press[a], s);
+        fluid_from_block<Dim, false, false>(k, kern, fluid_blk, xa, ya, za, p.vx[a], p.vy[a], p.vz[a], p.rho[a],
+                                            press[a], s);
+        if (nb > 0 && k.morris)
+          fluid_from_block<Dim, true, true>(k, kern, wall_blk, xa, ya, za, p.vx[a], p.vy[a], p.vz[a], p.rho[a],
+                                            press[a], s);
+        else if (nb > 0)
+          fluid_from_block<Dim, true, false>(k, kern, wall_blk, xa, ya, za, p.vx[a], p.vy[a], p.vz[a], p.rho[a],
+                                             press[a], s);
         out.ax[a] = s.ax;
         out.ay[a] = s.ay;
         out.az[a] = s.az;
