@@ -13,6 +13,8 @@ add_library(froude_core
   froude/setup/case_reader.cpp
   froude/setup/box_generator.cpp
   froude/setup/case_builder.cpp
+  froude/boundaries/open_boundary.cpp
+  froude/boundaries/corrected_interpolation.cpp
   froude/gauges/gauges.cpp
   froude/geometry/stl_mesh.cpp
   froude/io/atomic_file.cpp

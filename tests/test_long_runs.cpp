@@ -109,6 +109,31 @@ TEST(LongRuns, StopAndResumeMatchesUninterruptedRun) {
   expect_same_outputs(ref, out);
 }
 
+TEST(LongRuns, OpenBoundaryRunResumesIdentically) {
+  // Particles created and removed by the inlet and outlet: ids, kinds and counters must survive.
+  auto args = [](const fs::path& out, double end, std::vector<std::string> extra = {}) {
+    std::vector<std::string> a{FROUDE_BINARY, "run", froude::test::source_path("cases/channel-2d.yaml"), "--dp", "0.05",
+                               "--threads", "1", "--end-time", std::to_string(end), "-o", out.string(),
+                               "--set", "output_interval=0.05"};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  const fs::path ref = test_dir("channel_reference"), out = test_dir("channel_resume");
+  ProcessResult r = run_process(args(ref, 0.5));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_process(args(out, 0.25));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_process(args(out, 0.5, {"--resume"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_outputs(ref, out);
+  const std::string a = read_file((ref / "summary.json").string()), b = read_file((out / "summary.json").string());
+  for (const char* key : {"\"particles_in\"", "\"particles_out\"", "\"particles\""}) {
+    const auto pa = a.find(key), pb = b.find(key);
+    ASSERT_NE(pa, std::string::npos) << key;
+    EXPECT_EQ(a.substr(pa, a.find(',', pa) - pa), b.substr(pb, b.find(',', pb) - pb)) << key;
+  }
+}
+
 TEST(LongRuns, SigkillMidRunThenResumeMatches) {
   const fs::path ref = reference_run();
   const fs::path out = test_dir("sigkill");

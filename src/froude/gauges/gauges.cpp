@@ -10,13 +10,13 @@ namespace {
 
 // Calls f(b, r) for every fluid particle b within the kernel support of point p.
 template <class F>
-void for_fluid_near(const Simulation& sim, const double p[3], F&& f) {
-  const CellGrid& g = sim.grid();
-  const ParticleStore& s = sim.particles();
+void for_fluid_near(const FluidField& field, const double p[3], F&& f) {
+  const CellGrid& g = field.grid;
+  const ParticleStore& s = field.particles;
   const std::size_t nb = s.boundary_count();
-  const double r2max = sim.params().support() * sim.params().support();
+  const double r2max = field.params.support() * field.params.support();
   const int ix = g.coord(0, p[0]), iy = g.dim == 3 ? g.coord(1, p[1]) : 0, iz = g.coord(2, p[2]);
-  for_each_neighbour_row(g, ix, iy, iz, sim.fluid_cells().begin.data(), nb,
+  for_each_neighbour_row(g, ix, iy, iz, field.cells.begin.data(), nb,
                          [&](std::size_t b0, std::size_t b1, const double* sh) {
     for (std::size_t b = b0; b < b1; ++b) {
       if (s.kind[b] != std::uint8_t(ParticleKind::fluid)) continue; // not open-boundary buffers
@@ -101,12 +101,12 @@ public:
 
 } // namespace
 
-PointSample sample_point(const Simulation& sim, const double p[3]) {
+PointSample sample_point(const FluidField& field, const double p[3]) {
   PointSample out;
-  const PhysicsParams& prm = sim.params();
-  const ParticleStore& s = sim.particles();
+  const PhysicsParams& prm = field.params;
+  const ParticleStore& s = field.particles;
   double wp = 0, wv[3] = {0, 0, 0};
-  for_fluid_near(sim, p, [&](std::size_t b, double r) {
+  for_fluid_near(field, p, [&](std::size_t b, double r) {
     const double wvol = double(kernel_w(prm, float(r))) * prm.mass_fluid / s.rho[b];
     out.fraction += wvol;
     wp += wvol * prm.eos.pressure(s.rho[b]);
@@ -120,14 +120,14 @@ PointSample sample_point(const Simulation& sim, const double p[3]) {
   return out;
 }
 
-double water_level(const Simulation& sim, double x, double y, double z_min, double z_max, double spacing) {
+double water_level(const FluidField& field, double x, double y, double z_min, double z_max, double spacing) {
   const int n = std::max(1, int(std::ceil((z_max - z_min) / spacing)));
   bool wet_seen = false;
   double prev_f = 0, prev_z = z_min;
   for (int i = 0; i <= n; ++i) {
     const double z = std::min(z_min + i * spacing, z_max);
     const double p[3] = {x, y, z};
-    const double f = sample_point(sim, p).fraction;
+    const double f = sample_point(field, p).fraction;
     if (f >= 0.5) {
       wet_seen = true;
     } else if (wet_seen) {

@@ -175,6 +175,56 @@ bool outside_period(const CaseConfig& c, double x, double y, double z, double to
   return false;
 }
 
+// The buffer of each open boundary: `layers` lattice columns behind the threshold, across the
+// fluid boxes' cross-section (their bounding box), up to the zone's level.
+void add_buffers(const CaseConfig& c, const Lattice3& L, const std::unordered_set<std::uint64_t>& wall_sites,
+                 GeneratedParticles& out) {
+  const double tol = 1e-6 * c.dp;
+  double top = -1e300;
+  for (const auto& r : out.fluid) top = std::max(top, r.z);
+  top += c.lattice == Lattice::centred ? 0.5 * c.dp : 0.0;
+  const double* v0 = nullptr;
+  for (const auto& g : c.geometry)
+    if (g.kind == GeometryKind::fluid && !v0) v0 = g.velocity;
+  for (std::size_t k = 0; k < c.open_boundaries.size(); ++k) {
+    const OpenBoundarySpec& zn = c.open_boundaries[k];
+    const double level = zn.level == ZoneLevel::fixed    ? zn.z_level
+                         : zn.level == ZoneLevel::series ? zn.level_series.at(0)
+                                                         : top;
+    out.zone_levels.push_back(level);
+    Box b;
+    for (int a = 0; a < 3; ++a) { b.min[a] = 1e300; b.max[a] = -1e300; }
+    for (const auto& g : c.geometry)
+      if (g.kind == GeometryKind::fluid)
+        for (int a = 0; a < 3; ++a) { b.min[a] = std::min(b.min[a], g.box.min[a]); b.max[a] = std::max(b.max[a], g.box.max[a]); }
+    b.max[2] = level;
+    const int axis = zn.normal[0] != 0 ? 0 : 1;
+    const double T = zn.layers * c.dp;
+    b.min[axis] = zn.normal[axis] > 0 ? zn.point[axis] - T : zn.point[axis];
+    b.max[axis] = zn.normal[axis] > 0 ? zn.point[axis] : zn.point[axis] + T;
+    for_sites(L, b.min, b.max, [&](long i, long j, long kk, double x, double y, double z) {
+      if (wall_sites.count(site_key(i, j, kk)) || outside_period(c, x, y, z, tol)) return;
+      for (const auto& g : c.geometry)
+        if ((g.kind == GeometryKind::cut && inside(g.box, x, y, z, c.dim, tol)) ||
+            (g.kind == GeometryKind::obstacle && inside(g.box, x, y, z, c.dim, -tol)))
+          return;
+      ParticleRecord r;
+      r.x = x; r.y = y; r.z = z;
+      const bool imposed = zn.velocity != ZoneVelocity::extrapolated;
+      const double u = !imposed || zn.ramp_time > 0 ? 0.0
+                       : zn.velocity == ZoneVelocity::fixed  ? zn.speed
+                       : zn.velocity == ZoneVelocity::series ? zn.speed_series.at(0)
+                                                             : zn.speed_series.at(z);
+      const double v[3] = {imposed ? u * zn.normal[0] : (v0 ? v0[0] : 0.0), imposed ? u * zn.normal[1] : (v0 ? v0[1] : 0.0),
+                           imposed ? u * zn.normal[2] : (v0 ? v0[2] : 0.0)};
+      r.vx = float(v[0]); r.vy = float(v[1]); r.vz = float(v[2]);
+      r.rho = float(c.rho0);
+      r.kind = ParticleKind(buffer_kind(k));
+      out.fluid.push_back(r);
+    });
+  }
+}
+
 GeneratedParticles generate_box_particles(const CaseConfig& c) {
   check_size(c);
   const Lattice3 L{{c.lattice_origin[0], c.lattice_origin[1], c.lattice_origin[2]},
@@ -195,17 +245,25 @@ GeneratedParticles generate_box_particles(const CaseConfig& c) {
       r.x = x; r.y = y; r.z = z;
       for (int a = 0; a < 3; ++a) r.wall_normal[a] = normal[a];
       r.wall_dist = depth;
+      r.vx = float(g.velocity[0]); r.vy = float(g.velocity[1]); r.vz = float(g.velocity[2]);
       r.rho = float(c.rho0);
       r.kind = ParticleKind::fixed_wall;
       out.walls.push_back(r);
     });
   }
+  auto behind_a_zone = [&](double x, double y, double z) {
+    for (const auto& zn : c.open_boundaries)
+      if ((x - zn.point[0]) * zn.normal[0] + (y - zn.point[1]) * zn.normal[1] + (z - zn.point[2]) * zn.normal[2] < 0)
+        return true;
+    return false;
+  };
   std::unordered_set<std::uint64_t> fluid_sites;
   for (const auto& g : c.geometry) {
     if (g.kind != GeometryKind::fluid) continue;
     for_sites(L, g.box.min, g.box.max, [&](long i, long j, long k, double x, double y, double z) {
       const std::uint64_t key = site_key(i, j, k);
-      if (wall_sites.count(key) || in_void(x, y, z) || outside_period(c, x, y, z, tol)) return;
+      if (wall_sites.count(key) || in_void(x, y, z) || outside_period(c, x, y, z, tol) || behind_a_zone(x, y, z))
+        return;
       for (const auto& o : c.geometry)
         if (o.kind == GeometryKind::obstacle && inside(o.box, x, y, z, c.dim, -tol)) return;
       if (!fluid_sites.insert(key).second) return;
@@ -217,6 +275,7 @@ GeneratedParticles generate_box_particles(const CaseConfig& c) {
       out.fluid.push_back(r);
     });
   }
+  add_buffers(c, L, wall_sites, out);
   return out;
 }
 

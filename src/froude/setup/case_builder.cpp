@@ -16,6 +16,7 @@ FluidExtent measure_fluid(const CaseConfig& c, const std::vector<ParticleRecord>
   FluidExtent e;
   double xmin = std::numeric_limits<double>::max(), xmax = -xmin, zmin = xmin, zmax = -xmin;
   for (const auto& r : fluid) {
+    if (r.kind != ParticleKind::fluid) continue; // open-boundary buffers are not the initial fluid
     xmin = std::min(xmin, r.x); xmax = std::max(xmax, r.x);
     zmin = std::min(zmin, r.z); zmax = std::max(zmax, r.z);
   }
@@ -55,6 +56,7 @@ PhysicsParams derive_physics(const CaseConfig& c, double depth) {
   p.wall_viscosity_factor = float(c.wall_viscosity_factor);
   p.eta2 = float(0.01 * p.h * p.h);
   p.morris_no_slip = c.morris_no_slip && c.viscosity == ViscosityType::laminar;
+  p.wall_viscosity_normal_only = c.wall_viscosity_normal_only;
   p.diffusion = c.diffusion;
   p.delta = float(c.delta);
   p.diffusion_with_walls = c.diffusion_with_walls;
@@ -119,7 +121,12 @@ void check_periodic(const CaseConfig& c, const PhysicsParams& p, const Domain& d
 
 } // namespace
 
-BuiltCase build_case(const CaseConfig& c) {
+BuiltCase build_case(const CaseConfig& c_in) {
+  // Open boundaries' default buffer: enough layers to cover the kernel support, plus one.
+  CaseConfig c = c_in;
+  const double h = derive_physics(c_in, 1.0).h;
+  for (auto& z : c.open_boundaries)
+    if (z.layers == 0) z.layers = int(std::ceil(2.0 * h / c.dp - 1e-9)) + 1;
   GeneratedParticles g = generate_box_particles(c);
   if (g.fluid.empty())
     throw InputError(fmt::format("{}: key 'geometry': expected at least one fluid box that yields particles "
@@ -132,7 +139,10 @@ BuiltCase build_case(const CaseConfig& c) {
   if (c.hydrostatic_walls) set_hydrostatic(b.physics, b.fluid.z_surface, g.walls);
   b.domain = c.domain ? *c.domain : default_domain(c, g, b.physics.h);
   check_periodic(c, b.physics, b.domain);
-  b.particles = ParticleStore(g.walls, g.fluid, b.physics.morris_no_slip);
+  b.particles = ParticleStore(g.walls, g.fluid, b.physics.morris_no_slip || b.physics.wall_viscosity_normal_only);
+  b.open_boundaries = c.open_boundaries;
+  for (std::size_t k = 0; k < b.open_boundaries.size(); ++k)
+    if (b.open_boundaries[k].level == ZoneLevel::extrapolated) b.open_boundaries[k].z_level = g.zone_levels[k];
   return b;
 }
 

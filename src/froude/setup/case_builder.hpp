@@ -20,6 +20,7 @@ struct BuiltCase {
   Domain domain;
   FluidExtent fluid;
   double reference_depth = 0; // H used for c0
+  std::vector<OpenBoundarySpec> open_boundaries; // resolved: layers set, initial levels known
 };
 
 BuiltCase build_case(const CaseConfig& c);

@@ -25,7 +25,7 @@ struct GeometryItem {
   Box box;
   unsigned faces = 0;       // wall / obstacle: faces that carry particles
   int layers = 1;           // wall / obstacle: particle layers
-  double velocity[3] = {0, 0, 0}; // fluid: initial velocity
+  double velocity[3] = {0, 0, 0}; // fluid: initial velocity; wall / obstacle: surface velocity
 };
 
 enum class GaugeKind { pressure, level, front, max_velocity, velocity };
@@ -80,6 +80,7 @@ struct CaseConfig {
   double nu = 1e-6;
   double wall_viscosity_factor = 1.0;
   bool morris_no_slip = true;    // physics.wall_no_slip: morris | dbc
+  bool wall_viscosity_normal_only = false; // physics.wall_viscosity: full | normal
   DiffusionType diffusion = DiffusionType::fourtakas;
   double delta = 0.1;
   bool diffusion_with_walls = false;
@@ -97,6 +98,8 @@ struct CaseConfig {
 
   std::vector<GeometryItem> geometry;
   std::vector<GaugeSpec> gauges;
+  // Open boundaries; layers = 0 and the level of extrapolated zones are resolved by build_case.
+  std::vector<OpenBoundarySpec> open_boundaries;
 };
 
 } // namespace froude

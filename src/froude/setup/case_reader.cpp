@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -114,7 +115,9 @@ GeometryItem read_geometry_item(const CaseConfig& c, const YAML::Node& node, con
     g.faces = read_faces(f, c.dim);
     g.layers = f.integer("layers", 1, 1);
   }
-  if (g.kind == GeometryKind::fluid && f.has("velocity")) read_point(f, "velocity", c.dim, g.velocity);
+  // Fluid: initial velocity. Wall / obstacle: the surface velocity of a conveyor-belt wall (used in
+  // the interactions; the particles stay where they are).
+  if (g.kind != GeometryKind::cut && f.has("velocity")) read_point(f, "velocity", c.dim, g.velocity);
   f.reject_unknown();
   return g;
 }
@@ -128,14 +131,20 @@ bool inside_domain(const CaseConfig& c, const double p[3]) {
   return true;
 }
 
+// A name usable as a file name, unique among `names` (what: "gauge", "open boundary").
+std::string read_name(YamlFields& f, std::set<std::string>& names, const char* what) {
+  const std::string name = f.required_text("name");
+  if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") != std::string::npos)
+    f.fail("name", "a name of letters, digits, '_', '-' or '.'");
+  if (!names.insert(name).second) f.fail("name", fmt::format("a name not used by another {}", what));
+  return name;
+}
+
 GaugeSpec read_gauge(const CaseConfig& c, const YAML::Node& node, const std::string& path,
                      std::set<std::string>& names) {
   YamlFields f(node, path, c.file);
   GaugeSpec g;
-  g.name = f.required_text("name");
-  if (g.name.empty() || g.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") != std::string::npos)
-    f.fail("name", "a name of letters, digits, '_', '-' or '.'");
-  if (!names.insert(g.name).second) f.fail("name", "a name not used by another gauge");
+  g.name = read_name(f, names, "gauge");
   const std::string type = f.choice("type", "", {"pressure", "level", "front", "max_velocity", "velocity"});
   g.interval = f.non_negative("interval", 0);
   if (type == "pressure") {
@@ -194,6 +203,7 @@ void read_physics(CaseConfig& c, const YAML::Node& node) {
   c.nu = f.non_negative("nu", 1e-6);
   c.wall_viscosity_factor = f.non_negative("wall_viscosity_factor", 1.0);
   c.morris_no_slip = f.choice("wall_no_slip", "morris", {"morris", "dbc"}) == "morris";
+  c.wall_viscosity_normal_only = f.choice("wall_viscosity", "full", {"full", "normal"}) == "normal";
   const std::string ddt = f.choice("density_diffusion", "fourtakas", {"fourtakas", "molteni-colagrossi", "none"});
   c.diffusion = ddt == "fourtakas" ? DiffusionType::fourtakas
               : ddt == "none"      ? DiffusionType::none
@@ -228,6 +238,112 @@ void read_checkpoints(CaseConfig& c, const YAML::Node& node) {
   c.checkpoints.every_wall_minutes = f.non_negative("every_wall_minutes", 30);
   c.checkpoints.keep = f.integer("keep", 3, 1);
   f.reject_unknown();
+}
+
+// A two-column CSV (time or height, value); lines that do not start with a number (a header,
+// comments) are skipped. Relative paths are taken from the case file's folder.
+TimeSeries read_series(const CaseConfig& c, YamlFields& f, const std::string& key) {
+  const std::string name = f.required_text(key);
+  std::filesystem::path path(name);
+  if (path.is_relative()) path = std::filesystem::path(c.file).parent_path() / path;
+  std::ifstream in(path);
+  if (!in) f.fail(key, fmt::format("a readable CSV file ('{}' cannot be read)", path.string()));
+  TimeSeries ts;
+  std::string line;
+  for (int ln = 1; std::getline(in, line); ++ln) {
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream ss(line);
+    double a = 0, b = 0;
+    if (!(ss >> a)) continue;
+    if (!(ss >> b) || !std::isfinite(a) || !std::isfinite(b))
+      throw InputError(fmt::format("{}:{}: expected two numbers (time or height, value)", path.string(), ln));
+    if (!ts.points.empty() && !(a > ts.points.back().first))
+      throw InputError(fmt::format("{}:{}: the first column must increase", path.string(), ln));
+    ts.points.emplace_back(a, b);
+  }
+  if (ts.points.empty()) throw InputError(fmt::format("{}: no data rows", path.string()));
+  return ts;
+}
+
+// A zone quantity given as `name: type` or `name: {type: ..., ...}`.
+std::string zone_quantity_type(YamlFields& f, const std::string& file, const std::string& key,
+                               const std::string& fallback, const std::vector<std::string>& types, YAML::Node& details) {
+  details = f.child(key);
+  if (!details) return fallback;
+  if (details.IsScalar()) return f.choice(key, fallback, types);
+  YamlFields d(details, f.key_path(key), file);
+  const std::string t = d.choice("type", "", types);
+  if (t.empty()) d.fail("type", "one of " + fmt::format("{}", fmt::join(types, ", ")));
+  return t;
+}
+
+OpenBoundarySpec read_open_boundary(const CaseConfig& c, const YAML::Node& node, const std::string& path,
+                                    std::set<std::string>& names) {
+  YamlFields f(node, path, c.file);
+  OpenBoundarySpec z;
+  z.name = read_name(f, names, "open boundary");
+  read_point(f, "point", c.dim, z.point);
+  read_point(f, "direction", c.dim, z.normal);
+  int axis = -1;
+  for (int a = 0; a < 3; ++a)
+    if (z.normal[a] != 0) axis = axis == -1 ? a : 3;
+  if (axis < 0 || axis == 3 || axis == 2 || std::fabs(std::fabs(z.normal[axis]) - 1) > 1e-12)
+    f.fail("direction", c.dim == 2 ? "[1, 0] or [-1, 0] (the inward normal, horizontal)"
+                                   : "a unit vector along x or y (the inward normal, horizontal)");
+  z.layers = f.has("layers") ? f.integer("layers", 0, 1) : 0;
+  YAML::Node d;
+  const std::string vel = zone_quantity_type(f, c.file, "velocity", "", {"fixed", "series", "profile", "extrapolated"}, d);
+  if (vel.empty()) f.fail("velocity", "one of fixed, series, profile, extrapolated");
+  if (d.IsMap()) {
+    YamlFields v(d, f.key_path("velocity"), c.file);
+    v.text("type", "");
+    if (vel == "fixed") z.speed = v.number("value", 0);
+    if (vel == "series") z.speed_series = read_series(c, v, "file");
+    if (vel == "profile") {
+      const YAML::Node t = v.child("table");
+      if (!t || !t.IsSequence() || t.size() == 0) v.fail("table", "a list of [z, speed] pairs");
+      for (std::size_t i = 0; i < t.size(); ++i) {
+        if (!t[i].IsSequence() || t[i].size() != 2) v.fail("table", "a list of [z, speed] pairs");
+        const double zz = t[i][0].as<double>(), u = t[i][1].as<double>();
+        if (!z.speed_series.points.empty() && !(zz > z.speed_series.points.back().first))
+          v.fail("table", "heights that increase");
+        z.speed_series.points.emplace_back(zz, u);
+      }
+    }
+    if (vel != "extrapolated") z.ramp_time = v.non_negative("ramp_time", 0);
+    v.reject_unknown();
+  } else if (vel != "extrapolated") {
+    f.fail("velocity", "a map with its value, e.g. {type: fixed, value: 3.0}");
+  }
+  z.velocity = vel == "fixed" ? ZoneVelocity::fixed : vel == "series" ? ZoneVelocity::series
+             : vel == "profile" ? ZoneVelocity::profile : ZoneVelocity::extrapolated;
+  const std::string den = zone_quantity_type(f, c.file, "density", "extrapolated", {"fixed", "hydrostatic", "extrapolated"}, d);
+  if (d.IsMap()) {
+    YamlFields v(d, f.key_path("density"), c.file);
+    v.text("type", "");
+    if (den == "fixed") z.rho = v.positive("value", c.rho0);
+    v.reject_unknown();
+  } else if (den == "fixed") {
+    z.rho = c.rho0;
+  }
+  z.density = den == "fixed" ? ZoneDensity::fixed : den == "hydrostatic" ? ZoneDensity::hydrostatic
+                                                                          : ZoneDensity::extrapolated;
+  const std::string lev = zone_quantity_type(f, c.file, "level", "extrapolated", {"fixed", "series", "extrapolated"}, d);
+  if (d.IsMap()) {
+    YamlFields v(d, f.key_path("level"), c.file);
+    v.text("type", "");
+    if (lev == "fixed") z.z_level = v.number("z", 0);
+    if (lev == "series") z.level_series = read_series(c, v, "file");
+    v.reject_unknown();
+  } else if (lev != "extrapolated") {
+    f.fail("level", "a map with its value, e.g. {type: fixed, z: 0.5}");
+  }
+  z.level = lev == "fixed" ? ZoneLevel::fixed : lev == "series" ? ZoneLevel::series : ZoneLevel::extrapolated;
+  const bool imposed = z.velocity != ZoneVelocity::extrapolated;
+  z.remove_entering_fluid = f.choice("fluid_entering", imposed ? "remove" : "convert", {"remove", "convert"}) == "remove";
+  z.det_threshold = f.positive("extrapolation_threshold", 1e-3);
+  f.reject_unknown();
+  return z;
 }
 
 CaseConfig parse_root(const YAML::Node& root, const std::string& file) {
@@ -271,6 +387,17 @@ CaseConfig parse_root(const YAML::Node& root, const std::string& file) {
   for (std::size_t i = 0; i < geo.size(); ++i)
     c.geometry.push_back(read_geometry_item(c, geo[i], fmt::format("geometry.{}", i)));
 
+  std::set<std::string> zone_names;
+  const YAML::Node zones = f.child("open_boundaries");
+  if (zones) {
+    if (!zones.IsSequence()) f.fail("open_boundaries", "a list of open-boundary zones");
+    if (!c.domain) f.fail("open_boundaries", "a 'domain' too (the buffers span its cross-section)");
+    if (zones.size() > 200) f.fail("open_boundaries", "at most 200 zones");
+    for (std::size_t i = 0; i < zones.size(); ++i)
+      c.open_boundaries.push_back(read_open_boundary(c, zones[i], fmt::format("open_boundaries.{}", i), zone_names));
+    if (c.integrator != IntegratorType::symplectic)
+      f.fail("open_boundaries", "the symplectic integrator (physics.integrator)");
+  }
   std::set<std::string> names;
   const YAML::Node gauges = f.child("gauges");
   if (gauges) {

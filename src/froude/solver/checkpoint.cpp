@@ -42,6 +42,10 @@ void visit_state(Ar& ar, Store& s, Clock& c, History& h, Schedule& sc, std::stri
   ar.scalar("clock/dt_clamped", c.dt_clamped);
   ar.scalar("clock/excluded", c.excluded);
   ar.scalar("clock/interactions", c.interactions);
+  ar.scalar("open_boundaries/next_id", c.open_boundaries.next_id);
+  ar.scalar("open_boundaries/particles_in", c.open_boundaries.particles_in);
+  ar.scalar("open_boundaries/particles_out", c.open_boundaries.particles_out);
+  ar.scalar("open_boundaries/removed", c.open_boundaries.removed);
   ar.array("particles/x", s.x);
   ar.array("particles/y", s.y);
   ar.array("particles/z", s.z);

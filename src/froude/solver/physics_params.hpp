@@ -27,6 +27,8 @@ struct PhysicsParams {
   // Laminar viscosity against walls: extrapolate the wall velocity behind the surface (Morris,
   // Fox and Zhu 1997) instead of using the wall particle's own velocity (plain DBC).
   bool morris_no_slip = true;
+  // Viscosity between fluid and walls from the wall-normal relative velocity only (free slip).
+  bool wall_viscosity_normal_only = false;
 
   DiffusionType diffusion = DiffusionType::fourtakas;
   float delta = 0.1f;

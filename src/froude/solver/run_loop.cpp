@@ -104,13 +104,13 @@ void Runner::start() {
   }
   if (ck) {
     sim_ = std::make_unique<Simulation>(physics_, std::move(ck->particles), built.domain, ck->clock,
-                                        std::move(ck->history));
+                                        std::move(ck->history), built.open_boundaries);
     schedule_ = ck->schedule;
     checkpoint_step_ = ck->clock.steps;
     r_.resumed_from_s = ck->clock.time;
     r_.last_checkpoint = ck->path;
   } else {
-    sim_ = std::make_unique<Simulation>(physics_, std::move(built.particles), built.domain);
+    sim_ = std::make_unique<Simulation>(physics_, std::move(built.particles), built.domain, built.open_boundaries);
     schedule_.next_sample.assign(gauges_.size(), 0.0);
   }
   warnings_ = std::move(warnings);
@@ -254,6 +254,10 @@ void Runner::finish_report() {
   r_.integration_s = ph.integration;
   r_.other_s = std::max(0.0, step_loop_s_ - ph.neighbour_search - ph.forces - ph.integration);
   r_.excluded = sim.excluded();
+  r_.open_boundaries = !sim.open_boundaries().empty();
+  r_.particles_in = sim.open_boundaries().counters().particles_in;
+  r_.particles_out = sim.open_boundaries().counters().particles_out;
+  r_.particles_removed = sim.open_boundaries().counters().removed;
   r_.dt_clamped_steps = sim.dt_clamped_steps();
   r_.c0 = physics_.eos.c0;
   r_.h = physics_.h;
@@ -326,6 +330,11 @@ io::JsonSummary RunReport::summary() const {
   j.set("integration_s", integration_s);
   j.set("other_s", other_s);
   j.set("excluded_particles", double(excluded));
+  if (open_boundaries) {
+    j.set("particles_in", double(particles_in));
+    j.set("particles_out", double(particles_out));
+    j.set("particles_removed", double(particles_removed));
+  }
   j.set("dt_clamped_steps", double(dt_clamped_steps));
   j.set("c0_mps", c0);
   j.set("h_m", h);

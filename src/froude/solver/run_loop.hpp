@@ -40,6 +40,10 @@ struct RunReport {
   double bytes_per_particle = 0;
   double neighbour_s = 0, forces_s = 0, integration_s = 0, other_s = 0;
   std::size_t excluded = 0;
+  bool open_boundaries = false;
+  std::uint64_t particles_in = 0;      // entered the fluid domain through inlets (buffer -> fluid)
+  std::uint64_t particles_out = 0;     // left it through outlets (fluid -> buffer)
+  std::uint64_t particles_removed = 0; // removed by the open boundaries (past a buffer, backflow)
   std::int64_t dt_clamped_steps = 0;
   double c0 = 0, h = 0, dt_last = 0;
   int threads = 1;

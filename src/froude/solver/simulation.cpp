@@ -18,16 +18,31 @@ double seconds_since(Clock::time_point t0) {
 
 // Why a fluid particle is flagged after a step (exclude_); any non-zero value takes it out of the
 // neighbour structure, and the two last ones stop the run when the guard says so.
-enum Flag : std::uint8_t { keep = 0, outside_domain = 1, density_limits = 2, non_finite = 3 };
+enum Flag : std::uint8_t { keep = 0, outside_domain = 1, density_limits = 2, non_finite = 3, open_boundary = 4 };
 
 } // namespace
 
-Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Domain& domain)
-    : Simulation(prm, std::move(store), domain, SimulationClock{}, VerletHistory{}) {}
+namespace {
+SimulationClock fresh_clock(const ParticleStore& s) {
+  SimulationClock c;
+  c.open_boundaries.next_id = s.size(); // the builder numbers particles 0 .. n-1
+  return c;
+}
+} // namespace
 
 Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Domain& domain,
-                       const SimulationClock& clock, VerletHistory history)
+                       std::vector<OpenBoundarySpec> zones)
+    : Simulation(prm, std::move(store), domain, SimulationClock{}, VerletHistory{}, std::move(zones)) {}
+
+Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Domain& domain,
+                       const SimulationClock& clock_in, VerletHistory history, std::vector<OpenBoundarySpec> zones)
     : prm_(prm), store_(std::move(store)), domain_(domain), isa_(cpu::detect_isa()) {
+  const SimulationClock clock = clock_in.steps == 0 && clock_in.open_boundaries.next_id == 0 ? fresh_clock(store_) : clock_in;
+  if (!zones.empty()) {
+    if (prm_.integrator != IntegratorType::symplectic)
+      throw std::invalid_argument("open boundaries need the Symplectic integrator");
+    zones_ = OpenBoundaries(std::move(zones), prm_, clock.open_boundaries);
+  }
   time_ = clock.time;
   dt_ = clock.dt;
   steps_ = clock.steps;
@@ -50,11 +65,20 @@ Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Doma
   store_.permute(0, wall_sorter.permutation(), scratch_);
   flag_excluded();
   sort_fluid();
+  // Buffer values consistent with the fluid from the start (recomputing them on resume gives the
+  // values they had: the same fluid state).
+  if (!zones_.empty()) zones_.assign_buffers(store_, grid_, fluid_cells_, time_);
+}
+
+void Simulation::update_open_boundaries() {
+  if (zones_.empty()) return;
+  zones_.update_particles(store_, time_, zone_remove_);
 }
 
 void Simulation::flag_excluded() {
   const std::size_t nb = store_.boundary_count(), n = store_.size();
   exclude_.assign(n - nb, keep);
+  const std::uint8_t* zone_remove = zone_remove_.size() == n - nb ? zone_remove_.data() : nullptr;
   const ParticleView p = store_.view();
   const bool three = prm_.dim == 3;
   const Domain d = domain_;
@@ -70,7 +94,11 @@ void Simulation::flag_excluded() {
                         (d.periodic[2] || (p.z[i] >= d.lo[2] && p.z[i] <= d.hi[2])) &&
                         (!three || d.periodic[1] || (p.y[i] >= d.lo[1] && p.y[i] <= d.hi[1]));
     const bool rho_ok = p.rho[i] >= rmin && p.rho[i] <= rmax;
-    const Flag f = !finite ? non_finite : !rho_ok ? density_limits : !inside ? outside_domain : keep;
+    const Flag f = zone_remove && zone_remove[i - nb] ? open_boundary
+                   : !finite                          ? non_finite
+                   : !rho_ok                          ? density_limits
+                   : !inside                          ? outside_domain
+                                                      : keep;
     exclude_[i - nb] = f;
     bad |= int(f == non_finite || (f == density_limits && stop_density));
   }
@@ -155,7 +183,8 @@ void Simulation::sort_fluid() {
     for (auto* v : {&vx0_, &vy0_, &vz0_, &rho0_}) gather_range(*v, nb, perm, scratch_);
   }
   if (kept < nf) {
-    excluded_ += nf - kept;
+    const std::size_t by_zones = std::size_t(std::count(exclude_.begin(), exclude_.end(), std::uint8_t(open_boundary)));
+    excluded_ += nf - kept - std::min(by_zones, nf - kept); // open-boundary removals are counted there
     store_.truncate_fluid(nf - kept);
     if (prm_.integrator == IntegratorType::verlet && !vx0_.empty())
       for (auto* v : {&vx0_, &vy0_, &vz0_, &rho0_}) v->resize(store_.size());
@@ -176,6 +205,15 @@ void Simulation::compute_forces() {
                            &fluid_cells_, &wall_cells_, &grid_,
                            {store_.wall_nx.data(), store_.wall_ny.data(), store_.wall_nz.data(), store_.wall_dist.data()}};
   stats_ = cpu::compute_interactions(isa_, prm_, in, {ax_.data(), ay_.data(), az_.data(), drho_.data()});
+  if (!zones_.empty()) {
+    // Open-boundary buffer particles move at the velocity the zone gives them: no net
+    // acceleration (the integrator adds gravity, so cancel it) and no density change.
+    const std::uint8_t* kind = store_.kind.data();
+    const float gx = prm_.gravity[0], gy = prm_.gravity[1], gz = prm_.gravity[2];
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = store_.boundary_count(); i < n; ++i)
+      if (is_buffer(kind[i])) { ax_[i] = -gx; ay_[i] = -gy; az_[i] = -gz; drho_[i] = 0.f; }
+  }
   interactions_ += stats_.pairs;
   phase_.forces += seconds_since(t0);
 }
@@ -342,9 +380,12 @@ void Simulation::step() {
   time_ += dt_;
   ++steps_;
   wrap_periodic();
+  update_open_boundaries();
   flag_excluded();
   if (instability_) return; // keep the offending particles for the report
   sort_fluid();
+  zone_remove_.clear();
+  if (!zones_.empty()) zones_.assign_buffers(store_, grid_, fluid_cells_, time_);
 }
 
 VerletHistory Simulation::verlet_history() const {
@@ -353,7 +394,8 @@ VerletHistory Simulation::verlet_history() const {
 }
 
 SimulationClock Simulation::clock() const {
-  return {time_, dt_, steps_, dt_clamped_, std::uint64_t(excluded_), interactions_};
+  return {time_, dt_, steps_, dt_clamped_, std::uint64_t(excluded_), interactions_,
+          zones_.empty() ? OpenBoundaryCounters{std::uint64_t(store_.size()), 0, 0, 0} : zones_.counters()};
 }
 
 std::vector<float> Simulation::pressures() const {

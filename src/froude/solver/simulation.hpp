@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "froude/backends/cpu/interactions.hpp"
+#include "froude/boundaries/open_boundary.hpp"
 #include "froude/neighbours/cell_grid.hpp"
 #include "froude/particles/particle_store.hpp"
 #include "froude/solver/physics_params.hpp"
@@ -37,6 +38,7 @@ struct SimulationClock {
   std::int64_t dt_clamped = 0;
   std::uint64_t excluded = 0;
   std::uint64_t interactions = 0;
+  OpenBoundaryCounters open_boundaries; // ids and in/out counts of the open boundaries
 };
 
 // Verlet's previous-step velocity and density, in particle order (empty for Symplectic, which
@@ -58,10 +60,12 @@ struct Instability {
 
 class Simulation {
 public:
-  Simulation(const PhysicsParams& prm, ParticleStore store, const Domain& domain);
+  // zones: the open boundaries (their counters are taken from `clock` when resuming).
+  Simulation(const PhysicsParams& prm, ParticleStore store, const Domain& domain,
+             std::vector<OpenBoundarySpec> zones = {});
   // Continues from a checkpoint: the store in the order it was saved, and its counters.
   Simulation(const PhysicsParams& prm, ParticleStore store, const Domain& domain, const SimulationClock& clock,
-             VerletHistory history);
+             VerletHistory history, std::vector<OpenBoundarySpec> zones = {});
 
   // One time step. If the step goes unstable (see PhysicsParams guards), instability() is set
   // and the simulation must not be stepped again.
@@ -84,6 +88,7 @@ public:
   const ParticleStore& particles() const { return store_; }
   const CellGrid& grid() const { return grid_; }
   const CellRanges& fluid_cells() const { return fluid_cells_; }
+  const OpenBoundaries& open_boundaries() const { return zones_; }
   // Pressure of every particle from its density (computed on demand, for output and gauges).
   std::vector<float> pressures() const;
   // Working memory per particle of the whole solver (store, integrator, neighbour structure).
@@ -96,6 +101,7 @@ private:
   void symplectic_step();
   void verlet_step();
   void wrap_periodic();
+  void update_open_boundaries();
   void flag_excluded();
   void report_first_flagged();
   void report_dt_below_min(double dt);
@@ -114,6 +120,8 @@ private:
   CellRanges wall_cells_;
   std::vector<double> scratch_;
   std::vector<std::uint8_t> exclude_; // per fluid particle: a Flag
+  OpenBoundaries zones_;
+  std::vector<std::uint8_t> zone_remove_; // per fluid particle: removed by an open boundary
 
   // Forces of the last evaluation.
   std::vector<float> ax_, ay_, az_, drho_, press_;

@@ -18,6 +18,7 @@ struct Constants {
   float g[3];
   bool laminar;
   bool morris; // laminar + extrapolated wall velocity (wall surface data present)
+  bool normal_viscosity; // fluid-wall viscosity from the wall-normal relative velocity only
   DiffusionType diffusion;
   bool diffusion_with_walls;
 };
@@ -41,6 +42,7 @@ Constants make_constants(const PhysicsParams& prm) {
   for (int a = 0; a < 3; ++a) k.g[a] = prm.gravity[a];
   k.laminar = prm.viscosity == ViscosityType::laminar;
   k.morris = k.laminar && prm.morris_no_slip;
+  k.normal_viscosity = prm.wall_viscosity_normal_only;
   k.dp = float(prm.dp);
   k.diffusion = prm.diffusion;
   k.diffusion_with_walls = prm.diffusion_with_walls;
@@ -110,8 +112,10 @@ struct Sums {
 // extrapolated behind the surface (d: distances to the wall surface, from the block's normal and
 // depth). Morris capped beta at 1.5; with several wall layers the ratio reaches 7 for the first
 // fluid row and that cap leaves 4 % slip error in Poiseuille flow at 40 particles across, the cap
-// of 5 used here 1.7 % (docs/validation.md).
-template <int Dim, bool FromWall, bool NoSlip, class Kernel>
+// of 5 used here 1.7 % (docs/validation.md). NormalOnly (walls only) feeds the viscous terms the
+// wall-normal part of the relative velocity: a free-slip wall whose normal oscillations are still
+// damped (without any viscosity a current sliding over DBC walls goes unstable).
+template <int Dim, bool FromWall, bool NoSlip, bool NormalOnly, class Kernel>
 inline void fluid_from_block(const Constants& k, const Kernel& kern, const Block& blk, float xa, float ya,
                              float za, float vxa, float vya, float vza, float rhoa, float pa, Sums& s) {
   const float mb = FromWall ? k.m_wall : k.m_fluid;
@@ -152,8 +156,14 @@ inline void fluid_from_block(const Constants& k, const Kernel& kern, const Block
     const float rhob = brho[j];
     const float vdt = std::fabs(h * vr / (r2 + eta2));
     sv = std::max(sv, in ? vdt : 0.f);
+    float vr_visc = vr, dvx_v = dvx, dvy_v = dvy, dvz_v = dvz;
+    if constexpr (NormalOnly) {
+      const float dvn = dvx * bnx[j] + dvy * bny[j] + dvz * bnz[j];
+      vr_visc = dvn * (dx * bnx[j] + dy * bny[j] + dz * bnz[j]);
+      dvx_v = dvn * bnx[j]; dvy_v = dvn * bny[j]; dvz_v = dvn * bnz[j];
+    }
     const float coef = sph::pressure_coefficient(pa, bp[j], rhoa, rhob, mb) +
-                       w_art * sph::artificial_viscosity_coefficient(vr, r2, eta2, h, alpha, c0,
+                       w_art * sph::artificial_viscosity_coefficient(vr_visc, r2, eta2, h, alpha, c0,
                                                                      0.5f * (rhoa + rhob), mb);
     float beta = 1.f;
     if constexpr (NoSlip) {
@@ -161,9 +171,9 @@ inline void fluid_from_block(const Constants& k, const Kernel& kern, const Block
       beta = 1.f + std::min(4.f, bd[j] / std::max(da, dmin));
     }
     const float lc = w_lam * beta * sph::laminar_viscosity_coefficient(r2, eta2, fw, nu, rhoa, rhob, mb);
-    sx += coef * fw * dx + lc * dvx;
-    sy += coef * fw * dy + lc * dvy;
-    sz += coef * fw * dz + lc * dvz;
+    sx += coef * fw * dx + lc * dvx_v;
+    sy += coef * fw * dy + lc * dvy_v;
+    sz += coef * fw * dz + lc * dvz_v;
     const float gr = gx * dx + gy * dy + gz * dz;
     const float rho_h = w_hyd * sph::hydrostatic_density_difference(gr, rho0, inv_b, inv_gamma);
     sr += sph::continuity_term(fw * vr, rhoa, rhob, mb) +
@@ -216,6 +226,8 @@ InteractionStats run(const PhysicsParams& prm, const Kernel& kern, const Interac
                      const InteractionOutput& out) {
   Constants k = make_constants(prm);
   k.morris = k.morris && in.walls.nx != nullptr; // no surface data (e.g. no walls): plain DBC
+  k.normal_viscosity = k.normal_viscosity && in.walls.nx != nullptr;
+  const bool surfaces = k.morris || k.normal_viscosity;
   const ParticleView p = in.p;
   const float* press = in.press;
   const std::size_t nb = in.n_boundary;
@@ -243,18 +255,21 @@ InteractionStats run(const PhysicsParams& prm, const Kernel& kern, const Interac
                            grid.origin[2] + ic[2] * grid.cell[2]};
       fill_block<Dim>(fluid_blk, grid, ic, *in.fluid_cells, nb, p, press, o, k.rho0);
       if (f1 > f0 && nb > 0)
-        fill_block<Dim>(wall_blk, grid, ic, *in.wall_cells, 0, p, press, o, k.rho0, k.morris ? &in.walls : nullptr);
+        fill_block<Dim>(wall_blk, grid, ic, *in.wall_cells, 0, p, press, o, k.rho0, surfaces ? &in.walls : nullptr);
       for (std::size_t a = f0; a < f1; ++a) {
         const float xa = float(p.x[a] - o[0]), ya = Dim == 3 ? float(p.y[a] - o[1]) : 0.f, za = float(p.z[a] - o[2]);
         Sums s;
-        fluid_from_block<Dim, false, false>(k, kern, fluid_blk, xa, ya, za, p.vx[a], p.vy[a], p.vz[a], p.rho[a],
-                                            press[a], s);
-        if (nb > 0 && k.morris)
-          fluid_from_block<Dim, true, true>(k, kern, wall_blk, xa, ya, za, p.vx[a], p.vy[a], p.vz[a], p.rho[a],
-                                            press[a], s);
+        fluid_from_block<Dim, false, false, false>(k, kern, fluid_blk, xa, ya, za, p.vx[a], p.vy[a], p.vz[a],
+                                                   p.rho[a], press[a], s);
+        if (nb > 0 && k.normal_viscosity)
+          fluid_from_block<Dim, true, false, true>(k, kern, wall_blk, xa, ya, za, p.vx[a], p.vy[a], p.vz[a],
+                                                   p.rho[a], press[a], s);
+        else if (nb > 0 && k.morris)
+          fluid_from_block<Dim, true, true, false>(k, kern, wall_blk, xa, ya, za, p.vx[a], p.vy[a], p.vz[a],
+                                                   p.rho[a], press[a], s);
         else if (nb > 0)
-          fluid_from_block<Dim, true, false>(k, kern, wall_blk, xa, ya, za, p.vx[a], p.vy[a], p.vz[a], p.rho[a],
-                                             press[a], s);
+          fluid_from_block<Dim, true, false, false>(k, kern, wall_blk, xa, ya, za, p.vx[a], p.vy[a], p.vz[a],
+                                                    p.rho[a], press[a], s);
         out.ax[a] = s.ax;
         out.ay[a] = s.ay;
         out.az[a] = s.az;

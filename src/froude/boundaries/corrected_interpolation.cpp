@@ -1,0 +1,104 @@
+#include "froude/boundaries/corrected_interpolation.hpp"
+
+#include <cmath>
+
+#include "froude/sph/kernels.hpp"
+
+namespace froude {
+namespace {
+
+// Solves the n x n system a x = b (n <= 4) by Gaussian elimination with partial pivoting, for
+// several right-hand sides at once; returns the determinant (0 if singular).
+template <int N>
+double solve(double a[N][N], double b[kGhostFields][N], int n) {
+  double det = 1;
+  for (int c = 0; c < n; ++c) {
+    int piv = c;
+    for (int r = c + 1; r < n; ++r)
+      if (std::fabs(a[r][c]) > std::fabs(a[piv][c])) piv = r;
+    if (a[piv][c] == 0) return 0;
+    if (piv != c) {
+      for (int k = 0; k < n; ++k) std::swap(a[c][k], a[piv][k]);
+      for (int q = 0; q < kGhostFields; ++q) std::swap(b[q][c], b[q][piv]);
+      det = -det;
+    }
+    det *= a[c][c];
+    for (int r = c + 1; r < n; ++r) {
+      const double m = a[r][c] / a[c][c];
+      for (int k = c; k < n; ++k) a[r][k] -= m * a[c][k];
+      for (int q = 0; q < kGhostFields; ++q) b[q][r] -= m * b[q][c];
+    }
+  }
+  for (int q = 0; q < kGhostFields; ++q)
+    for (int r = n - 1; r >= 0; --r) {
+      double v = b[q][r];
+      for (int k = r + 1; k < n; ++k) v -= a[r][k] * b[q][k];
+      b[q][r] = v / a[r][r];
+    }
+  return det;
+}
+
+template <class Kernel>
+GhostSample interpolate(const Kernel& kern, const ParticleStore& s, const CellGrid& grid, const CellRanges& cells,
+                        const PhysicsParams& prm, const double g[3], double det_threshold) {
+  const int dim = prm.dim;
+  const int axes[3] = {0, dim == 3 ? 1 : 2, 2}; // the dim axes in use
+  const int n = dim + 1;
+  double a[4][4] = {}, b[kGhostFields][4] = {};
+  double shepard[kGhostFields] = {}, wsum = 0;
+  GhostSample out;
+  const double r2max = prm.support() * prm.support();
+  const double mass = prm.mass_fluid;
+  const int ix = grid.coord(0, g[0]), iy = dim == 3 ? grid.coord(1, g[1]) : 0, iz = grid.coord(2, g[2]);
+  const std::size_t nb = s.boundary_count();
+  for_each_neighbour_row(grid, ix, iy, iz, cells.begin.data(), nb, [&](std::size_t j0, std::size_t j1, const double* sh) {
+    for (std::size_t j = j0; j < j1; ++j) {
+      if (s.kind[j] != std::uint8_t(ParticleKind::fluid)) continue;
+      const double r[3] = {s.x[j] + sh[0] - g[0], dim == 3 ? s.y[j] + sh[1] - g[1] : 0.0, s.z[j] + sh[2] - g[2]};
+      const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+      if (r2 >= r2max) continue;
+      const double dist = std::sqrt(r2);
+      const double vol = mass / double(s.rho[j]);
+      const double w = double(kern.w(float(dist))) * vol;
+      const double fgrad = dist > 0 ? double(kern.grad_factor(float(dist))) * vol : 0.0;
+      const double f[kGhostFields] = {s.vx[j], s.vy[j], s.vz[j], s.rho[j]};
+      a[0][0] += w;
+      for (int p = 0; p < dim; ++p) {
+        const double rp = r[axes[p]];
+        a[0][1 + p] += rp * w;
+        a[1 + p][0] += fgrad * rp;
+        for (int q = 0; q < dim; ++q) a[1 + p][1 + q] += r[axes[q]] * fgrad * rp;
+      }
+      for (int q = 0; q < kGhostFields; ++q) {
+        b[q][0] += f[q] * w;
+        for (int p = 0; p < dim; ++p) b[q][1 + p] += f[q] * fgrad * r[axes[p]];
+        shepard[q] += f[q] * w;
+      }
+      wsum += w;
+      ++out.neighbours;
+    }
+  });
+  if (out.neighbours == 0) return out;
+  const double det = out.neighbours > dim ? solve<4>(a, b, n) : 0.0;
+  out.first_order = std::fabs(det) >= det_threshold;
+  for (int q = 0; q < kGhostFields; ++q) {
+    if (out.first_order) {
+      out.value[q] = b[q][0];
+      for (int p = 0; p < dim; ++p) out.gradient[q][axes[p]] = b[q][1 + p];
+    } else {
+      out.value[q] = shepard[q] / wsum;
+    }
+  }
+  return out;
+}
+
+} // namespace
+
+GhostSample corrected_interpolation(const ParticleStore& s, const CellGrid& grid, const CellRanges& fluid_cells,
+                                    const PhysicsParams& prm, const double point[3], double det_threshold) {
+  if (prm.kernel == sph::KernelType::wendland)
+    return interpolate(sph::WendlandKernel::make(prm.dim, prm.h), s, grid, fluid_cells, prm, point, det_threshold);
+  return interpolate(sph::CubicSplineKernel::make(prm.dim, prm.h), s, grid, fluid_cells, prm, point, det_threshold);
+}
+
+} // namespace froude

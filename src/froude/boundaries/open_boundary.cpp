@@ -1,0 +1,153 @@
+#include "froude/boundaries/open_boundary.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "froude/boundaries/corrected_interpolation.hpp"
+#include "froude/gauges/gauges.hpp"
+
+namespace froude {
+namespace {
+
+// (x - P) . n: positive inside the fluid domain, negative in the buffer.
+double signed_distance(const OpenBoundarySpec& z, double x, double y, double zc) {
+  return (x - z.point[0]) * z.normal[0] + (y - z.point[1]) * z.normal[1] + (zc - z.point[2]) * z.normal[2];
+}
+
+} // namespace
+
+double TimeSeries::at(double t) const {
+  if (points.empty()) return 0;
+  if (t <= points.front().first) return points.front().second;
+  if (t >= points.back().first) return points.back().second;
+  const auto hi = std::upper_bound(points.begin(), points.end(), t,
+                                   [](double v, const std::pair<double, double>& p) { return v < p.first; });
+  const auto lo = hi - 1;
+  return lo->second + (hi->second - lo->second) * (t - lo->first) / (hi->first - lo->first);
+}
+
+OpenBoundaries::OpenBoundaries(std::vector<OpenBoundarySpec> zones, const PhysicsParams& prm,
+                               OpenBoundaryCounters counters)
+    : zones_(std::move(zones)), prm_(prm), counters_(counters) {
+  for (const auto& z : zones_) {
+    thickness_.push_back(z.layers * prm.dp);
+    levels_.push_back(z.level == ZoneLevel::series ? z.level_series.at(0) : z.z_level);
+  }
+}
+
+double OpenBoundaries::imposed_speed(const OpenBoundarySpec& z, double height, double t) const {
+  double u = z.velocity == ZoneVelocity::fixed    ? z.speed
+             : z.velocity == ZoneVelocity::series ? z.speed_series.at(t)
+                                                  : z.speed_series.at(height); // profile: speed against z
+  if (z.ramp_time > 0 && t < z.ramp_time) u *= 0.5 * (1 - std::cos(std::acos(-1.0) * t / z.ramp_time));
+  return u;
+}
+
+void OpenBoundaries::update_particles(ParticleStore& s, double t, std::vector<std::uint8_t>& remove) {
+  (void)t;
+  const std::size_t nb = s.boundary_count(), n = s.size();
+  remove.assign(n - nb, 0);
+  struct NewParticle {
+    double x, y, z;
+    float vx, vy, vz, rho;
+    std::uint8_t kind;
+  };
+  std::vector<NewParticle> created;
+  // Serial and in particle order, so created ids do not depend on the thread count.
+  for (std::size_t i = nb; i < n; ++i) {
+    const std::uint8_t kind = s.kind[i];
+    if (kind == std::uint8_t(ParticleKind::fluid)) {
+      for (std::size_t k = 0; k < zones_.size(); ++k) {
+        if (signed_distance(zones_[k], s.x[i], s.y[i], s.z[i]) >= 0) continue;
+        if (zones_[k].remove_entering_fluid) {
+          remove[i - nb] = 1;
+          ++counters_.removed;
+        } else {
+          s.kind[i] = buffer_kind(k);
+          ++counters_.particles_out;
+        }
+        break;
+      }
+      continue;
+    }
+    if (!is_buffer(kind)) continue;
+    const std::size_t k = std::size_t(kind - 2);
+    const OpenBoundarySpec& z = zones_[k];
+    const double d = signed_distance(z, s.x[i], s.y[i], s.z[i]);
+    if (d >= 0) {
+      // Into the domain: it becomes fluid, and the buffer gets a new particle one buffer
+      // thickness behind it (the lattice pattern repeats), if that is below the zone's level.
+      s.kind[i] = std::uint8_t(ParticleKind::fluid);
+      ++counters_.particles_in;
+      const double T = thickness_[k];
+      NewParticle p{s.x[i] - T * z.normal[0], s.y[i] - T * z.normal[1], s.z[i] - T * z.normal[2],
+                    s.vx[i], s.vy[i], s.vz[i], s.rho[i], kind};
+      if (p.z <= levels_[k] + 1e-6 * prm_.dp) created.push_back(p);
+    } else if (d < -thickness_[k]) {
+      remove[i - nb] = 1; // out through the back of the buffer
+      ++counters_.removed;
+    }
+  }
+  for (const auto& p : created) {
+    s.x.push_back(p.x); s.y.push_back(p.y); s.z.push_back(p.z);
+    s.vx.push_back(p.vx); s.vy.push_back(p.vy); s.vz.push_back(p.vz);
+    s.rho.push_back(p.rho);
+    s.id.push_back(std::uint32_t(counters_.next_id++));
+    s.kind.push_back(p.kind);
+    remove.push_back(0);
+  }
+}
+
+double OpenBoundaries::level(std::size_t k, const ParticleStore& s, const CellGrid& grid, const CellRanges& cells,
+                             double t) const {
+  const OpenBoundarySpec& z = zones_[k];
+  if (z.level == ZoneLevel::fixed) return z.z_level;
+  if (z.level == ZoneLevel::series) return z.level_series.at(t);
+  // Measured on the vertical line two smoothing lengths inside the threshold.
+  const double in = 2.0 * prm_.h;
+  const double x = z.point[0] + in * z.normal[0], y = z.point[1] + in * z.normal[1];
+  const double z_lo = grid.origin[2], z_hi = grid.origin[2] + grid.n[2] * grid.cell[2];
+  return water_level(FluidField{s, grid, cells, prm_}, x, y, z_lo, z_hi, 0.5 * prm_.dp);
+}
+
+void OpenBoundaries::assign_buffers(ParticleStore& s, const CellGrid& grid, const CellRanges& cells, double t) {
+  for (std::size_t k = 0; k < zones_.size(); ++k) levels_[k] = level(k, s, grid, cells, t);
+  const std::size_t nb = s.boundary_count(), n = s.size();
+  const double gz = std::fabs(double(prm_.gravity[2]));
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::size_t i = nb; i < n; ++i) {
+    if (!is_buffer(s.kind[i])) continue;
+    const std::size_t k = std::size_t(s.kind[i] - 2);
+    const OpenBoundarySpec& z = zones_[k];
+    const double p[3] = {s.x[i], s.y[i], s.z[i]};
+    const bool need_ghost = z.velocity == ZoneVelocity::extrapolated || z.density == ZoneDensity::extrapolated;
+    GhostSample g;
+    double ghost[3] = {p[0], p[1], p[2]};
+    if (need_ghost) {
+      // The ghost node: the particle mirrored through the threshold into the fluid.
+      const double d = signed_distance(z, p[0], p[1], p[2]);
+      for (int a = 0; a < 3; ++a) ghost[a] = p[a] - 2 * d * z.normal[a];
+      g = corrected_interpolation(s, grid, cells, prm_, ghost, z.det_threshold);
+    }
+    if (z.velocity != ZoneVelocity::extrapolated) {
+      const double u = imposed_speed(z, p[2], t);
+      s.vx[i] = float(u * z.normal[0]);
+      s.vy[i] = float(u * z.normal[1]);
+      s.vz[i] = float(u * z.normal[2]);
+    } else if (g.neighbours > 0) {
+      s.vx[i] = float(g.at(0, ghost, p));
+      s.vy[i] = prm_.dim == 3 ? float(g.at(1, ghost, p)) : 0.f;
+      s.vz[i] = float(g.at(2, ghost, p));
+    }
+    if (z.density == ZoneDensity::fixed) {
+      s.rho[i] = float(z.rho);
+    } else if (z.density == ZoneDensity::hydrostatic) {
+      const double press = std::max(0.0, double(prm_.eos.rho0) * gz * (levels_[k] - p[2]));
+      s.rho[i] = float(prm_.eos.density(press));
+    } else if (g.neighbours > 0) {
+      s.rho[i] = float(std::clamp(g.at(3, ghost, p), double(prm_.rho_min), double(prm_.rho_max)));
+    }
+  }
+}
+
+} // namespace froude

@@ -1,0 +1,93 @@
+#pragma once
+// Open-boundary zones (inlets and outlets): a plane (3-D) or line (2-D) with an inward normal and
+// a buffer of particle layers behind it whose velocity, density and free-surface level are
+// imposed or extrapolated from the fluid (seed section 2.4; Tafuni et al. 2018). Buffer particles
+// are kind 2 + zone index in the fluid range of the store: fluid sees them as neighbours, the
+// integrator leaves them alone, and this class moves them between fluid, buffer and nothing.
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "froude/neighbours/cell_grid.hpp"
+#include "froude/particles/particle_store.hpp"
+#include "froude/solver/physics_params.hpp"
+
+namespace froude {
+
+// A quantity given as a time series (linear interpolation, held constant outside).
+struct TimeSeries {
+  std::vector<std::pair<double, double>> points; // (t, value), t increasing
+  double at(double t) const;
+};
+
+enum class ZoneVelocity { fixed, series, profile, extrapolated };
+enum class ZoneDensity { fixed, hydrostatic, extrapolated };
+enum class ZoneLevel { fixed, series, extrapolated };
+
+struct OpenBoundarySpec {
+  std::string name;
+  double point[3] = {0, 0, 0};   // a point of the threshold plane
+  double normal[3] = {1, 0, 0};  // unit normal into the fluid domain
+  int layers = 0;                // buffer thickness in dp; 0 = enough for the kernel support
+  ZoneVelocity velocity = ZoneVelocity::fixed;
+  double speed = 0;              // fixed: speed along the normal (m/s)
+  TimeSeries speed_series;       // series: speed against time; profile: speed against z
+  double ramp_time = 0;          // imposed speeds rise smoothly from 0 over this time (s)
+  ZoneDensity density = ZoneDensity::hydrostatic;
+  double rho = 1000;             // fixed density (kg/m3)
+  ZoneLevel level = ZoneLevel::fixed;
+  double z_level = 0;            // fixed level (m)
+  TimeSeries level_series;
+  bool remove_entering_fluid = true; // fluid crossing into the buffer: removed (inlet) or converted
+  double det_threshold = 1e-3;   // below it the first-order correction falls back to Shepard
+};
+
+// The particle kind of a zone's buffer particles.
+inline std::uint8_t buffer_kind(std::size_t zone) { return std::uint8_t(2 + zone); }
+inline bool is_buffer(std::uint8_t kind) { return kind >= 2; }
+
+// Counters a checkpoint carries.
+struct OpenBoundaryCounters {
+  std::uint64_t next_id = 0;       // id of the next particle created
+  std::uint64_t particles_in = 0;  // buffer particles that became fluid (entered the domain)
+  std::uint64_t particles_out = 0; // fluid particles that crossed into an outlet buffer
+  std::uint64_t removed = 0;       // particles removed (left a buffer, or fluid entering an inlet)
+};
+
+class OpenBoundaries {
+public:
+  OpenBoundaries() = default;
+  OpenBoundaries(std::vector<OpenBoundarySpec> zones, const PhysicsParams& prm, OpenBoundaryCounters counters);
+
+  bool empty() const { return zones_.empty(); }
+  const std::vector<OpenBoundarySpec>& zones() const { return zones_; }
+  const OpenBoundaryCounters& counters() const { return counters_; }
+  double thickness(std::size_t zone) const { return thickness_[zone]; }
+
+  // After the particles moved (time t): fluid entering a buffer is converted or flagged for
+  // removal, buffer particles entering the domain become fluid and a new buffer particle is
+  // created a buffer thickness behind each (below the zone's level), buffer particles leaving the
+  // back of the buffer are flagged. remove[i - nb] is set for fluid-range particle i to remove;
+  // created particles are appended to the store (remove grows with them).
+  void update_particles(ParticleStore& s, double t, std::vector<std::uint8_t>& remove);
+
+  // Sets every buffer particle's velocity and density (imposed or extrapolated from the fluid
+  // around its ghost node) for time t; the store must be sorted into `fluid_cells`.
+  void assign_buffers(ParticleStore& s, const CellGrid& grid, const CellRanges& fluid_cells, double t);
+
+  // The level of a zone at time t (fixed, series, or measured from the fluid next to it).
+  double level(std::size_t zone, const ParticleStore& s, const CellGrid& grid, const CellRanges& fluid_cells,
+               double t) const;
+
+private:
+  double imposed_speed(const OpenBoundarySpec& z, double height, double t) const;
+
+  std::vector<OpenBoundarySpec> zones_;
+  std::vector<double> thickness_;
+  std::vector<double> levels_; // per zone, as of the last assign_buffers
+  PhysicsParams prm_;
+  OpenBoundaryCounters counters_;
+};
+
+} // namespace froude
