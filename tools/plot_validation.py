@@ -2,7 +2,8 @@
 """Validation plots for docs/validation.md from the runs made by tools/run_validation.sh.
 
 Usage: MPLBACKEND=Agg /usr/bin/python3 tools/plot_validation.py RUNS_DIR docs/img
-Writes still-water-pressure.png and dambreak-front.png and prints the numbers quoted in the docs.
+Writes still-water-pressure.png, dambreak-front.png, poiseuille-profile.png and channel-2d.png
+(and channel-3d.png when that run exists) and prints the numbers quoted in the docs.
 """
 import csv
 import math
@@ -96,11 +97,98 @@ def dambreak(runs, out):
     fig.savefig(os.path.join(out, "dambreak-front.png"), dpi=120)
 
 
+def poiseuille_exact(z, t, F=2e-4, nu=1e-6, L=1e-3):
+    u = F / (2 * nu) * z * (L - z)
+    for n in range(200):
+        m = 2 * n + 1
+        u -= 4 * F * L * L / (nu * math.pi ** 3 * m ** 3) * math.sin(math.pi * z * m / L) * \
+            math.exp(-m * m * math.pi ** 2 * nu * t / (L * L))
+    return u
+
+
+def pvd_entries(path):
+    import re
+    text = open(path).read()
+    return [(float(t), f) for t, f in re.findall(r'timestep="([^"]+)" part="0" file="([^"]+)"', text)]
+
+
+def poiseuille(runs, out):
+    sys.path.insert(0, HERE)
+    from vtp_read import read_vtp
+    snap = os.path.join(runs, "poiseuille-2d", "snapshots")
+    entries = pvd_entries(os.path.join(snap, "particles.pvd"))
+    umax = 2.5e-5
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for target in (0.0225, 0.045, 0.1125, 0.225, 1.0):
+        t, f = min(entries, key=lambda e: abs(e[0] - target))
+        d = read_vtp(os.path.join(snap, f))
+        fl = d["type"] == 0
+        z, u = d["position"][fl, 2], d["velocity"][fl, 0]
+        zs = [i * 1e-3 / 200 for i in range(201)]
+        line, = ax.plot([poiseuille_exact(v, t) / umax for v in zs], [v * 1e3 for v in zs], "-", lw=1)
+        ax.plot(u / umax, z * 1e3, ".", ms=3, color=line.get_color(), label="t = %.4f s" % t)
+        err = max(abs(float(u[i]) - poiseuille_exact(float(z[i]), t)) for i in range(len(z))) / umax
+        print("poiseuille t = %.4f s: max |u - u_exact| = %.2f %% of u_max" % (t, 100 * err))
+    ax.set_xlabel("u / u_max (u_max = 2.5e-5 m/s)")
+    ax.set_ylabel("z (mm)")
+    ax.legend(fontsize=8, title="dots: SPH, lines: Morris et al. 1997 series", title_fontsize=8)
+    ax.set_title("Poiseuille start-up, 40 particles across, periodic in x", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "poiseuille-profile.png"), dpi=120)
+
+
+def channel(runs, out, name, dp, H=0.5, U=3.0):
+    g = os.path.join(runs, name, "gauges")
+    if not os.path.exists(g):
+        return
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
+    for k in ("h_x1", "h_x26", "h_x42"):
+        t, h = gauge(os.path.join(g, k + ".csv"))
+        a1.plot(t, h, lw=0.8, label=k.replace("h_x", "level at x = ").replace("26", "2.6").replace("42", "4.2")
+                .replace("= 1", "= 1.0") + " m")
+        w = [h[i] for i in range(len(t)) if 2 <= t[i] <= 5]
+        print("%s %s over 2-5 s: min %.4f max %.4f m (max error %.2f %%)" % (name, k, min(w), max(w),
+              100 * max(abs(v - H) for v in w) / H))
+    a1.axhline(H, color="k", ls="--", lw=0.8)
+    a1.axhspan(H * 0.98, H * 1.02, color="0.9")
+    a1.set_ylabel("water level (m)")
+    a1.set_ylim(H * 0.9, H * 1.1)
+    a1.legend(fontsize=7)
+    t, u = gauge(os.path.join(g, "u_x26.csv"))
+    a2.plot(t, u, lw=0.8, label="u at x = 2.6 m, z = 0.25 m")
+    w = [u[i] for i in range(len(t)) if 2 <= t[i] <= 5]
+    print("%s u_x26 over 2-5 s: min %.4f max %.4f m/s (max error %.2f %%)" % (name, min(w), max(w),
+          100 * max(abs(v - U) for v in w) / U))
+    a2.axhline(U, color="k", ls="--", lw=0.8)
+    a2.axhspan(U * 0.98, U * 1.02, color="0.9")
+    a2.set_ylim(U * 0.9, U * 1.1)
+    a2.set_ylabel("u (m/s)")
+    a2.set_xlabel("t (s)")
+    a2.legend(fontsize=7)
+    import json
+    sm = json.load(open(os.path.join(runs, name, "summary.json")))
+    ideal = U * H / dp ** 2 * sm["sim_time_s"] if name.endswith("2d") else None
+    extra = (", ideal %.0f" % ideal) if ideal else ""
+    a1.set_title("%s, dp = %g m: %d particles in, %d out%s (grey: +-2 %%)" % (name, dp, sm["particles_in"],
+                 sm["particles_out"], extra), fontsize=9)
+    print("%s: particles in %d, out %d%s, final count %d" % (name, sm["particles_in"], sm["particles_out"], extra,
+                                                               sm["particles"]))
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, name + ".png"), dpi=120)
+
+
 def main():
     runs, out = sys.argv[1], sys.argv[2]
     os.makedirs(out, exist_ok=True)
-    still_water(runs, out)
-    dambreak(runs, out)
+    # Each plot is drawn when its run is there (tools/run_validation.sh makes them all).
+    if os.path.exists(os.path.join(runs, "still-water-2d")):
+        still_water(runs, out)
+    if os.path.exists(os.path.join(runs, "lobovsky-h30")):
+        dambreak(runs, out)
+    if os.path.exists(os.path.join(runs, "poiseuille-2d")):
+        poiseuille(runs, out)
+    channel(runs, out, "channel-2d", 0.02)
+    channel(runs, out, "channel-3d", 0.05)
 
 
 if __name__ == "__main__":

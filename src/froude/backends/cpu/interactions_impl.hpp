@@ -65,14 +65,15 @@ struct Block {
     if (x.size() >= m) return;
     for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &rho, &p, &nx, &ny, &nz, &d}) v->resize(m);
   }
+  // The wall normal and depth arrays are written only for blocks that use them (fill_block).
   void push(float px, float py, float pz, float pvx, float pvy, float pvz, float prho, float pp) {
     x[n] = px; y[n] = py; z[n] = pz; vx[n] = pvx; vy[n] = pvy; vz[n] = pvz; rho[n] = prho; p[n] = pp;
-    nx[n] = ny[n] = nz[n] = d[n] = 0.f;
     ++n;
   }
-  void pad(float rho0) {
+  void pad(float rho0, bool surfaces) {
     const std::size_t m = (n + kPad - 1) / kPad * kPad;
     reserve(m);
+    for (std::size_t j = n; j < m && surfaces; ++j) nx[j] = ny[j] = nz[j] = d[j] = 0.f; // finite, inert
     while (n < m) push(1e6f, 1e6f, 1e6f, 0.f, 0.f, 0.f, rho0, 0.f); // r^2 ~ 1e12: outside any support
   }
 };
@@ -87,17 +88,17 @@ void fill_block(Block& blk, const CellGrid& g, const int ic[3], const CellRanges
     // The origin moved by the periodic shift: one subtraction per particle, as without.
     const double ox = o[0] - sh[0], oy = o[1] - sh[1], oz = o[2] - sh[2];
     blk.reserve(blk.n + (b1 - b0) + kPad);
-    for (std::size_t b = b0; b < b1; ++b) {
-      blk.push(float(p.x[b] - ox), Dim == 3 ? float(p.y[b] - oy) : 0.f, float(p.z[b] - oz), p.vx[b],
-               Dim == 3 ? p.vy[b] : 0.f, p.vz[b], p.rho[b], press[b]);
-      if (surf) {
-        const std::size_t j = blk.n - 1;
+    if (surf) { // the wall normals and depths first, at the slots push() is about to fill
+      for (std::size_t b = b0, j = blk.n; b < b1; ++b, ++j) {
         blk.nx[j] = surf->nx[b]; blk.ny[j] = Dim == 3 ? surf->ny[b] : 0.f;
         blk.nz[j] = surf->nz[b]; blk.d[j] = surf->dist[b];
       }
     }
+    for (std::size_t b = b0; b < b1; ++b)
+      blk.push(float(p.x[b] - ox), Dim == 3 ? float(p.y[b] - oy) : 0.f, float(p.z[b] - oz), p.vx[b],
+               Dim == 3 ? p.vy[b] : 0.f, p.vz[b], p.rho[b], press[b]);
   });
-  blk.pad(rho0);
+  blk.pad(rho0, surf != nullptr);
 }
 
 struct Sums {
