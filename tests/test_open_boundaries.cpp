@@ -85,8 +85,8 @@ TEST(OpenBoundaries, CaseChecks) {
     }
     return std::string("accepted");
   };
-  EXPECT_NE(message("  - {name: in, point: [0, 0], direction: [1, 1], velocity: extrapolated}\n")
-                .find("key 'open_boundaries.0.direction': expected [1, 0] or [-1, 0]"),
+  EXPECT_NE(message("  - {name: in, point: [0, 0], direction: [0, 0], velocity: extrapolated}\n")
+                .find("key 'open_boundaries.0.direction': expected a non-zero vector"),
             std::string::npos);
   EXPECT_NE(message("  - {name: in, point: [0, 0], direction: [1, 0], velocity: fixed}\n")
                 .find("key 'open_boundaries.0.velocity': expected a map with its value"),
@@ -100,6 +100,35 @@ TEST(OpenBoundaries, CaseChecks) {
   EXPECT_EQ(message("  - {name: in, point: [0, 0], direction: [1, 0], velocity: {type: fixed, value: 1}, "
                     "level: {type: fixed, z: 0.5}}\n"),
             "accepted");
+}
+
+TEST(OpenBoundaries, BuffersFillLayersBehindTheThreshold) {
+  // channel-2d at dp = 0.05: h = 1.41 dp, so ceil(2h/dp) + 1 = 4 layers of 10 rows per zone.
+  const BuiltCase b = build_case(test::load_case("cases/channel-2d.yaml", {"dp=0.05"}));
+  std::size_t in = 0, out = 0;
+  const ParticleStore& s = b.particles;
+  for (std::size_t i = s.fluid_begin(); i < s.size(); ++i) {
+    if (s.kind[i] == buffer_kind(0)) { ++in; EXPECT_TRUE(s.x[i] < 0 && s.x[i] > -0.2 && s.z[i] > 0); }
+    if (s.kind[i] == buffer_kind(1)) { ++out; EXPECT_TRUE(s.x[i] > 5.2 && s.x[i] < 5.4 && s.z[i] > 0); }
+  }
+  EXPECT_EQ(b.open_boundaries[0].layers, 4);
+  EXPECT_EQ(in, 40u);
+  EXPECT_EQ(out, 40u);
+  // A zone with a vertical normal (inflow through the floor of the fluid box) fills below it.
+  const BuiltCase v = build_case(parse_case(
+      "dp: 0.05\ndomain: {min: [-1, -1], max: [2, 2]}\ngeometry:\n  - fluid: {min: [0, 0], max: [1, 0.5]}\n"
+      "open_boundaries:\n  - {name: up, point: [0, 0], direction: [0, 1], velocity: {type: fixed, value: 0.1},"
+      " level: {type: fixed, z: 0.5}, layers: 3}\n",
+      "up.yaml"));
+  std::size_t n = 0;
+  for (std::size_t i = v.particles.fluid_begin(); i < v.particles.size(); ++i)
+    if (v.particles.kind[i] == buffer_kind(0)) {
+      ++n;
+      EXPECT_LT(v.particles.z[i], 0.0);
+      EXPECT_GT(v.particles.z[i], -0.15);
+      EXPECT_NEAR(v.particles.vz[i], 0.1f, 1e-6);
+    }
+  EXPECT_EQ(n, 3u * 20u);
 }
 
 TEST(Channel2d, CoarseCurrentHoldsDepthSpeedAndMassBalance) {

@@ -175,8 +175,8 @@ bool outside_period(const CaseConfig& c, double x, double y, double z, double to
   return false;
 }
 
-// The buffer of each open boundary: `layers` lattice columns behind the threshold, across the
-// fluid boxes' cross-section (their bounding box), up to the zone's level.
+// The buffer of each open boundary: the lattice sites up to `layers` dp behind the threshold,
+// across the fluid boxes' cross-section (their bounding box), up to the zone's level.
 void add_buffers(const CaseConfig& c, const Lattice3& L, const std::unordered_set<std::uint64_t>& wall_sites,
                  GeneratedParticles& out) {
   const double tol = 1e-6 * c.dp;
@@ -192,17 +192,24 @@ void add_buffers(const CaseConfig& c, const Lattice3& L, const std::unordered_se
                          : zn.level == ZoneLevel::series ? zn.level_series.at(0)
                                                          : top;
     out.zone_levels.push_back(level);
+    // The sites within T behind the threshold, inside the fluid boxes' bounding box grown by T
+    // along the normal (the buffer extends the fluid through the threshold, not below its floor),
+    // the domain, and below the level.
     Box b;
     for (int a = 0; a < 3; ++a) { b.min[a] = 1e300; b.max[a] = -1e300; }
     for (const auto& g : c.geometry)
       if (g.kind == GeometryKind::fluid)
         for (int a = 0; a < 3; ++a) { b.min[a] = std::min(b.min[a], g.box.min[a]); b.max[a] = std::max(b.max[a], g.box.max[a]); }
-    b.max[2] = level;
-    const int axis = zn.normal[0] != 0 ? 0 : 1;
     const double T = zn.layers * c.dp;
-    b.min[axis] = zn.normal[axis] > 0 ? zn.point[axis] - T : zn.point[axis];
-    b.max[axis] = zn.normal[axis] > 0 ? zn.point[axis] : zn.point[axis] + T;
+    for (int a = 0; a < 3; ++a) {
+      if (c.dim == 2 && a == 1) continue;
+      b.min[a] = std::max(b.min[a] - T * std::fabs(zn.normal[a]), c.domain->lo[a]);
+      b.max[a] = std::min(b.max[a] + T * std::fabs(zn.normal[a]), c.domain->hi[a]);
+    }
+    b.max[2] = std::min(b.max[2], level);
     for_sites(L, b.min, b.max, [&](long i, long j, long kk, double x, double y, double z) {
+      const double s = (x - zn.point[0]) * zn.normal[0] + (y - zn.point[1]) * zn.normal[1] + (z - zn.point[2]) * zn.normal[2];
+      if (!(s < 0 && s >= -T - tol)) return;
       if (wall_sites.count(site_key(i, j, kk)) || outside_period(c, x, y, z, tol)) return;
       for (const auto& g : c.geometry)
         if ((g.kind == GeometryKind::cut && inside(g.box, x, y, z, c.dim, tol)) ||

@@ -284,12 +284,9 @@ OpenBoundarySpec read_open_boundary(const CaseConfig& c, const YAML::Node& node,
   z.name = read_name(f, names, "open boundary");
   read_point(f, "point", c.dim, z.point);
   read_point(f, "direction", c.dim, z.normal);
-  int axis = -1;
-  for (int a = 0; a < 3; ++a)
-    if (z.normal[a] != 0) axis = axis == -1 ? a : 3;
-  if (axis < 0 || axis == 3 || axis == 2 || std::fabs(std::fabs(z.normal[axis]) - 1) > 1e-12)
-    f.fail("direction", c.dim == 2 ? "[1, 0] or [-1, 0] (the inward normal, horizontal)"
-                                   : "a unit vector along x or y (the inward normal, horizontal)");
+  const double len = std::sqrt(z.normal[0] * z.normal[0] + z.normal[1] * z.normal[1] + z.normal[2] * z.normal[2]);
+  if (!(len > 0) || !std::isfinite(len)) f.fail("direction", "a non-zero vector (the inward normal)");
+  for (double& v : z.normal) v /= len;
   z.layers = f.has("layers") ? f.integer("layers", 0, 1) : 0;
   YAML::Node d;
   const std::string vel = zone_quantity_type(f, c.file, "velocity", "", {"fixed", "series", "profile", "extrapolated"}, d);

@@ -288,6 +288,9 @@ RunReport Runner::run() {
   } catch (const io::OutputError& e) {
     out_->log().error(fmt::format("summary.json not written: {}", e.what()));
   }
+  if (r_.open_boundaries)
+    info(fmt::format("open boundaries: {} particles in, {} out, {} removed; {} alive", r_.particles_in,
+                     r_.particles_out, r_.particles_removed, r_.particles));
   if (r_.status == RunStatus::finished)
     info(fmt::format("finished: {} steps to t = {:.6g} s in {:.1f} s ({:.3g} particle-steps/s), {} excluded", r_.steps,
                      r_.sim_time_s, r_.wall_time_s, r_.particle_steps_per_s, r_.excluded));
