@@ -152,7 +152,16 @@ TEST(LongRuns, SigtermCheckpointsAndExitsThree) {
   const ProcessResult stopped = signal_after_first_checkpoint(out, SIGTERM, std::chrono::milliseconds(0));
   ASSERT_EQ(stopped.exit_code, 3) << stopped.err;
   EXPECT_NE(stopped.err.find("interrupted by signal 15"), std::string::npos) << stopped.err;
-  EXPECT_NE(stopped.err.find("checkpoint (interrupted)"), std::string::npos) << stopped.err;
+  // The checkpoint named in the message holds the step it stopped at (written then, or by the
+  // interval checkpoint of that same step).
+  const auto ps = stopped.err.find("(step "), pc = stopped.err.find("; checkpoint ");
+  ASSERT_NE(ps, std::string::npos) << stopped.err;
+  ASSERT_NE(pc, std::string::npos) << stopped.err;
+  const long step = std::stol(stopped.err.substr(ps + 6));
+  char name[32];
+  std::snprintf(name, sizeof name, "checkpoint_%012ld.h5", step);
+  EXPECT_NE(stopped.err.find(name, pc), std::string::npos) << stopped.err;
+  EXPECT_TRUE(fs::exists(out / "checkpoints" / name));
   EXPECT_EQ(summary_status(out), "interrupted");
   const ProcessResult r = run_process(run_args(out, 0.4, {"--resume"}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
