@@ -1,4 +1,4 @@
-// The froude command line: `froude run`, `froude check`, `froude mesh` and `froude bench`.
+// The froude command line: `froude run`, `check`, `mesh`, `savitsky` and `bench`.
 // Exit codes: 0 done, 1 internal error, 2 bad input, 3 interrupted (resumable), 4 output failed
 // (disk full), 5 the simulation went unstable (docs/running-long-jobs.md).
 #include <CLI/CLI.hpp>
@@ -12,10 +12,12 @@
 #include <vector>
 
 #include "froude/geometry/stl_mesh.hpp"
+#include "froude/io/atomic_file.hpp"
 #include "froude/setup/case_builder.hpp"
 #include "froude/setup/case_reader.hpp"
 #include "froude/setup/input_error.hpp"
 #include "froude/solver/run_loop.hpp"
+#include "froude/towtank/savitsky.hpp"
 
 namespace {
 
@@ -121,6 +123,34 @@ int mesh_command(const std::string& file) {
   return 0;
 }
 
+struct SavitskyArgs {
+  froude::SavitskyInput in;
+  std::vector<double> speeds;
+  std::string variant = "long";
+  std::string out;
+};
+
+// CSV of the Savitsky prediction on stdout (nothing else there) or in --out.
+int savitsky_command(SavitskyArgs a) {
+  a.in.variant = a.variant == "long" ? froude::SavitskyVariant::long_form : froude::SavitskyVariant::larsson_eliasson;
+  std::string csv = "speed_mps,trim_deg,lambda,keel_wetted_length_m,chine_wetted_length_m,resistance_N,"
+                    "spray_resistance_N,sinkage_m,friction_N,cv,warning\n";
+  for (double v : a.speeds) {
+    froude::SavitskyPoint p;
+    try {
+      p = froude::savitsky(a.in, v);
+    } catch (const std::invalid_argument& e) {
+      throw froude::InputError(fmt::format("savitsky: {} (speed {} m/s)", e.what(), v));
+    }
+    csv += fmt::format("{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", p.speed, p.trim_deg,
+                       p.lambda, p.keel_length, p.chine_length, p.resistance, p.spray, p.sinkage, p.friction, p.cv,
+                       p.warning.empty() ? "" : "\"" + p.warning + "\"");
+  }
+  if (a.out.empty()) std::fputs(csv.c_str(), stdout);
+  else froude::io::write_file_atomic(a.out, csv);
+  return 0;
+}
+
 int bench_command(const CaseArgs& a, long steps, const std::string& json_out) {
   froude::CaseConfig c = froude::parse_case(froude::read_case_text(a.case_file), a.case_file, a.overrides());
   froude::RunOptions o;
@@ -167,6 +197,24 @@ int main(int argc, char** argv) {
   std::string mesh_file;
   CLI::App* mesh = app.add_subcommand("mesh", "check an STL mesh: triangles, closed, oriented, volume");
   mesh->add_option("stl", mesh_file, "STL file (binary or ASCII)")->required();
+  SavitskyArgs sav;
+  CLI::App* savitsky = app.add_subcommand("savitsky", "Savitsky (1964) planing prediction: trim and resistance, CSV");
+  savitsky->add_option("--beam", sav.in.beam, "chine beam (m)")->required()->check(CLI::PositiveNumber);
+  savitsky->add_option("--mass", sav.in.mass, "mass (kg)")->required()->check(CLI::PositiveNumber);
+  savitsky->add_option("--lcg", sav.in.lcg, "centre of gravity forward of the transom (m)")->required();
+  savitsky->add_option("--vcg", sav.in.vcg, "centre of gravity above the keel (m)")->required();
+  savitsky->add_option("--deadrise", sav.in.deadrise_deg, "deadrise angle (deg)")->required()->check(CLI::Range(0.01, 59.99));
+  savitsky->add_option("--speeds", sav.speeds, "speeds (m/s), comma separated")->required()->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  savitsky->add_option("--thrust-angle", sav.in.thrust_angle_deg, "thrust line angle to the keel (deg, default 0)");
+  savitsky->add_option("--thrust-offset", sav.in.thrust_offset, "thrust line below the centre of gravity (m, default 0)");
+  savitsky->add_option("--rho", sav.in.rho, "water density (kg/m3, default 1000)")->check(CLI::PositiveNumber);
+  savitsky->add_option("--nu", sav.in.nu, "kinematic viscosity (m2/s, default 1e-6)")->check(CLI::PositiveNumber);
+  savitsky->add_option("--g", sav.in.g, "gravity (m/s2, default 9.81)")->check(CLI::PositiveNumber);
+  savitsky->add_flag("--spray", sav.in.spray, "add the whisker-spray drag (Savitsky, DeLorme and Datla 2007)");
+  savitsky->add_option("--variant", sav.variant, "long (default) or larsson-eliasson")
+      ->check(CLI::IsMember({"long", "larsson-eliasson"}));
+  savitsky->add_option("--out", sav.out, "write the CSV here instead of stdout");
   CLI::App* bench = app.add_subcommand("bench", "time a fixed number of steps with no output");
   bench_args.add_to(bench);
   bench->add_option("--steps", steps, "number of steps")->check(CLI::PositiveNumber);
@@ -180,6 +228,7 @@ int main(int argc, char** argv) {
     if (*run) return run_command(run_args, out_dir, ck);
     if (*check) return check_command(check_args);
     if (*mesh) return mesh_command(mesh_file);
+    if (*savitsky) return savitsky_command(sav);
     return bench_command(bench_args, steps, json_out);
   } catch (const froude::InputError& e) {
     std::fprintf(stderr, "froude: error: %s\n", e.what());

@@ -16,6 +16,7 @@ add_library(froude_core
   froude/boundaries/open_boundary.cpp
   froude/boundaries/corrected_interpolation.cpp
   froude/gauges/gauges.cpp
+  froude/towtank/savitsky.cpp
   froude/geometry/stl_mesh.cpp
   froude/io/atomic_file.cpp
   froude/io/hdf5_archive.cpp
