@@ -131,6 +131,25 @@ TEST(OpenBoundaries, BuffersFillLayersBehindTheThreshold) {
   EXPECT_EQ(n, 3u * 20u);
 }
 
+TEST(OpenBoundaries, ImposedVelocitySmoothedAtTheThreshold) {
+  // Inlet 3.0 m/s with smoothing 0.1 m into fluid that starts at 2.0 m/s: deeper than 0.1 m the
+  // buffer moves at 3.0, the row next to the threshold (0.025 m behind it, weight 0.25) at
+  // 0.25 x 3.0 + 0.75 x 2.0 = 2.25 m/s.
+  const BuiltCase b = build_case(test::load_case(
+      "cases/channel-2d.yaml", {"dp=0.05", "geometry.1.fluid.velocity=[2.0, 0]",
+                                "open_boundaries.0.velocity={type: fixed, value: 3.0, smoothing: 0.1}"}));
+  const Simulation sim(b.physics, b.particles, b.domain, b.open_boundaries);
+  const ParticleStore& s = sim.particles();
+  int deep = 0, near = 0;
+  for (std::size_t i = s.fluid_begin(); i < s.size(); ++i) {
+    if (s.kind[i] != buffer_kind(0) || s.z[i] < 0.1 || s.z[i] > 0.4) continue;
+    if (s.x[i] < -0.1) { EXPECT_FLOAT_EQ(s.vx[i], 3.0f); ++deep; }
+    if (s.x[i] > -0.03) { EXPECT_NEAR(s.vx[i], 2.25, 0.02) << s.x[i] << ", " << s.z[i]; ++near; }
+  }
+  EXPECT_GT(deep, 0);
+  EXPECT_GT(near, 0);
+}
+
 TEST(Channel2d, CoarseCurrentHoldsDepthSpeedAndMassBalance) {
   const BuiltCase b = build_case(test::load_case("cases/channel-2d.yaml", {"dp=0.05"}));
   Simulation sim(b.physics, b.particles, b.domain, b.open_boundaries);

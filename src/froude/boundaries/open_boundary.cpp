@@ -120,20 +120,27 @@ void OpenBoundaries::assign_buffers(ParticleStore& s, const CellGrid& grid, cons
     const std::size_t k = std::size_t(s.kind[i] - 2);
     const OpenBoundarySpec& z = zones_[k];
     const double p[3] = {s.x[i], s.y[i], s.z[i]};
-    const bool need_ghost = z.velocity == ZoneVelocity::extrapolated || z.density == ZoneDensity::extrapolated;
+    const double d = signed_distance(z, p[0], p[1], p[2]);
+    // Imposed velocity blended into the fluid's near the threshold: weight 1 deeper than
+    // `smoothing`, falling linearly to 0 at the threshold.
+    const double w_imposed = z.smoothing > 0 ? std::min(1.0, -d / z.smoothing) : 1.0;
+    const bool need_ghost = z.velocity == ZoneVelocity::extrapolated || z.density == ZoneDensity::extrapolated ||
+                            w_imposed < 1.0;
     GhostSample g;
     double ghost[3] = {p[0], p[1], p[2]};
     if (need_ghost) {
       // The ghost node: the particle mirrored through the threshold into the fluid.
-      const double d = signed_distance(z, p[0], p[1], p[2]);
       for (int a = 0; a < 3; ++a) ghost[a] = p[a] - 2 * d * z.normal[a];
       g = corrected_interpolation(s, grid, cells, prm_, ghost, z.det_threshold);
     }
     if (z.velocity != ZoneVelocity::extrapolated) {
       const double u = imposed_speed(z, p[2], t);
-      s.vx[i] = float(u * z.normal[0]);
-      s.vy[i] = float(u * z.normal[1]);
-      s.vz[i] = float(u * z.normal[2]);
+      const bool blend = w_imposed < 1.0 && g.neighbours > 0;
+      const double fluid[3] = {blend ? g.value[0] : 0.0, blend ? g.value[1] : 0.0, blend ? g.value[2] : 0.0};
+      const double w = blend ? w_imposed : 1.0;
+      s.vx[i] = float(w * u * z.normal[0] + (1 - w) * fluid[0]);
+      s.vy[i] = prm_.dim == 3 ? float(w * u * z.normal[1] + (1 - w) * fluid[1]) : 0.f;
+      s.vz[i] = float(w * u * z.normal[2] + (1 - w) * fluid[2]);
     } else if (g.neighbours > 0) {
       s.vx[i] = float(g.at(0, ghost, p));
       s.vy[i] = prm_.dim == 3 ? float(g.at(1, ghost, p)) : 0.f;

@@ -34,6 +34,7 @@ struct OpenBoundarySpec {
   double speed = 0;              // fixed: speed along the normal (m/s)
   TimeSeries speed_series;       // series: speed against time; profile: speed against z
   double ramp_time = 0;          // imposed speeds rise smoothly from 0 over this time (s)
+  double smoothing = 0;          // imposed velocity blends into the fluid's over this depth behind the threshold (m)
   ZoneDensity density = ZoneDensity::hydrostatic;
   double rho = 1000;             // fixed density (kg/m3)
   ZoneLevel level = ZoneLevel::fixed;

@@ -307,7 +307,10 @@ OpenBoundarySpec read_open_boundary(const CaseConfig& c, const YAML::Node& node,
         z.speed_series.points.emplace_back(zz, u);
       }
     }
-    if (vel != "extrapolated") z.ramp_time = v.non_negative("ramp_time", 0);
+    if (vel != "extrapolated") {
+      z.ramp_time = v.non_negative("ramp_time", 0);
+      z.smoothing = v.non_negative("smoothing", 0);
+    }
     v.reject_unknown();
   } else if (vel != "extrapolated") {
     f.fail("velocity", "a map with its value, e.g. {type: fixed, value: 3.0}");
