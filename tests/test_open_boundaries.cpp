@@ -100,6 +100,15 @@ TEST(OpenBoundaries, CaseChecks) {
   EXPECT_EQ(message("  - {name: in, point: [0, 0], direction: [1, 0], velocity: {type: fixed, value: 1}, "
                     "level: {type: fixed, z: 0.5}}\n"),
             "accepted");
+  // A buffer reaching past the domain would lose every particle created at its back.
+  try {
+    build_case(parse_case(base + "  - {name: in, point: [0, 0], direction: [1, 0], layers: 12, "
+                                 "velocity: {type: fixed, value: 1}, level: {type: fixed, z: 0.5}}\n",
+                          "ob.yaml"));
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("reaches outside the domain"), std::string::npos) << e.what();
+  }
 }
 
 TEST(OpenBoundaries, BuffersFillLayersBehindTheThreshold) {

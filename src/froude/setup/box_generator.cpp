@@ -203,8 +203,18 @@ void add_buffers(const CaseConfig& c, const Lattice3& L, const std::unordered_se
     const double T = zn.layers * c.dp;
     for (int a = 0; a < 3; ++a) {
       if (c.dim == 2 && a == 1) continue;
-      b.min[a] = std::max(b.min[a] - T * std::fabs(zn.normal[a]), c.domain->lo[a]);
-      b.max[a] = std::min(b.max[a] + T * std::fabs(zn.normal[a]), c.domain->hi[a]);
+      b.min[a] -= T * std::fabs(zn.normal[a]);
+      b.max[a] += T * std::fabs(zn.normal[a]);
+      // Particles created at the back of the buffer must be inside the domain, or they would be
+      // excluded as soon as they appear.
+      const bool leaves = (zn.normal[a] > 0 && b.min[a] < c.domain->lo[a] - tol) ||
+                          (zn.normal[a] < 0 && b.max[a] > c.domain->hi[a] + tol);
+      if (leaves && !c.domain->periodic[a])
+        throw InputError(fmt::format("{}: key 'open_boundaries.{}': the buffer ({} layers x dp = {:.4g} m behind the "
+                                     "threshold) reaches outside the domain; extend 'domain' (and the walls under it)",
+                                     c.file, k, zn.layers, T));
+      b.min[a] = std::max(b.min[a], c.domain->lo[a]);
+      b.max[a] = std::min(b.max[a], c.domain->hi[a]);
     }
     b.max[2] = std::min(b.max[2], level);
     for_sites(L, b.min, b.max, [&](long i, long j, long kk, double x, double y, double z) {
