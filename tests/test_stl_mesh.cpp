@@ -42,6 +42,22 @@ std::string to_binary(const TriangleMesh& m, F&& f) {
   return b;
 }
 
+// ASCII STL of the octahedron |x| + |y| + |z| <= 1 with outward normals.
+std::string octahedron_stl() {
+  std::string s = "solid octa\n";
+  const double v[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (int sx : {0, 1})
+    for (int sy : {2, 3})
+      for (int sz : {4, 5}) {
+        // Outward order: (x, y, z) is counter-clockwise seen from outside when the signs' product is > 0.
+        const bool ccw = ((sx == 0) == (sy == 2)) == (sz == 4);
+        s += "facet normal 0 0 0\nouter loop\n";
+        for (int k : {sx, ccw ? sy : sz, ccw ? sz : sy}) s += fmt::format("vertex {} {} {}\n", v[k][0], v[k][1], v[k][2]);
+        s += "endloop\nendfacet\n";
+      }
+  return s + "endsolid octa\n";
+}
+
 std::string expect_error(const std::string& text) {
   try {
     parse_stl(text, "hull.stl");
@@ -89,19 +105,7 @@ TEST(StlMesh, BinaryScaledAndShiftedCube) {
 
 TEST(StlMesh, OctahedronVolume) {
   // Vertices at +-1 on each axis: volume 4/3, area 8 * sqrt(3)/2 * 2 = 4 sqrt(3).
-  std::string s = "solid octa\n";
-  const double v[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  for (int sx : {0, 1})
-    for (int sy : {2, 3})
-      for (int sz : {4, 5}) {
-        // Outward order: (x, y, z) is counter-clockwise seen from outside when the signs' product is > 0.
-        const bool ccw = ((sx == 0) == (sy == 2)) == (sz == 4);
-        const int a = sx, b = ccw ? sy : sz, c = ccw ? sz : sy;
-        s += "facet normal 0 0 0\nouter loop\n";
-        for (int k : {a, b, c}) s += fmt::format("vertex {} {} {}\n", v[k][0], v[k][1], v[k][2]);
-        s += "endloop\nendfacet\n";
-      }
-  s += "endsolid octa\n";
+  const std::string s = octahedron_stl();
   const auto p = mesh_properties(parse_stl(s, "octa.stl"));
   EXPECT_TRUE(p.oriented());
   EXPECT_NEAR(p.volume, 4.0 / 3.0, 1e-12);
@@ -165,4 +169,34 @@ TEST(StlMesh, CliReportsAndRejects) {
   r = froude::test::run_process({bin, "mesh", bad.string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "froude: error: " + bad.string() + ":4: expected a vertex z, got the end of the file\n");
+}
+
+TEST(StlMesh, MassPropertiesExact) {
+  // Box 2 x 3 x 4 shifted to (10, -5, 1), rotated 30 deg about z through its centre, density 500:
+  // m = 12,000 kg, I = R diag(m (b^2 + c^2) / 12, ...) R^T about the CoG (11, -3.5, 3).
+  const double ang = 30 * M_PI / 180, ca = std::cos(ang), sa = std::sin(ang);
+  const std::string b = to_binary(cube(), [&](const std::array<double, 3>& v) {
+    const double x = 2 * v[0] - 1, y = 3 * v[1] - 1.5, z = 4 * v[2] - 2; // centred box
+    return std::array<double, 3>{11 + ca * x - sa * y, -3.5 + sa * x + ca * y, 3 + z};
+  });
+  const auto mp = froude::mass_properties(mesh_properties(parse_stl(b, "box.stl")), 500);
+  const double m = 12000, Ix = m * (9 + 16) / 12, Iy = m * (4 + 16) / 12, Iz = m * (4 + 9) / 12;
+  EXPECT_NEAR(mp.mass, m, 1e-6 * m); // float32 STL coordinates: 1e-6 relative
+  EXPECT_NEAR(mp.cog[0], 11, 1e-6 * 11);
+  EXPECT_NEAR(mp.cog[1], -3.5, 1e-6 * 3.5);
+  EXPECT_NEAR(mp.cog[2], 3, 1e-6 * 3);
+  EXPECT_NEAR(mp.inertia[0][0], ca * ca * Ix + sa * sa * Iy, 1e-5 * Ix);
+  EXPECT_NEAR(mp.inertia[1][1], sa * sa * Ix + ca * ca * Iy, 1e-5 * Ix);
+  EXPECT_NEAR(mp.inertia[0][1], ca * sa * (Ix - Iy), 1e-5 * Ix);
+  EXPECT_NEAR(mp.inertia[2][2], Iz, 1e-5 * Iz);
+  EXPECT_NEAR(mp.inertia[0][2], 0, 1e-5 * Ix);
+  EXPECT_NEAR(mp.inertia[1][2], 0, 1e-5 * Ix);
+}
+
+TEST(StlMesh, OctahedronInertia) {
+  // |x| + |y| + |z| <= 1: integral x^2 dV = 8 x 2/5! = 2/15, so I_xx = 4/15 at density 1.
+  const std::string s = octahedron_stl();
+  const auto mp = froude::mass_properties(mesh_properties(parse_stl(s, "octa.stl")), 1.0);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(mp.inertia[i][j], i == j ? 4.0 / 15.0 : 0.0, 1e-12) << i << j;
 }

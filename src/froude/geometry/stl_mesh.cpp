@@ -209,6 +209,7 @@ MeshProperties mesh_properties(const TriangleMesh& m) {
   std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>> edges;
   edges.reserve(m.triangles.size() * 2);
   double c[3] = {0, 0, 0};
+  double s2[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}; // second moment about the origin
   for (const auto& t : m.triangles) {
     const auto& a = m.vertices[t[0]];
     const auto& b = m.vertices[t[1]];
@@ -221,6 +222,11 @@ MeshProperties mesh_properties(const TriangleMesh& m) {
                       a[2] * (b[0] * d[1] - b[1] * d[0]);
     p.volume += v6 / 6.0;
     for (int k = 0; k < 3; ++k) c[k] += v6 / 6.0 * (a[k] + b[k] + d[k]) / 4.0;
+    // Tetrahedron (0, a, b, d): integral x x^T dV = det / 120 (a a^T + b b^T + d d^T + s s^T), s = a + b + d.
+    const double sum[3] = {a[0] + b[0] + d[0], a[1] + b[1] + d[1], a[2] + b[2] + d[2]};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        s2[i][j] += v6 / 120.0 * (a[i] * a[j] + b[i] * b[j] + d[i] * d[j] + sum[i] * sum[j]);
     for (int e = 0; e < 3; ++e) {
       const std::uint32_t i = t[e], j = t[(e + 1) % 3];
       const std::uint64_t key = (std::uint64_t(std::min(i, j)) << 32) | std::max(i, j);
@@ -235,7 +241,22 @@ MeshProperties mesh_properties(const TriangleMesh& m) {
   }
   if (p.volume != 0)
     for (int k = 0; k < 3; ++k) p.centroid[k] = c[k] / p.volume;
+  // Parallel-axis shift to the centroid.
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) p.second_moment[i][j] = s2[i][j] - p.volume * p.centroid[i] * p.centroid[j];
   return p;
+}
+
+MassProperties mass_properties(const MeshProperties& p, double density) {
+  MassProperties mp;
+  const double v = std::fabs(p.volume), sign = p.volume < 0 ? -1.0 : 1.0; // inward normals: same body
+  mp.mass = density * v;
+  for (int k = 0; k < 3; ++k) mp.cog[k] = p.centroid[k];
+  const double trace = p.second_moment[0][0] + p.second_moment[1][1] + p.second_moment[2][2];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      mp.inertia[i][j] = sign * density * ((i == j ? trace : 0.0) - p.second_moment[i][j]);
+  return mp;
 }
 
 } // namespace froude

@@ -27,6 +27,10 @@ struct MeshProperties {
   double area = 0;
   double volume = 0;                // signed: > 0 when the normals point outwards
   double centroid[3] = {0, 0, 0};   // of the enclosed volume (meaningful when closed)
+  // Second moment of the enclosed volume about its centroid, S_ij = integral (x_i - c_i)(x_j - c_j) dV
+  // (exact for the polyhedron, by the divergence theorem over tetrahedra); the inertia tensor
+  // of a body of density rho is rho (trace(S) I - S).
+  double second_moment[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
   std::size_t boundary_edges = 0;   // used by one triangle only: a hole
   std::size_t non_manifold_edges = 0; // used by more than two triangles
   std::size_t flipped_edges = 0;    // two triangles walking the edge the same way
@@ -35,5 +39,14 @@ struct MeshProperties {
 };
 
 MeshProperties mesh_properties(const TriangleMesh& m);
+
+// Mass properties of a closed mesh filled with uniform density: mass, centre of gravity and the
+// inertia tensor about it.
+struct MassProperties {
+  double mass = 0;
+  double cog[3] = {0, 0, 0};
+  double inertia[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+};
+MassProperties mass_properties(const MeshProperties& p, double density);
 
 } // namespace froude
