@@ -193,3 +193,34 @@ TEST(Channel2d, CoarseCurrentHoldsDepthSpeedAndMassBalance) {
   EXPECT_NEAR(double(c.particles_out - out_at_1), double(c.particles_in - in_at_1), 0.01 * ideal);
   EXPECT_LT(std::fabs(double(sim.particles().size()) - double(n0)), 0.01 * double(n0));
 }
+
+TEST(Channel3d, CoarseCurrentWithPeriodicSidesHoldsDepthAndSpeed) {
+  // cases/channel-3d.yaml at dp = 1/12 m (12 particles across the 1 m periodic width, 6 deep;
+  // the domain and floor extended for the 5-layer buffers), 1 s.
+  const BuiltCase b = build_case(test::load_case(
+      "cases/channel-3d.yaml", {"dp=0.0833333333333333", "domain.min=[-0.7, 0, -0.3]", "domain.max=[5.9, 1.0, 1.0]",
+                                "geometry.0.wall.min=[-0.7, 0, 0]", "geometry.0.wall.max=[5.9, 1.0, 0.8]"}));
+  Simulation sim(b.physics, b.particles, b.domain, b.open_boundaries);
+  const double dp = 1.0 / 12, H = 0.5, U = 3.0;
+  double level_err = 0, u_err = 0;
+  double next = 0.5;
+  while (sim.time() < 1.0) {
+    sim.step();
+    ASSERT_FALSE(sim.instability()) << sim.instability()->what << ": " << sim.instability()->detail;
+    if (sim.time() < next) continue;
+    next += 0.1;
+    for (double x : {1.0, 2.6, 4.2})
+      for (double y : {0.04, 0.5}) // one line next to the periodic seam
+        level_err = std::max(level_err, std::fabs(water_level(sim, x, y, 0, 1.0, 0.5 * dp) - H) / H);
+    const double p[3] = {2.6, 0.5, 0.25};
+    u_err = std::max(u_err, std::fabs(sample_point(sim, p).velocity[0] - U) / U);
+  }
+  const auto& c = sim.open_boundaries().counters();
+  const double ideal = U * H * 1.0 / (dp * dp * dp) * sim.time(); // particles per second in 3-D
+  std::printf("3-D: level error %.4f, speed error %.4f, in %.0f / ideal %.0f, out %.0f\n", level_err, u_err,
+              double(c.particles_in), ideal, double(c.particles_out));
+  EXPECT_LT(level_err, std::max(0.02, dp / H)); // issue 6: max(2 %, dp/H)
+  EXPECT_LT(u_err, 0.02);
+  EXPECT_NEAR(double(c.particles_in), ideal, 0.02 * ideal);
+  EXPECT_NEAR(double(c.particles_out), double(c.particles_in), 0.01 * ideal);
+}
