@@ -137,7 +137,7 @@ def poiseuille(runs, out):
     fig.savefig(os.path.join(out, "poiseuille-profile.png"), dpi=120)
 
 
-def channel(runs, out, name, dp, H=0.5, U=3.0):
+def channel(runs, out, name, dp, H=0.5, U=3.0, width=None, window=(2, 5)):
     g = os.path.join(runs, name, "gauges")
     if not os.path.exists(g):
         return
@@ -146,9 +146,9 @@ def channel(runs, out, name, dp, H=0.5, U=3.0):
         t, h = gauge(os.path.join(g, k + ".csv"))
         a1.plot(t, h, lw=0.8, label=k.replace("h_x", "level at x = ").replace("26", "2.6").replace("42", "4.2")
                 .replace("= 1", "= 1.0") + " m")
-        w = [h[i] for i in range(len(t)) if 2 <= t[i] <= 5]
-        print("%s %s over 2-5 s: min %.4f max %.4f m (max error %.2f %%)" % (name, k, min(w), max(w),
-              100 * max(abs(v - H) for v in w) / H))
+        w = [h[i] for i in range(len(t)) if window[0] <= t[i] <= window[1]]
+        print("%s %s over %g-%g s: min %.4f max %.4f m (max error %.2f %%)" % (name, k, window[0], window[1], min(w),
+              max(w), 100 * max(abs(v - H) for v in w) / H))
     a1.axhline(H, color="k", ls="--", lw=0.8)
     a1.axhspan(H * 0.98, H * 1.02, color="0.9")
     a1.set_ylabel("water level (m)")
@@ -156,9 +156,9 @@ def channel(runs, out, name, dp, H=0.5, U=3.0):
     a1.legend(fontsize=7)
     t, u = gauge(os.path.join(g, "u_x26.csv"))
     a2.plot(t, u, lw=0.8, label="u at x = 2.6 m, z = 0.25 m")
-    w = [u[i] for i in range(len(t)) if 2 <= t[i] <= 5]
-    print("%s u_x26 over 2-5 s: min %.4f max %.4f m/s (max error %.2f %%)" % (name, min(w), max(w),
-          100 * max(abs(v - U) for v in w) / U))
+    w = [u[i] for i in range(len(t)) if window[0] <= t[i] <= window[1]]
+    print("%s u_x26 over %g-%g s: min %.4f max %.4f m/s (max error %.2f %%)" % (name, window[0], window[1], min(w),
+          max(w), 100 * max(abs(v - U) for v in w) / U))
     a2.axhline(U, color="k", ls="--", lw=0.8)
     a2.axhspan(U * 0.98, U * 1.02, color="0.9")
     a2.set_ylim(U * 0.9, U * 1.1)
@@ -167,9 +167,9 @@ def channel(runs, out, name, dp, H=0.5, U=3.0):
     a2.legend(fontsize=7)
     import json
     sm = json.load(open(os.path.join(runs, name, "summary.json")))
-    ideal = U * H / dp ** 2 * sm["sim_time_s"] if name.endswith("2d") else None
+    ideal = U * H / dp ** 2 * sm["sim_time_s"] if width is None else U * H * width / dp ** 3 * sm["sim_time_s"]
     extra = (", ideal %.0f" % ideal) if ideal else ""
-    a1.set_title("%s, dp = %g m: %d particles in, %d out%s (grey: +-2 %%)" % (name, dp, sm["particles_in"],
+    a1.set_title("%s, dp = %.4g m: %d particles in, %d out%s (grey: +-2 %%)" % (name, dp, sm["particles_in"],
                  sm["particles_out"], extra), fontsize=9)
     print("%s: particles in %d, out %d%s, final count %d" % (name, sm["particles_in"], sm["particles_out"], extra,
                                                                sm["particles"]))
@@ -188,7 +188,8 @@ def main():
     if os.path.exists(os.path.join(runs, "poiseuille-2d")):
         poiseuille(runs, out)
     channel(runs, out, "channel-2d", 0.02)
-    channel(runs, out, "channel-3d", 0.05)
+    channel(runs, out, "channel-3d-coarse", 1 / 12, width=1.0, window=(2, 20))
+    channel(runs, out, "channel-3d", 0.05, width=1.0, window=(1, 2.5))
 
 
 if __name__ == "__main__":

@@ -15,13 +15,15 @@ std::string format_duration(double s) {
   return fmt::format("{:02d}:{:02d}", t / 60, t % 60);
 }
 
-Progress::Progress(double end_time, std::function<void(const std::string&)> log, double log_every_s)
-    : end_time_(end_time), log_(std::move(log)), log_every_(log_every_s), tty_(::isatty(2) != 0),
-      start_(std::chrono::steady_clock::now()), last_(start_) {}
+Progress::Progress(double end_time, std::function<void(const std::string&)> log, double log_every_s,
+                   double start_time, long start_steps)
+    : end_time_(end_time), start_time_(start_time), log_(std::move(log)), log_every_(log_every_s),
+      tty_(::isatty(2) != 0), start_(std::chrono::steady_clock::now()), last_(start_), last_steps_(start_steps) {}
 
 std::string Progress::line(double t, long steps, double elapsed) const {
   const double frac = end_time_ > 0 ? t / end_time_ : 0;
-  const double eta = frac > 0 ? elapsed * (1 - frac) / frac : -1;
+  const double done = t - start_time_; // simulated time covered by this run
+  const double eta = done > 0 ? elapsed * (end_time_ - t) / done : -1;
   return fmt::format("t = {:.4f} / {:.4f} s ({:5.1f} %) | step {} | {:.0f} steps/s | ETA {}", t, end_time_,
                      100 * frac, steps, rate_, format_duration(eta));
 }

@@ -9,8 +9,10 @@ namespace froude::io {
 
 class Progress {
 public:
-  // `log` receives the periodic lines when stderr is not a terminal.
-  Progress(double end_time, std::function<void(const std::string&)> log, double log_every_s = 10.0);
+  // `log` receives the periodic lines when stderr is not a terminal. start_time / start_steps:
+  // where this run begins (a resumed run), so rate and ETA count only its own progress.
+  Progress(double end_time, std::function<void(const std::string&)> log, double log_every_s = 10.0,
+           double start_time = 0, long start_steps = 0);
   void update(double sim_time, long steps);
   void finish();
 
@@ -18,6 +20,7 @@ private:
   std::string line(double sim_time, long steps, double elapsed) const;
 
   double end_time_;
+  double start_time_;
   std::function<void(const std::string&)> log_;
   double log_every_;
   bool tty_;

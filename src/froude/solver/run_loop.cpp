@@ -181,8 +181,8 @@ void Runner::checkpoint_if_due() {
 }
 
 void Runner::step_loop() {
-  io::Progress progress(c_.end_time, [this](const std::string& s) { info(s); });
   Simulation& sim = *sim_;
+  io::Progress progress(c_.end_time, [this](const std::string& s) { info(s); }, 10.0, sim.time(), long(sim.steps()));
   while (sim.time() < c_.end_time && (o_.max_steps < 0 || sim.steps() < o_.max_steps) && !sim.instability()) {
     const double n = double(sim.particles().size());
     const auto t0 = Clock::now();
