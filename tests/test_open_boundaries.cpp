@@ -195,11 +195,8 @@ TEST(Channel2d, CoarseCurrentHoldsDepthSpeedAndMassBalance) {
 }
 
 TEST(Channel3d, CoarseCurrentWithPeriodicSidesHoldsDepthAndSpeed) {
-  // cases/channel-3d.yaml at dp = 1/12 m (12 particles across the 1 m periodic width, 6 deep;
-  // the domain and floor extended for the 5-layer buffers), 1 s.
-  const BuiltCase b = build_case(test::load_case(
-      "cases/channel-3d.yaml", {"dp=0.0833333333333333", "domain.min=[-0.7, 0, -0.3]", "domain.max=[5.9, 1.0, 1.0]",
-                                "geometry.0.wall.min=[-0.7, 0, 0]", "geometry.0.wall.max=[5.9, 1.0, 0.8]"}));
+  // cases/channel-3d.yaml at dp = 1/12 m (12 particles across the 1 m periodic width, 6 deep), 1 s.
+  const BuiltCase b = build_case(test::load_case("cases/channel-3d.yaml", {"dp=0.0833333333333333"}));
   Simulation sim(b.physics, b.particles, b.domain, b.open_boundaries);
   const double dp = 1.0 / 12, H = 0.5, U = 3.0;
   double level_err = 0, u_err = 0;

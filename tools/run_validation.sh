@@ -11,9 +11,7 @@ $froude run cases/dambreak-lobovsky-2d.yaml --dp 0.005 -o "$runs/lobovsky-h60"
 $froude run cases/poiseuille-2d.yaml -o "$runs/poiseuille-2d"
 $froude run cases/channel-2d.yaml -o "$runs/channel-2d"          # about 3 minutes on 2 cores
 # channel-3d, coarse (dp = 1/12 m: 12 particles across, 6 deep), 20 s: about 12 minutes on 2 cores
-$froude run cases/channel-3d.yaml -o "$runs/channel-3d-coarse" --dp 0.0833333333333333 --end-time 20 \
-  --set "domain.min=[-0.7, 0, -0.3]" --set "domain.max=[5.9, 1.0, 1.0]" \
-  --set "geometry.0.wall.min=[-0.7, 0, 0]" --set "geometry.0.wall.max=[5.9, 1.0, 0.8]"
+$froude run cases/channel-3d.yaml -o "$runs/channel-3d-coarse" --dp 0.0833333333333333 --end-time 20
 # channel-3d at its own dp = 0.05 m takes about 4.5 minutes per simulated second on 2 cores:
 #   $froude run cases/channel-3d.yaml -o "$runs/channel-3d" --end-time 2.5
 MPLBACKEND=Agg /usr/bin/python3 tools/plot_validation.py "$runs" docs/img
