@@ -198,8 +198,15 @@ TEST(LongRuns, WallClockCheckpointsAndKeepLimit) {
       run_process(run_args(out, 0.1, {"--checkpoint-wall-minutes", "0.0025", "--set", "checkpoints.keep=2"}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("checkpoint (wall clock)"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("checkpoint (end of run)"), std::string::npos) << r.err;
-  EXPECT_EQ(checkpoints(out).size(), 2u);
+  const auto all = checkpoints(out);
+  ASSERT_EQ(all.size(), 2u);
+  // The newest holds the final state (written at the end, or by the wall clock on that same step).
+  const std::string summary = read_file((out / "summary.json").string());
+  const auto ps = summary.find("\"steps\": ");
+  ASSERT_NE(ps, std::string::npos);
+  char name[32];
+  std::snprintf(name, sizeof name, "checkpoint_%012ld.h5", std::stol(summary.substr(ps + 9)));
+  EXPECT_EQ(all.back().filename().string(), name);
 }
 
 TEST(LongRuns, ResumeWithoutCheckpointStartsAtZeroWithWarning) {
