@@ -101,6 +101,27 @@ void fill_block(Block& blk, const CellGrid& g, const int ic[3], const CellRanges
   blk.pad(rho0, surf != nullptr);
 }
 
+// The geometry of one block lane, shared by the fluid and wall loops: relative position, squared
+// distance and the kernel gradient factor (0 outside the support or for the particle itself).
+// Branch-free and always inlined, so the SIMD loops around it still vectorise.
+struct LaneGeometry {
+  float dx, dy, dz, r2, fw;
+  bool in;
+};
+template <int Dim, class Kernel>
+[[gnu::always_inline]] inline LaneGeometry lane_geometry(const Kernel& kl, float xa, float ya, float za,
+                                                        float bxj, float byj, float bzj, float r2max) {
+  LaneGeometry g;
+  g.dx = xa - bxj;
+  g.dy = Dim == 3 ? ya - byj : 0.f;
+  g.dz = za - bzj;
+  g.r2 = g.dx * g.dx + g.dy * g.dy + g.dz * g.dz;
+  g.in = (g.r2 < r2max) & (g.r2 > 1e-18f); // no short-circuit: no branch
+  const float fw_any = kl.grad_factor(std::sqrt(g.r2)); // every lane computes, then selects
+  g.fw = g.in ? fw_any : 0.f;
+  return g;
+}
+
 struct Sums {
   float ax = 0.f, ay = 0.f, az = 0.f, ar = 0.f, visc = 0.f;
   std::uint64_t pairs = 0;
@@ -145,13 +166,9 @@ inline void fluid_from_block(const Constants& k, const Kernel& kern, const Block
   for (std::size_t j0 = 0; j0 < n; j0 += kPad) {
 #pragma omp simd reduction(+ : sx, sy, sz, sr, cnt) reduction(max : sv)
   for (std::size_t j = j0; j < j0 + kPad; ++j) {
-    const float dx = xa - bx[j];
-    const float dy = Dim == 3 ? ya - by[j] : 0.f;
-    const float dz = za - bz[j];
-    const float r2 = dx * dx + dy * dy + dz * dz;
-    const bool in = (r2 < r2max) & (r2 > 1e-18f); // no short-circuit: no branch
-    const float fw_any = kl.grad_factor(std::sqrt(r2)); // every lane computes, then selects
-    const float fw = in ? fw_any : 0.f;
+    const LaneGeometry lg = lane_geometry<Dim>(kl, xa, ya, za, bx[j], by[j], bz[j], r2max);
+    const float dx = lg.dx, dy = lg.dy, dz = lg.dz, r2 = lg.r2, fw = lg.fw;
+    const bool in = lg.in;
     const float dvx = vxa - bvx[j], dvy = Dim == 3 ? vya - bvy[j] : 0.f, dvz = vza - bvz[j];
     const float vr = dvx * dx + dvy * dy + dvz * dz;
     const float rhob = brho[j];
@@ -203,13 +220,9 @@ inline void wall_from_block(const Constants& k, const Kernel& kern, const Block&
   for (std::size_t j0 = 0; j0 < n; j0 += kPad) {
 #pragma omp simd reduction(+ : sr, cnt) reduction(max : sv)
   for (std::size_t j = j0; j < j0 + kPad; ++j) {
-    const float dx = xa - bx[j];
-    const float dy = Dim == 3 ? ya - by[j] : 0.f;
-    const float dz = za - bz[j];
-    const float r2 = dx * dx + dy * dy + dz * dz;
-    const bool in = (r2 < r2max) & (r2 > 1e-18f); // no short-circuit: no branch
-    const float fw_any = kl.grad_factor(std::sqrt(r2)); // every lane computes, then selects
-    const float fw = in ? fw_any : 0.f;
+    const LaneGeometry lg = lane_geometry<Dim>(kl, xa, ya, za, bx[j], by[j], bz[j], r2max);
+    const float dx = lg.dx, dy = lg.dy, dz = lg.dz, r2 = lg.r2, fw = lg.fw;
+    const bool in = lg.in;
     const float vr = (vxa - bvx[j]) * dx + (Dim == 3 ? (vya - bvy[j]) * dy : 0.f) + (vza - bvz[j]) * dz;
     const float vdt = std::fabs(h * vr / (r2 + eta2));
     sv = std::max(sv, in ? vdt : 0.f);
