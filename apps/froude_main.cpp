@@ -145,10 +145,12 @@ int bench_command(const CaseArgs& a, long steps, const std::string& json_out) {
   std::printf("case                  %s\n", c.file.c_str());
   std::printf("particles             %zu (%zu fluid, %zu boundary)\n", r.particles, r.fluid_particles, r.boundary_particles);
   std::printf("threads               %d\n", r.threads);
+  std::printf("instruction set       %s\n", r.instruction_set.c_str());
   std::printf("steps                 %lld (to t = %.6g s)\n", static_cast<long long>(r.steps), r.sim_time_s);
   std::printf("steps/s               %.2f\n", r.steps_per_s);
   std::printf("particle-steps/s      %.4g\n", r.particle_steps_per_s);
   std::printf("interactions/s        %.4g\n", r.interactions_per_s);
+  std::printf("lanes in support      %.1f %%\n", 100 * r.lane_use);
   std::printf("bytes per particle    %.1f\n", r.bytes_per_particle);
   std::printf("phases                neighbour search %.1f %%, forces %.1f %%, integration %.1f %%, other %.1f %%\n",
               100 * r.neighbour_s / loop, 100 * r.forces_s / loop, 100 * r.integration_s / loop, 100 * r.other_s / loop);

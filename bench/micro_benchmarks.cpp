@@ -1,8 +1,12 @@
-// Micro-benchmarks of the two hot spots: one force pass (all pair terms) and the cell sort, on the
-// 2-D and 3-D DualSPHysics benchmark twins. Run: build/bench/froude_microbench
+// Micro-benchmarks of the hot spots on the 2-D and 3-D DualSPHysics benchmark twins: a whole step,
+// one pass of the pair interactions per instruction set, the cell sort, and the two-thread ceiling
+// of the machine itself. Run: build/bench/froude_microbench
 #include <benchmark/benchmark.h>
+#include <omp.h>
 
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "froude/setup/case_builder.hpp"
 #include "froude/setup/case_reader.hpp"
@@ -41,6 +45,66 @@ void BM_CellSort(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * std::int64_t(s.fluid_count()));
 }
 BENCHMARK(BM_CellSort)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// One pass of the pair interactions (every pair term, fluid and walls) after a first step has
+// sorted the particles; range(1) picks the instruction set (0 generic, 1 AVX2, 2 AVX-512), capped
+// by what the processor has.
+void BM_Interactions(benchmark::State& state) {
+  froude::BuiltCase b = built(kCases[state.range(0)]);
+  froude::Simulation sim(b.physics, std::move(b.particles), b.domain);
+  sim.step();
+  const auto isa = std::min(froude::cpu::Isa(state.range(1)), froude::cpu::detect_isa());
+  state.SetLabel(froude::cpu::isa_name(isa));
+  froude::ParticleStore s = sim.particles(); // a copy: the view's pointers are mutable, the loops only read
+  const std::size_t n = s.size();
+  std::vector<float> ax(n), ay(n), az(n), drho(n);
+  froude::cpu::InteractionInput in{s.view(), s.boundary_count(), n, &sim.fluid_cells(), &sim.wall_cells(), &sim.grid(), {}};
+  std::uint64_t pairs = 0;
+  for (auto _ : state) {
+    pairs += froude::cpu::compute_interactions(isa, sim.params(), in, {ax.data(), ay.data(), az.data(), drho.data()}).pairs;
+    benchmark::DoNotOptimize(ax.data());
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(n));
+  state.counters["interactions/s"] = benchmark::Counter(double(pairs), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Interactions)->ArgsProduct({{0, 1}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// What two threads can gain on this machine at all, for the two kinds of work in a step. "latency":
+// a dependent chain of divisions and square roots per element. "throughput": independent
+// multiply-adds over an L1-resident array, vectorised, as in the pair loops; if the machine's two
+// processors shared one core's arithmetic units (SMT siblings on the host), this one would not
+// scale although the first does. range(0): threads; range(1): 0 latency, 1 throughput.
+void BM_ParallelCeiling(benchmark::State& state) {
+  const int threads = int(state.range(0));
+  const bool throughput = state.range(1) == 1;
+  constexpr std::size_t kPerThread = 2048;
+  std::vector<float> v(kPerThread * 2, 1.5f);
+  for (auto _ : state) {
+#pragma omp parallel num_threads(threads)
+    {
+      const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+      // Each thread owns a contiguous share of the two slices, whatever the thread count.
+      const std::size_t b = v.size() * std::size_t(t) / std::size_t(nt);
+      const std::size_t e = v.size() * std::size_t(t + 1) / std::size_t(nt);
+      float* __restrict x = v.data();
+      if (throughput) {
+        for (int k = 0; k < 512; ++k)
+#pragma omp simd
+          for (std::size_t i = b; i < e; ++i) x[i] = x[i] * 0.999f + 0.001f;
+      } else {
+        for (std::size_t i = b; i < e; ++i) {
+          float y = x[i];
+          for (int k = 0; k < 16; ++k) y = std::sqrt(y + 1.f / (y + 1.f));
+          x[i] = y;
+        }
+      }
+    }
+    benchmark::DoNotOptimize(v.data());
+  }
+  state.SetLabel(throughput ? "throughput" : "latency");
+  state.SetItemsProcessed(state.iterations() * std::int64_t(v.size()));
+}
+BENCHMARK(BM_ParallelCeiling)->ArgsProduct({{1, 2}, {0, 1}})->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 } // namespace
 

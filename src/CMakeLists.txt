@@ -57,5 +57,9 @@ target_link_libraries(froude_core
   PRIVATE froude_warnings HDF5::HDF5 $<LINK_ONLY:CGAL::CGAL> dart)
 # The portable build stays portable: only these two files use wider instructions, and the
 # dispatcher calls them only on processors that have them.
-set_source_files_properties(froude/backends/cpu/interactions_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
-set_source_files_properties(froude/backends/cpu/interactions_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512vl;-mavx2;-mfma;-mprefer-vector-width=512")
+# -fno-trapping-math lets the vectoriser evaluate both sides of the pair terms' selects (no code
+# traps floating-point exceptions; values are unchanged): without it, only AVX-512's masked
+# instructions could if-convert the loops and the AVX2 and generic copies stayed scalar.
+set_source_files_properties(froude/backends/cpu/interactions_generic.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
+set_source_files_properties(froude/backends/cpu/interactions_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-fno-trapping-math")
+set_source_files_properties(froude/backends/cpu/interactions_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512vl;-mavx2;-mfma;-mprefer-vector-width=512;-fno-trapping-math")

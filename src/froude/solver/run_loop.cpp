@@ -280,6 +280,7 @@ void Runner::finish_report() {
   r_.steps_per_s = step_loop_s_ > 0 ? double(loop_steps_) / step_loop_s_ : 0;
   r_.interactions_per_s = step_loop_s_ > 0 ? double(sim.interactions()) / step_loop_s_ : 0;
   r_.bytes_per_particle = sim.bytes_per_particle();
+  r_.lane_use = sim.lane_use();
   const PhaseTimes& ph = sim.phase_times();
   r_.neighbour_s = ph.neighbour_search;
   r_.forces_s = ph.forces;
@@ -295,6 +296,7 @@ void Runner::finish_report() {
   r_.h = physics_.h;
   r_.dt_last = sim.last_dt();
   r_.threads = omp_get_max_threads();
+  r_.instruction_set = sim.instruction_set();
   r_.wall_time_s = since(t_start_);
 }
 
@@ -360,6 +362,7 @@ io::JsonSummary RunReport::summary() const {
   j.set("steps_per_s", steps_per_s);
   j.set("interactions_per_s", interactions_per_s);
   j.set("bytes_per_particle", bytes_per_particle);
+  j.set("lane_use", lane_use);
   j.set("neighbour_search_s", neighbour_s);
   j.set("forces_s", forces_s);
   j.set("integration_s", integration_s);
@@ -375,6 +378,7 @@ io::JsonSummary RunReport::summary() const {
   j.set("h_m", h);
   j.set("last_dt_s", dt_last);
   j.set("threads", double(threads));
+  j.set("instruction_set", instruction_set);
   if (resumed_from_s >= 0) j.set("resumed_from_s", resumed_from_s);
   if (!last_checkpoint.empty()) j.set("last_checkpoint", last_checkpoint);
   return j;

@@ -38,6 +38,7 @@ struct RunReport {
   double sim_time_s = 0, wall_time_s = 0, step_loop_s = 0, setup_s = 0, output_s = 0;
   double particle_steps_per_s = 0, steps_per_s = 0, interactions_per_s = 0;
   double bytes_per_particle = 0;
+  double lane_use = 0;          // pairs within the support / SIMD lanes evaluated
   double neighbour_s = 0, forces_s = 0, integration_s = 0, other_s = 0;
   std::size_t excluded = 0;
   bool open_boundaries = false;
@@ -47,6 +48,7 @@ struct RunReport {
   std::int64_t dt_clamped_steps = 0;
   double c0 = 0, h = 0, dt_last = 0;
   int threads = 1;
+  std::string instruction_set;  // the copy of the interaction loops that ran (generic, avx2, avx512)
   double resumed_from_s = -1; // simulated time of the checkpoint it resumed from; < 0: fresh start
   std::string last_checkpoint;
   io::JsonSummary summary() const;

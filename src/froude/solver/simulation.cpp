@@ -214,13 +214,8 @@ void Simulation::sort_walls() {
 void Simulation::compute_forces() {
   const auto t0 = Clock::now();
   const std::size_t n = store_.size();
-  for (auto* v : {&ax_, &ay_, &az_, &drho_, &press_}) v->resize(n);
-  const sph::TaitEos eos = prm_.eos;
-  const float* rho = store_.rho.data();
-  float* press = press_.data();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) press[i] = eos.pressure(rho[i]);
-  cpu::InteractionInput in{store_.view(), press_.data(), store_.boundary_count(), n,
+  for (auto* v : {&ax_, &ay_, &az_, &drho_}) v->resize(n);
+  cpu::InteractionInput in{store_.view(), store_.boundary_count(), n,
                            &fluid_cells_, &wall_cells_, &grid_,
                            {store_.wall_nx.data(), store_.wall_ny.data(), store_.wall_nz.data(), store_.wall_dist.data()}};
   if (bodies_) in.body = store_.body.data();
@@ -235,6 +230,8 @@ void Simulation::compute_forces() {
       if (is_buffer(kind[i])) { ax_[i] = -gx; ay_[i] = -gy; az_[i] = -gz; drho_[i] = 0.f; }
   }
   interactions_ += stats_.pairs;
+  pairs_here_ += stats_.pairs;
+  lanes_here_ += stats_.lanes;
   phase_.forces += seconds_since(t0);
 }
 
@@ -435,7 +432,7 @@ double Simulation::bytes_per_particle() const {
   const double nf = double(std::max<std::size_t>(store_.fluid_count(), 1));
   auto bytes = [](const auto& v) { return double(v.capacity() * sizeof(v[0])); };
   double total = double(store_.bytes_per_particle()) * n;
-  for (const auto* v : {&ax_, &ay_, &az_, &drho_, &press_, &vx0_, &vy0_, &vz0_, &rho0_}) total += bytes(*v);
+  for (const auto* v : {&ax_, &ay_, &az_, &drho_, &vx0_, &vy0_, &vz0_, &rho0_}) total += bytes(*v);
   for (const auto* v : {&x0_, &y0_, &z0_, &scratch_}) total += bytes(*v);
   total += bytes(exclude_) + 2.0 * 4.0 * nf; // sorter: cell keys and permutation
   total += bytes(fluid_cells_.begin) + bytes(wall_cells_.begin);

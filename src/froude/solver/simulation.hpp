@@ -85,6 +85,9 @@ public:
   std::size_t excluded() const { return excluded_; }
   std::int64_t dt_clamped_steps() const { return dt_clamped_; }
   std::uint64_t interactions() const { return interactions_; }
+  // Share of the SIMD lanes the interaction loops evaluated that held a pair within the support
+  // (since this object was made): the rest is the cell blocks' corners and padding.
+  double lane_use() const { return lanes_here_ > 0 ? double(pairs_here_) / double(lanes_here_) : 0.0; }
   const PhaseTimes& phase_times() const { return phase_; }
   const char* instruction_set() const { return cpu::isa_name(isa_); }
 
@@ -93,6 +96,7 @@ public:
   const ParticleStore& particles() const { return store_; }
   const CellGrid& grid() const { return grid_; }
   const CellRanges& fluid_cells() const { return fluid_cells_; }
+  const CellRanges& wall_cells() const { return wall_cells_; }
   const OpenBoundaries& open_boundaries() const { return zones_; }
   const FloatingBodies* bodies() const { return bodies_.get(); }
   // Pressure of every particle from its density (computed on demand, for output and gauges).
@@ -133,7 +137,7 @@ private:
   std::vector<std::uint8_t> zone_remove_; // per fluid particle: removed by an open boundary
 
   // Forces of the last evaluation.
-  std::vector<float> ax_, ay_, az_, drho_, press_;
+  std::vector<float> ax_, ay_, az_, drho_;
   cpu::InteractionStats stats_;
   // Integrator state kept in particle order: Symplectic start-of-step state, Verlet previous step.
   std::vector<double> x0_, y0_, z0_;
@@ -145,6 +149,7 @@ private:
   std::int64_t dt_clamped_ = 0;
   std::size_t excluded_ = 0;
   std::uint64_t interactions_ = 0;
+  std::uint64_t pairs_here_ = 0, lanes_here_ = 0; // not checkpointed: lane_use() of this run
   PhaseTimes phase_;
   std::optional<Instability> instability_;
 };

@@ -21,12 +21,14 @@ struct TaitEos {
     return e;
   }
   FROUDE_HD float pressure(float rho) const {
+    if (gamma == 7.f) return pressure_gamma7(rho);
+    return b * (std::pow(rho / rho0, gamma) - 1.f);
+  }
+  // The common gamma = 7 without a branch or pow, for loops that must vectorise.
+  FROUDE_HD float pressure_gamma7(float rho) const {
     const float r = rho / rho0;
-    if (gamma == 7.f) {
-      const float r2 = r * r;
-      return b * (r2 * r2 * r2 * r - 1.f);
-    }
-    return b * (std::pow(r, gamma) - 1.f);
+    const float r2 = r * r;
+    return b * (r2 * r2 * r2 * r - 1.f);
   }
   FROUDE_HD double density(double p) const {
     return double(rho0) * std::pow(1.0 + p / double(b), 1.0 / double(gamma));

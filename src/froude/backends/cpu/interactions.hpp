@@ -23,7 +23,6 @@ struct WallSurfaceView {
 
 struct InteractionInput {
   ParticleView p;
-  const float* press;             // pressure of every particle
   std::size_t n_boundary;
   std::size_t n;
   const CellRanges* fluid_cells;   // ranges are offsets from n_boundary
@@ -43,6 +42,7 @@ struct InteractionOutput {
 struct InteractionStats {
   float max_visc_dt = 0.f;         // max_ab |h v_ab . r_ab| / (r^2 + eta^2)   (seed eq. 10)
   std::uint64_t pairs = 0;          // neighbour interactions evaluated (within the support)
+  std::uint64_t lanes = 0;          // SIMD lanes evaluated: candidates from the cell blocks, padding included
 };
 
 // Instruction sets with their own compiled copy of the loops, chosen at run time.
