@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -124,5 +127,54 @@ TEST(InteractionPaths, RunsAreBitwiseReproducible) {
     EXPECT_TRUE(same_bytes(a.vz, other->vz));
     EXPECT_TRUE(same_bytes(a.rho, other->rho));
     EXPECT_TRUE(same_bytes(a.id, other->id));
+  }
+}
+
+// The neighbour search and the chunk skipping drop nothing: the pairs the loops count equal a
+// brute-force count over all particle pairs (double precision) on a jittered block with walls,
+// where no pair sits within rounding of the support radius (tolerance 2 pairs of 3e4-1.4e5;
+// measured: equal).
+TEST(InteractionPaths, PairCountMatchesBruteForce) {
+  for (int dim : {2, 3}) {
+    const std::string yaml = fmt::format(R"(
+dimensions: {0}
+dp: 0.01
+physics: {{gravity: {1}, reference_speed: 1.0, hydrostatic_fluid: false, fixed_dt: 1e-5}}
+geometry:
+  - wall: {{min: {2}, max: {3}, faces: [left, bottom], layers: 2}}
+  - fluid: {{min: {2}, max: {4}}}
+)", dim, dim == 2 ? "[0, 0]" : "[0, 0, 0]", dim == 2 ? "[0, 0]" : "[0, 0, 0]",
+                                         dim == 2 ? "[0.4, 0.3]" : "[0.12, 0.1, 0.1]",
+                                         dim == 2 ? "[0.3, 0.2]" : "[0.1, 0.08, 0.08]");
+    BuiltCase b = build_case(parse_case(yaml, "block.yaml"));
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-0.3, 0.3);
+    auto& st = b.particles;
+    for (std::size_t i = st.boundary_count(); i < st.size(); ++i) {
+      st.x[i] += 0.01 * u(rng);
+      st.z[i] += 0.01 * u(rng);
+      if (dim == 3) st.y[i] += 0.01 * u(rng);
+    }
+    Simulation sim = make_sim(b);
+    sim.step();
+    const Pass p = interactions(sim, cpu::detect_isa());
+    // The loops count, per fluid particle, its fluid and wall neighbours, and per wall particle
+    // its fluid neighbours (DBC): ordered fluid-fluid pairs plus each fluid-wall pair twice.
+    const auto& s = sim.particles();
+    const double r2max = 4.0 * sim.params().h * sim.params().h;
+    const std::size_t nb = s.boundary_count();
+    auto within = [&](std::size_t i, std::size_t j) {
+      const double dx = s.x[i] - s.x[j], dy = dim == 3 ? s.y[i] - s.y[j] : 0.0, dz = s.z[i] - s.z[j];
+      return dx * dx + dy * dy + dz * dz < r2max;
+    };
+    std::uint64_t fluid_fluid = 0, fluid_wall = 0;
+    for (std::size_t c = nb; c < s.size(); ++c) {
+      for (std::size_t a = nb; a < s.size(); ++a) fluid_fluid += a != c && within(a, c) ? 1 : 0;
+      for (std::size_t a = 0; a < nb; ++a) fluid_wall += within(a, c) ? 1 : 0;
+    }
+    const std::uint64_t expected = fluid_fluid + 2 * fluid_wall;
+    EXPECT_NEAR(double(p.stats.pairs), double(expected), 2.0) << dim << "-D";
+    std::printf("%d-D: %llu pairs counted by the loops, %llu by brute force\n", dim,
+                static_cast<unsigned long long>(p.stats.pairs), static_cast<unsigned long long>(expected));
   }
 }

@@ -35,20 +35,18 @@ void BodyIntegrator::predictor(double t, double dt, const std::vector<Wrench>& w
 
 void BodyIntegrator::corrector(double t, double dt, const std::vector<Wrench>& w) {
   const std::vector<double> a = accelerations(t + 0.5 * dt, w);
-  std::vector<double> v1 = v0_, mean = v0_;
-  for (std::size_t i = 0; i < v1.size(); ++i) {
-    v1[i] += dt * a[i];
-    mean[i] = 0.5 * (v0_[i] + v1[i]);
-  }
   sys_->set_positions(q0_);
-  sys_->set_velocities(mean);
-  sys_->integrate_positions(dt);
-  sys_->set_velocities(v1);
+  advance(v0_, a, dt);
 }
 
 void BodyIntegrator::full_step(double t, double dt, const std::vector<Wrench>& w) {
   const std::vector<double> v0 = sys_->velocities();
-  const std::vector<double> a = accelerations(t, w);
+  advance(v0, accelerations(t, w), dt);
+}
+
+// From the current positions with velocities v0: v1 = v0 + dt a, positions moved over dt with the
+// mean velocity (second order, as the fluid's Symplectic and Verlet steps), then velocities v1.
+void BodyIntegrator::advance(const std::vector<double>& v0, const std::vector<double>& a, double dt) {
   std::vector<double> v1 = v0, mean = v0;
   for (std::size_t i = 0; i < v1.size(); ++i) {
     v1[i] += dt * a[i];

@@ -30,6 +30,7 @@ private:
   // Fraction of the accelerations applied at time t (0 while held).
   double release(double t) const;
   std::vector<double> accelerations(double t, const std::vector<Wrench>& w);
+  void advance(const std::vector<double>& v0, const std::vector<double>& a, double dt);
 
   std::unique_ptr<Multibody> sys_;
   double hold_, ramp_;

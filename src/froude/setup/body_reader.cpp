@@ -113,11 +113,7 @@ void read_motion(YamlFields& m, const CaseConfig& c, BodyCase& b) {
 
 BodyCase read_body(YamlFields& f, CaseConfig& c, const std::string& path, std::set<std::string>& names) {
   BodyCase b;
-  b.name = f.required_text("name");
-  if (b.name.empty() || b.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") !=
-                            std::string::npos)
-    f.fail("name", "a name of letters, digits, '_', '-' or '.'");
-  if (!names.insert(b.name).second) f.fail("name", "a name not used by another body or joint");
+  b.name = f.unique_name(names, "body or joint");
   b.geometry = c.geometry.size();
   c.geometry.push_back(body_geometry(f, c, path, c.bodies.size()));
   if (f.has("mass") == f.has("density")) f.fail("mass", "either 'mass' (kg; per metre of span in 2-D) or 'density'");
@@ -167,11 +163,7 @@ int body_index(const CaseConfig& c, YamlFields& f, const std::string& key, bool 
 
 JointCase read_joint(YamlFields& f, const CaseConfig& c, std::set<std::string>& names) {
   JointCase j;
-  j.name = f.required_text("name");
-  if (j.name.empty() || j.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") !=
-                            std::string::npos)
-    f.fail("name", "a name of letters, digits, '_', '-' or '.'");
-  if (!names.insert(j.name).second) f.fail("name", "a name not used by another body or joint");
+  j.name = f.unique_name(names, "body or joint");
   const std::string t = f.choice("type", "", {"slider", "hinge", "fixed", "slider_hinge"});
   using bodies::JointType;
   j.type = int(t == "slider" ? JointType::slider : t == "hinge" ? JointType::hinge : t == "fixed" ? JointType::fixed
@@ -196,8 +188,7 @@ JointCase read_joint(YamlFields& f, const CaseConfig& c, std::set<std::string>& 
 
 SpringSpec read_spring(YamlFields& f, const CaseConfig& c, std::set<std::string>& names) {
   SpringSpec s;
-  s.name = f.required_text("name");
-  if (!names.insert(s.name).second) f.fail("name", "a name not used by another body, joint or spring");
+  s.name = f.unique_name(names, "body, joint or spring");
   s.body = body_index(c, f, "body", false);
   s.other = f.has("to") ? body_index(c, f, "to", true) : -1;
   if (s.other == s.body) f.fail("to", "another body or 'world'");

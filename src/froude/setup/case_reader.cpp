@@ -134,20 +134,11 @@ bool inside_domain(const CaseConfig& c, const double p[3]) {
   return true;
 }
 
-// A name usable as a file name, unique among `names` (what: "gauge", "open boundary").
-std::string read_name(YamlFields& f, std::set<std::string>& names, const char* what) {
-  const std::string name = f.required_text("name");
-  if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") != std::string::npos)
-    f.fail("name", "a name of letters, digits, '_', '-' or '.'");
-  if (!names.insert(name).second) f.fail("name", fmt::format("a name not used by another {}", what));
-  return name;
-}
-
 GaugeSpec read_gauge(const CaseConfig& c, const YAML::Node& node, const std::string& path,
                      std::set<std::string>& names) {
   YamlFields f(node, path, c.file);
   GaugeSpec g;
-  g.name = read_name(f, names, "gauge");
+  g.name = f.unique_name(names, "gauge");
   const std::string type = f.choice("type", "", {"pressure", "level", "front", "max_velocity", "velocity"});
   g.interval = f.non_negative("interval", 0);
   if (type == "pressure") {
@@ -284,7 +275,7 @@ OpenBoundarySpec read_open_boundary(const CaseConfig& c, const YAML::Node& node,
                                     std::set<std::string>& names) {
   YamlFields f(node, path, c.file);
   OpenBoundarySpec z;
-  z.name = read_name(f, names, "open boundary");
+  z.name = f.unique_name(names, "open boundary");
   read_point(f, "point", c.dim, z.point);
   read_point(f, "direction", c.dim, z.normal);
   const double len = std::sqrt(z.normal[0] * z.normal[0] + z.normal[1] * z.normal[1] + z.normal[2] * z.normal[2]);

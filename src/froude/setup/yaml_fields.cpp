@@ -99,6 +99,14 @@ std::string YamlFields::required_text(const std::string& key) {
   return text(key, "");
 }
 
+std::string YamlFields::unique_name(std::set<std::string>& taken, const std::string& among) {
+  const std::string name = required_text("name");
+  if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") != std::string::npos)
+    fail("name", "a name of letters, digits, '_', '-' or '.'");
+  if (!taken.insert(name).second) fail("name", fmt::format("a name not used by another {}", among));
+  return name;
+}
+
 std::string YamlFields::choice(const std::string& key, const std::string& fallback,
                                const std::vector<std::string>& choices) {
   const std::string v = text(key, fallback);

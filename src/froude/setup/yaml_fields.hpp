@@ -22,6 +22,9 @@ public:
   bool boolean(const std::string& key, bool fallback);
   std::string text(const std::string& key, const std::string& fallback);
   std::string required_text(const std::string& key);
+  // The required `name`: usable as a file name (letters, digits, '_', '-', '.'), and not yet in
+  // `taken` (then added to it); `among` names what it must differ from ("gauge", "body or joint").
+  std::string unique_name(std::set<std::string>& taken, const std::string& among);
   // One of `choices`; the message lists them.
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& choices);

@@ -6,6 +6,10 @@
 #include <cmath>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 #include "froude/backends/cpu/interactions.hpp"
 #include "froude/sph/eos.hpp"
 #include "froude/sph/pair_terms.hpp"
@@ -148,6 +152,85 @@ template <int Dim, class Kernel>
   return g;
 }
 
+// The chunks of a block (kPad consecutive entries) with at least one entry within the support of
+// a target: the others would add exact zeros. A chunk's entries are consecutive particles of one
+// or two cells, close together, so in 3-D about 58 % of the chunks (2-D 33 %) lie wholly beyond
+// the support of a given particle. The list is built without branches (a `continue` per chunk
+// mispredicted and cost more than it saved), and the test of a chunk is a vector compare whose
+// mask is read directly: written as an `omp simd reduction` it became a horizontal OR tree that
+// cost as much as the chunks it skipped on AVX-512. The threshold is widened by 1e-5 so that no
+// chunk with a lane inside the support is ever skipped, whatever the rounding.
+struct ChunkList {
+  std::vector<std::uint32_t> j0; // first entry of each chunk in reach
+  std::size_t m = 0;
+};
+
+template <int Dim>
+[[gnu::always_inline]] inline bool chunk_in_reach(const float* __restrict bx, const float* __restrict by,
+                                                  const float* __restrict bz, float xa, float ya, float za,
+                                                  float r2reach) {
+  static_assert(kPad == 16, "the vector paths below test 16 lanes");
+#if defined(__AVX512F__)
+  const __m512 dx = _mm512_sub_ps(_mm512_set1_ps(xa), _mm512_loadu_ps(bx));
+  const __m512 dz = _mm512_sub_ps(_mm512_set1_ps(za), _mm512_loadu_ps(bz));
+  __m512 r2 = _mm512_fmadd_ps(dz, dz, _mm512_mul_ps(dx, dx));
+  if constexpr (Dim == 3) {
+    const __m512 dy = _mm512_sub_ps(_mm512_set1_ps(ya), _mm512_loadu_ps(by));
+    r2 = _mm512_fmadd_ps(dy, dy, r2);
+  }
+  return _mm512_cmp_ps_mask(r2, _mm512_set1_ps(r2reach), _CMP_LT_OQ) != 0;
+#elif defined(__AVX2__)
+  __m256 hit = _mm256_setzero_ps();
+  for (int h = 0; h < 16; h += 8) {
+    const __m256 dx = _mm256_sub_ps(_mm256_set1_ps(xa), _mm256_loadu_ps(bx + h));
+    const __m256 dz = _mm256_sub_ps(_mm256_set1_ps(za), _mm256_loadu_ps(bz + h));
+    __m256 r2 = _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dz, dz));
+    if constexpr (Dim == 3) {
+      const __m256 dy = _mm256_sub_ps(_mm256_set1_ps(ya), _mm256_loadu_ps(by + h));
+      r2 = _mm256_add_ps(r2, _mm256_mul_ps(dy, dy));
+    }
+    hit = _mm256_or_ps(hit, _mm256_cmp_ps(r2, _mm256_set1_ps(r2reach), _CMP_LT_OQ));
+  }
+  return _mm256_movemask_ps(hit) != 0;
+#elif defined(__SSE2__)
+  __m128 hit = _mm_setzero_ps();
+  for (int h = 0; h < 16; h += 4) {
+    const __m128 dx = _mm_sub_ps(_mm_set1_ps(xa), _mm_loadu_ps(bx + h));
+    const __m128 dz = _mm_sub_ps(_mm_set1_ps(za), _mm_loadu_ps(bz + h));
+    __m128 r2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dz, dz));
+    if constexpr (Dim == 3) {
+      const __m128 dy = _mm_sub_ps(_mm_set1_ps(ya), _mm_loadu_ps(by + h));
+      r2 = _mm_add_ps(r2, _mm_mul_ps(dy, dy));
+    }
+    hit = _mm_or_ps(hit, _mm_cmplt_ps(r2, _mm_set1_ps(r2reach)));
+  }
+  return _mm_movemask_ps(hit) != 0;
+#else
+  unsigned any = 0;
+#pragma omp simd reduction(| : any)
+  for (std::size_t l = 0; l < kPad; ++l) {
+    const float dx = xa - bx[l], dy = Dim == 3 ? ya - by[l] : 0.f, dz = za - bz[l];
+    any |= dx * dx + dy * dy + dz * dz < r2reach ? 1u : 0u;
+  }
+  return any != 0;
+#endif
+}
+
+template <int Dim>
+[[gnu::always_inline]] inline void chunks_in_reach(const Block& blk, float xa, float ya, float za, float r2max,
+                                                   ChunkList& out) {
+  const std::size_t n = blk.n;
+  if (out.j0.size() < n / kPad) out.j0.resize(n / kPad);
+  const float r2reach = r2max * (1.f + 1e-5f);
+  std::uint32_t* __restrict list = out.j0.data();
+  std::size_t m = 0;
+  for (std::size_t j0 = 0; j0 < n; j0 += kPad) {
+    list[m] = std::uint32_t(j0);
+    m += chunk_in_reach<Dim>(blk.x.data() + j0, blk.y.data() + j0, blk.z.data() + j0, xa, ya, za, r2reach) ? 1 : 0;
+  }
+  out.m = m;
+}
+
 struct Sums {
   float ax = 0.f, ay = 0.f, az = 0.f, ar = 0.f, visc = 0.f;
   std::uint64_t pairs = 0;
@@ -202,7 +285,7 @@ Target make_target(const ParticleView& p, std::size_t a, const double o[3], cons
 
 template <int Dim, bool Laminar, bool FromWall, bool NoSlip, bool NormalOnly, class Kernel>
 [[gnu::always_inline]] inline void fluid_from_block(const Constants& k, const Kernel& kern, const Block& blk, const Target& t,
-                             Sums& s) {
+                             ChunkList& reach, Sums& s) {
   static_assert(Laminar || !NoSlip, "the Morris no-slip belongs to the laminar viscosity");
   const float mb = FromWall ? k.m_wall : k.m_fluid;
   const float vfac = FromWall ? k.wall_visc : 1.f;
@@ -228,9 +311,12 @@ template <int Dim, bool Laminar, bool FromWall, bool NoSlip, bool NormalOnly, cl
   LaneSums ls;
   float* __restrict lx = ls.ax; float* __restrict ly = ls.ay; float* __restrict lz = ls.az;
   float* __restrict lr = ls.ar; float* __restrict lv = ls.visc; unsigned* __restrict lc_ = ls.cnt;
-  const std::size_t n = blk.n;
+  chunks_in_reach<Dim>(blk, xa, ya, za, r2max, reach);
+  const std::uint32_t* __restrict chunk = reach.j0.data();
+  const std::size_t m = reach.m;
   // Chunks of exactly kPad lanes: a constant trip count that the compiler maps onto whole vectors.
-  for (std::size_t j0 = 0; j0 < n; j0 += kPad) {
+  for (std::size_t c = 0; c < m; ++c) {
+    const std::size_t j0 = chunk[c];
 #pragma omp simd
   for (std::size_t l = 0; l < kPad; ++l) {
     const std::size_t j = j0 + l;
@@ -276,12 +362,13 @@ template <int Dim, bool Laminar, bool FromWall, bool NoSlip, bool NormalOnly, cl
     lc_[l] += in ? 1u : 0u;
   }
   }
-  ls.fold_into(s, n);
+  ls.fold_into(s, m * kPad);
 }
 
 // Continuity of a wall particle (DBC) from a block of fluid neighbours.
 template <int Dim, class Kernel>
-[[gnu::always_inline]] inline void wall_from_block(const Constants& k, const Kernel& kern, const Block& blk, const Target& t, Sums& s) {
+[[gnu::always_inline]] inline void wall_from_block(const Constants& k, const Kernel& kern, const Block& blk, const Target& t,
+                                                   ChunkList& reach, Sums& s) {
   const float* __restrict bx = blk.x.data(); const float* __restrict by = blk.y.data();
   const float* __restrict bz = blk.z.data(); const float* __restrict bvx = blk.vx.data();
   const float* __restrict bvy = blk.vy.data(); const float* __restrict bvz = blk.vz.data();
@@ -291,8 +378,11 @@ template <int Dim, class Kernel>
   const float xa = t.x, ya = t.y, za = t.z, vxa = t.vx, vya = t.vy, vza = t.vz, rhoa = t.rho;
   LaneSums ls;
   float* __restrict lr = ls.ar; float* __restrict lv = ls.visc; unsigned* __restrict lc_ = ls.cnt;
-  const std::size_t n = blk.n;
-  for (std::size_t j0 = 0; j0 < n; j0 += kPad) {
+  chunks_in_reach<Dim>(blk, xa, ya, za, r2max, reach);
+  const std::uint32_t* __restrict chunk = reach.j0.data();
+  const std::size_t m = reach.m;
+  for (std::size_t c = 0; c < m; ++c) {
+    const std::size_t j0 = chunk[c];
 #pragma omp simd
   for (std::size_t l = 0; l < kPad; ++l) {
     const std::size_t j = j0 + l;
@@ -307,7 +397,7 @@ template <int Dim, class Kernel>
     lc_[l] += in ? 1u : 0u;
   }
   }
-  ls.fold_into(s, n);
+  ls.fold_into(s, m * kPad);
 }
 
 template <int Dim, bool Laminar, class Kernel>
@@ -331,6 +421,7 @@ InteractionStats run(const PhysicsParams& prm, const Kernel& kern, const Interac
 #pragma omp parallel reduction(max : max_visc) reduction(+ : pairs, lanes)
   {
     Block fluid_blk, wall_blk;
+    ChunkList reach;
 #pragma omp for schedule(dynamic, 32)
     for (long cl = 0; cl < ncell; ++cl) {
       const auto c = std::uint32_t(cl);
@@ -347,13 +438,13 @@ InteractionStats run(const PhysicsParams& prm, const Kernel& kern, const Interac
       for (std::size_t a = f0; a < f1; ++a) {
         const Target t = make_target<Dim>(p, a, o, k.eos);
         Sums s;
-        fluid_from_block<Dim, Laminar, false, false, false>(k, kern, fluid_blk, t, s);
+        fluid_from_block<Dim, Laminar, false, false, false>(k, kern, fluid_blk, t, reach, s);
         if (nb > 0 && k.normal_viscosity)
-          fluid_from_block<Dim, Laminar, true, false, true>(k, kern, wall_blk, t, s);
+          fluid_from_block<Dim, Laminar, true, false, true>(k, kern, wall_blk, t, reach, s);
         else if (nb > 0 && k.morris)
-          fluid_from_block<Dim, Laminar, true, Laminar, false>(k, kern, wall_blk, t, s); // morris implies laminar
+          fluid_from_block<Dim, Laminar, true, Laminar, false>(k, kern, wall_blk, t, reach, s); // morris implies laminar
         else if (nb > 0)
-          fluid_from_block<Dim, Laminar, true, false, false>(k, kern, wall_blk, t, s);
+          fluid_from_block<Dim, Laminar, true, false, false>(k, kern, wall_blk, t, reach, s);
         out.ax[a] = s.ax;
         out.ay[a] = s.ay;
         out.az[a] = s.az;
@@ -366,13 +457,13 @@ InteractionStats run(const PhysicsParams& prm, const Kernel& kern, const Interac
       for (std::size_t a = w0; a < w1; ++a) {
         Sums s;
         const Target t = make_target<Dim>(p, a, o, k.eos);
-        if (fluid_blk.n > 0) wall_from_block<Dim>(k, kern, fluid_blk, t, s);
+        if (fluid_blk.n > 0) wall_from_block<Dim>(k, kern, fluid_blk, t, reach, s);
         out.ax[a] = out.ay[a] = out.az[a] = 0.f;
         if (in.body && in.body[a] != 0 && fluid_blk.n > 0) {
           // A floating body's particle: the fluid's pressure and viscous pull on it, the mirror of
           // what it exerts on the fluid (seed eq. 11).
           Sums f;
-          fluid_from_block<Dim, Laminar, false, false, false>(k, kern, fluid_blk, t, f);
+          fluid_from_block<Dim, Laminar, false, false, false>(k, kern, fluid_blk, t, reach, f);
           out.ax[a] = f.ax;
           out.ay[a] = f.ay;
           out.az[a] = f.az;
