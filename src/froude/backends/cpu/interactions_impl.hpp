@@ -158,8 +158,9 @@ template <int Dim, class Kernel>
 // the support of a given particle. The list is built without branches (a `continue` per chunk
 // mispredicted and cost more than it saved), and the test of a chunk is a vector compare whose
 // mask is read directly: written as an `omp simd reduction` it became a horizontal OR tree that
-// cost as much as the chunks it skipped on AVX-512. The threshold is widened by 1e-5 so that no
-// chunk with a lane inside the support is ever skipped, whatever the rounding.
+// cost as much as the chunks it skipped on AVX-512. The 128-bit form serves the AVX2 copy too (as
+// fast there as a 256-bit one, measured). The threshold is widened by 1e-5 so that no chunk with
+// a lane inside the support is ever skipped, whatever the rounding.
 struct ChunkList {
   std::vector<std::uint32_t> j0; // first entry of each chunk in reach
   std::size_t m = 0;
@@ -179,19 +180,6 @@ template <int Dim>
     r2 = _mm512_fmadd_ps(dy, dy, r2);
   }
   return _mm512_cmp_ps_mask(r2, _mm512_set1_ps(r2reach), _CMP_LT_OQ) != 0;
-#elif defined(__AVX2__)
-  __m256 hit = _mm256_setzero_ps();
-  for (int h = 0; h < 16; h += 8) {
-    const __m256 dx = _mm256_sub_ps(_mm256_set1_ps(xa), _mm256_loadu_ps(bx + h));
-    const __m256 dz = _mm256_sub_ps(_mm256_set1_ps(za), _mm256_loadu_ps(bz + h));
-    __m256 r2 = _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dz, dz));
-    if constexpr (Dim == 3) {
-      const __m256 dy = _mm256_sub_ps(_mm256_set1_ps(ya), _mm256_loadu_ps(by + h));
-      r2 = _mm256_add_ps(r2, _mm256_mul_ps(dy, dy));
-    }
-    hit = _mm256_or_ps(hit, _mm256_cmp_ps(r2, _mm256_set1_ps(r2reach), _CMP_LT_OQ));
-  }
-  return _mm256_movemask_ps(hit) != 0;
 #elif defined(__SSE2__)
   __m128 hit = _mm_setzero_ps();
   for (int h = 0; h < 16; h += 4) {
