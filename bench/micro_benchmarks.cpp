@@ -55,13 +55,11 @@ void BM_Interactions(benchmark::State& state) {
   sim.step();
   const auto isa = std::min(froude::cpu::Isa(state.range(1)), froude::cpu::detect_isa());
   state.SetLabel(froude::cpu::isa_name(isa));
-  froude::ParticleStore s = sim.particles(); // a copy: the view's pointers are mutable, the loops only read
-  const std::size_t n = s.size();
+  const std::size_t n = sim.particles().size();
   std::vector<float> ax(n), ay(n), az(n), drho(n);
-  froude::cpu::InteractionInput in{s.view(), s.boundary_count(), n, &sim.fluid_cells(), &sim.wall_cells(), &sim.grid(), {}};
   std::uint64_t pairs = 0;
   for (auto _ : state) {
-    pairs += froude::cpu::compute_interactions(isa, sim.params(), in, {ax.data(), ay.data(), az.data(), drho.data()}).pairs;
+    pairs += sim.pair_pass(isa, {ax.data(), ay.data(), az.data(), drho.data()}).pairs;
     benchmark::DoNotOptimize(ax.data());
   }
   state.SetItemsProcessed(state.iterations() * std::int64_t(n));

@@ -36,14 +36,10 @@ struct Pass {
 };
 
 // One pass of the pair interactions over the state a simulation has reached, on one instruction set.
-Pass interactions(const Simulation& sim, cpu::Isa isa) {
-  ParticleStore s = sim.particles(); // a copy: the view's pointers are mutable, the loops only read
-  const std::size_t n = s.size();
+Pass interactions(Simulation& sim, cpu::Isa isa) {
+  const std::size_t n = sim.particles().size();
   Pass r{std::vector<float>(n), std::vector<float>(n), std::vector<float>(n), std::vector<float>(n), {}};
-  cpu::InteractionInput in{s.view(), s.boundary_count(), n, &sim.fluid_cells(), &sim.wall_cells(), &sim.grid(),
-                           {s.wall_nx.data(), s.wall_ny.data(), s.wall_nz.data(), s.wall_dist.data()}};
-  if (sim.bodies()) in.body = s.body.data();
-  r.stats = cpu::compute_interactions(isa, sim.params(), in, {r.ax.data(), r.ay.data(), r.az.data(), r.drho.data()});
+  r.stats = sim.pair_pass(isa, {r.ax.data(), r.ay.data(), r.az.data(), r.drho.data()});
   return r;
 }
 

@@ -211,15 +211,19 @@ void Simulation::sort_walls() {
     for (auto* v : {&vx0_, &vy0_, &vz0_, &rho0_}) gather_range(*v, 0, perm, scratch_);
 }
 
+cpu::InteractionStats Simulation::pair_pass(cpu::Isa isa, const cpu::InteractionOutput& out) {
+  cpu::InteractionInput in{store_.view(), store_.boundary_count(), store_.size(),
+                           &fluid_cells_, &wall_cells_, &grid_,
+                           {store_.wall_nx.data(), store_.wall_ny.data(), store_.wall_nz.data(), store_.wall_dist.data()}};
+  if (bodies_) in.body = store_.body.data();
+  return cpu::compute_interactions(isa, prm_, in, out);
+}
+
 void Simulation::compute_forces() {
   const auto t0 = Clock::now();
   const std::size_t n = store_.size();
   for (auto* v : {&ax_, &ay_, &az_, &drho_}) v->resize(n);
-  cpu::InteractionInput in{store_.view(), store_.boundary_count(), n,
-                           &fluid_cells_, &wall_cells_, &grid_,
-                           {store_.wall_nx.data(), store_.wall_ny.data(), store_.wall_nz.data(), store_.wall_dist.data()}};
-  if (bodies_) in.body = store_.body.data();
-  stats_ = cpu::compute_interactions(isa_, prm_, in, {ax_.data(), ay_.data(), az_.data(), drho_.data()});
+  stats_ = pair_pass(isa_, {ax_.data(), ay_.data(), az_.data(), drho_.data()});
   if (!zones_.empty()) {
     // Open-boundary buffer particles move at the velocity the zone gives them: no net
     // acceleration (the integrator adds gravity, so cancel it) and no density change.

@@ -96,13 +96,16 @@ public:
   const ParticleStore& particles() const { return store_; }
   const CellGrid& grid() const { return grid_; }
   const CellRanges& fluid_cells() const { return fluid_cells_; }
-  const CellRanges& wall_cells() const { return wall_cells_; }
   const OpenBoundaries& open_boundaries() const { return zones_; }
   const FloatingBodies* bodies() const { return bodies_.get(); }
   // Pressure of every particle from its density (computed on demand, for output and gauges).
   std::vector<float> pressures() const;
   // Working memory per particle of the whole solver (store, integrator, neighbour structure).
   double bytes_per_particle() const;
+  // One pass of the pair interactions over the current state on the given instruction set, into
+  // `out` (size() entries each); changes nothing else. The force evaluation of every step uses
+  // it; tests and benchmarks compare instruction sets with it.
+  cpu::InteractionStats pair_pass(cpu::Isa isa, const cpu::InteractionOutput& out);
 
 private:
   void sort_fluid();

@@ -219,6 +219,24 @@ template <int Dim>
   out.m = m;
 }
 
+// Runs body(l, j) for every lane of every chunk of `blk` within reach of target t: lane l of the
+// lane sums, block entry j. The one loop both block loops share; `omp simd` sits here, and the
+// bodies are always-inlined lambdas so the loop still vectorises. Returns the lanes evaluated.
+template <int Dim, class LaneBody>
+[[gnu::always_inline]] inline std::size_t for_lanes_in_reach(const Block& blk, float xa, float ya, float za,
+                                                             float r2max, ChunkList& reach, LaneBody&& body) {
+  chunks_in_reach<Dim>(blk, xa, ya, za, r2max, reach);
+  const std::uint32_t* __restrict chunk = reach.j0.data();
+  const std::size_t m = reach.m;
+  // Chunks of exactly kPad lanes: a constant trip count that the compiler maps onto whole vectors.
+  for (std::size_t c = 0; c < m; ++c) {
+    const std::size_t j0 = chunk[c];
+#pragma omp simd
+    for (std::size_t l = 0; l < kPad; ++l) body(l, j0 + l);
+  }
+  return m * kPad;
+}
+
 struct Sums {
   float ax = 0.f, ay = 0.f, az = 0.f, ar = 0.f, visc = 0.f;
   std::uint64_t pairs = 0;
@@ -299,15 +317,8 @@ template <int Dim, bool Laminar, bool FromWall, bool NoSlip, bool NormalOnly, cl
   LaneSums ls;
   float* __restrict lx = ls.ax; float* __restrict ly = ls.ay; float* __restrict lz = ls.az;
   float* __restrict lr = ls.ar; float* __restrict lv = ls.visc; unsigned* __restrict lc_ = ls.cnt;
-  chunks_in_reach<Dim>(blk, xa, ya, za, r2max, reach);
-  const std::uint32_t* __restrict chunk = reach.j0.data();
-  const std::size_t m = reach.m;
-  // Chunks of exactly kPad lanes: a constant trip count that the compiler maps onto whole vectors.
-  for (std::size_t c = 0; c < m; ++c) {
-    const std::size_t j0 = chunk[c];
-#pragma omp simd
-  for (std::size_t l = 0; l < kPad; ++l) {
-    const std::size_t j = j0 + l;
+  const std::size_t lanes = for_lanes_in_reach<Dim>(blk, xa, ya, za, r2max, reach,
+                                                    [&](std::size_t l, std::size_t j) __attribute__((always_inline)) {
     const LaneGeometry lg = lane_geometry<Dim>(kl, xa, ya, za, bx[j], by[j], bz[j], r2max);
     const float dx = lg.dx, dy = lg.dy, dz = lg.dz, r2 = lg.r2, fw = lg.fw;
     const bool in = lg.in;
@@ -348,9 +359,8 @@ template <int Dim, bool Laminar, bool FromWall, bool NoSlip, bool NormalOnly, cl
     lr[l] += sph::continuity_term(fw * vr, rhoa, irb, mb) +
              w_diff * sph::density_diffusion_term(dhc2, rhoa, rhob, irb, rho_h, fw, r2, ir2e, mb);
     lc_[l] += in ? 1u : 0u;
-  }
-  }
-  ls.fold_into(s, m * kPad);
+  });
+  ls.fold_into(s, lanes);
 }
 
 // Continuity of a wall particle (DBC) from a block of fluid neighbours.
@@ -366,14 +376,8 @@ template <int Dim, class Kernel>
   const float xa = t.x, ya = t.y, za = t.z, vxa = t.vx, vya = t.vy, vza = t.vz, rhoa = t.rho;
   LaneSums ls;
   float* __restrict lr = ls.ar; float* __restrict lv = ls.visc; unsigned* __restrict lc_ = ls.cnt;
-  chunks_in_reach<Dim>(blk, xa, ya, za, r2max, reach);
-  const std::uint32_t* __restrict chunk = reach.j0.data();
-  const std::size_t m = reach.m;
-  for (std::size_t c = 0; c < m; ++c) {
-    const std::size_t j0 = chunk[c];
-#pragma omp simd
-  for (std::size_t l = 0; l < kPad; ++l) {
-    const std::size_t j = j0 + l;
+  const std::size_t lanes = for_lanes_in_reach<Dim>(blk, xa, ya, za, r2max, reach,
+                                                    [&](std::size_t l, std::size_t j) __attribute__((always_inline)) {
     const LaneGeometry lg = lane_geometry<Dim>(kl, xa, ya, za, bx[j], by[j], bz[j], r2max);
     const float dx = lg.dx, dy = lg.dy, dz = lg.dz, r2 = lg.r2, fw = lg.fw;
     const bool in = lg.in;
@@ -383,9 +387,8 @@ template <int Dim, class Kernel>
     lv[l] = vin > vmax ? vin : vmax; // on values: std::max on references is a select of addresses
     lr[l] += sph::continuity_term(fw * vr, rhoa, bir[j], mf);
     lc_[l] += in ? 1u : 0u;
-  }
-  }
-  ls.fold_into(s, m * kPad);
+  });
+  ls.fold_into(s, lanes);
 }
 
 template <int Dim, bool Laminar, class Kernel>
