@@ -104,9 +104,17 @@ int check_command(const CaseArgs& a) {
               double(b.physics.eos.c0));
   for (const auto& m : b.mesh_reports)
     std::printf("%s\n", froude::describe(m).c_str());
+  const froude::Domain& d = b.domain;
+  for (int ax = 0; ax < 3; ++ax)
+    for (int side = 0; side < 2; ++side)
+      if (side == 0 ? d.mirror_lo[ax] : d.mirror_hi[ax])
+        std::printf("mirror plane %c%s at %c = %.6g m\n", "xyz"[ax], side == 0 ? "min" : "max", "xyz"[ax],
+                    side == 0 ? d.lo[ax] : d.hi[ax]);
   for (const auto& f : b.bodies.bodies)
-    std::printf("body '%s': %.6g kg, CoG (%.6g, %.6g, %.6g) m%s\n", f.body.name.c_str(), f.body.mass, f.body.cog[0],
-                f.body.cog[1], f.body.cog[2], f.imposed ? ", imposed motion" : "");
+    std::printf("body '%s': %.6g kg, CoG (%.6g, %.6g, %.6g) m%s%s\n", f.body.name.c_str(), f.body.mass, f.body.cog[0],
+                f.body.cog[1], f.body.cog[2], f.imposed ? ", imposed motion" : "",
+                f.mirror_axes.empty() ? "" : ", cut by a mirror plane: its half on the domain side is built, loads "
+                                              "completed by symmetry");
   for (std::size_t j = 0; j < c.joints.size(); ++j)
     std::printf("joint '%s' on body '%s' at (%.6g, %.6g, %.6g) m\n", c.joints[j].name.c_str(),
                 c.bodies[std::size_t(c.joints[j].body)].name.c_str(), c.joints[j].point[0], c.joints[j].point[1],

@@ -27,6 +27,7 @@ add_library(froude_core
   froude/setup/body_builder.cpp
   froude/setup/particle_generator.cpp
   froude/setup/case_builder.cpp
+  froude/setup/symmetry_check.cpp
   froude/boundaries/open_boundary.cpp
   froude/boundaries/corrected_interpolation.cpp
   froude/gauges/gauges.cpp

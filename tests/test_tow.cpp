@@ -5,6 +5,8 @@
 // the deadrise rule.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 
@@ -126,6 +128,9 @@ TEST(TowReader, DefaultsAndOverrides) {
   EXPECT_DOUBLE_EQ(c.time.average_from, 1.0);
   EXPECT_DOUBLE_EQ(c.tank.width_beams, 6.0);
   EXPECT_DOUBLE_EQ(c.hull.prismatic.deadrise, 20 * M_PI / 180);
+  EXPECT_TRUE(c.tank.symmetry); // the half tank by default (issue 14)
+  EXPECT_TRUE(c.tank.mirror_output);
+  EXPECT_FALSE(parse_tow(kTow, "t.yaml", {"tank.symmetry=false"}).tank.symmetry);
 }
 
 TEST(TowReader, BadInputNamesTheKey) {
@@ -159,7 +164,9 @@ TEST(TankLayout, WholeNumbersOfEveryDpAndTheHullAtItsWaterline) {
   EXPECT_NEAR(tank.unit, 0.036, 1e-12); // the least common multiple of 0.012, 0.009, 0.006
   for (double v : {tank.width, tank.length, tank.depth, tank.hydrostatic_length})
     EXPECT_NEAR(v / 0.036, std::round(v / 0.036), 1e-9) << v;
-  EXPECT_NEAR(tank.width, 5 * hull.bwl, 0.018 + 1e-12); // 5 B_WL, rounded to the nearest unit
+  // 5 B_WL, rounded to the nearest two units: the centre plane W/2 is a whole number of every dp too.
+  EXPECT_NEAR(tank.width / 0.072, std::round(tank.width / 0.072), 1e-9);
+  EXPECT_NEAR(tank.width, 5 * hull.bwl, 0.036 + 1e-12);
   EXPECT_GE(tank.depth, 3 * hull.hydro.draft - 1e-12);
   const TowRun run{TowRunKind::resistance, 2.0, 0.012, "x"};
   const HullPlacement p = place_hull(c, hull, tank, run);
@@ -179,6 +186,17 @@ TEST(TankLayout, WholeNumbersOfEveryDpAndTheHullAtItsWaterline) {
   p.to_world(stem, ws);
   p.to_world(transom, wt);
   EXPECT_LT(ws[0], wt[0]);
+  // The generated case: the half y >= W/2 mirrored at both faces (symmetry, the default), the hull's
+  // centre plane on the first; or the whole tank with periodic side walls.
+  const std::string half = tank_case_text(c, hull, tank, run, "hull.stl");
+  EXPECT_NE(half.find("symmetry: [ymin, ymax]"), std::string::npos);
+  EXPECT_NE(half.find(fmt::format("domain: {{min: [{:.10g}, {:.10g},", -(4 + 5) * 0.012, 0.5 * tank.width)),
+            std::string::npos) << half;
+  EXPECT_EQ(half.find("periodic"), std::string::npos);
+  EXPECT_NEAR(p.cog[1], 0.5 * tank.width, 1e-12);
+  const std::string whole = tank_case_text(parse_tow(kTow, "t.yaml", {"tank.symmetry=false"}), hull, tank, run, "hull.stl");
+  EXPECT_NE(whole.find("periodic: [y]"), std::string::npos);
+  EXPECT_EQ(whole.find("symmetry"), std::string::npos);
 }
 
 TEST(TowHull, DeadriseRule) {

@@ -51,17 +51,18 @@ GhostSample interpolate(const Kernel& kern, const ParticleStore& s, const CellGr
   const double mass = prm.mass_fluid;
   const int ix = grid.coord(0, g[0]), iy = dim == 3 ? grid.coord(1, g[1]) : 0, iz = grid.coord(2, g[2]);
   const std::size_t nb = s.boundary_count();
-  for_each_neighbour_row(grid, ix, iy, iz, cells.begin.data(), nb, [&](std::size_t j0, std::size_t j1, const double* sh) {
+  for_each_neighbour_row(grid, ix, iy, iz, cells.begin.data(), nb, [&](std::size_t j0, std::size_t j1, const CellImage& im) {
     for (std::size_t j = j0; j < j1; ++j) {
-      if (s.kind[j] != std::uint8_t(ParticleKind::fluid)) continue;
-      const double r[3] = {s.x[j] + sh[0] - g[0], dim == 3 ? s.y[j] + sh[1] - g[1] : 0.0, s.z[j] + sh[2] - g[2]};
+      if (s.kind[j] != std::uint8_t(ParticleKind::fluid) || im.is_itself(s.x[j], s.y[j], s.z[j])) continue;
+      const double r[3] = {im.position(0, s.x[j]) - g[0], dim == 3 ? im.position(1, s.y[j]) - g[1] : 0.0,
+                           im.position(2, s.z[j]) - g[2]};
       const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
       if (r2 >= r2max) continue;
       const double dist = std::sqrt(r2);
       const double vol = mass / double(s.rho[j]);
       const double w = double(kern.w(float(dist))) * vol;
       const double fgrad = dist > 0 ? double(kern.grad_factor(float(dist))) * vol : 0.0;
-      const double f[kGhostFields] = {s.vx[j], s.vy[j], s.vz[j], s.rho[j]};
+      const double f[kGhostFields] = {im.sign[0] * s.vx[j], im.sign[1] * s.vy[j], im.sign[2] * s.vz[j], s.rho[j]};
       a[0][0] += w;
       for (int p = 0; p < dim; ++p) {
         const double rp = r[axes[p]];

@@ -8,7 +8,8 @@
 namespace froude {
 namespace {
 
-// Calls f(b, r) for every fluid particle b within the kernel support of point p.
+// Calls f(b, r, image) for every fluid particle b (or its periodic or mirror image) within the
+// kernel support of point p.
 template <class F>
 void for_fluid_near(const FluidField& field, const double p[3], F&& f) {
   const CellGrid& g = field.grid;
@@ -17,12 +18,14 @@ void for_fluid_near(const FluidField& field, const double p[3], F&& f) {
   const double r2max = field.params.support() * field.params.support();
   const int ix = g.coord(0, p[0]), iy = g.dim == 3 ? g.coord(1, p[1]) : 0, iz = g.coord(2, p[2]);
   for_each_neighbour_row(g, ix, iy, iz, field.cells.begin.data(), nb,
-                         [&](std::size_t b0, std::size_t b1, const double* sh) {
+                         [&](std::size_t b0, std::size_t b1, const CellImage& im) {
     for (std::size_t b = b0; b < b1; ++b) {
       if (s.kind[b] != std::uint8_t(ParticleKind::fluid)) continue; // not open-boundary buffers
-      const double dx = p[0] - s.x[b] - sh[0], dy = g.dim == 3 ? p[1] - s.y[b] - sh[1] : 0.0, dz = p[2] - s.z[b] - sh[2];
+      if (im.is_itself(s.x[b], s.y[b], s.z[b])) continue;
+      const double dx = p[0] - im.position(0, s.x[b]), dy = g.dim == 3 ? p[1] - im.position(1, s.y[b]) : 0.0;
+      const double dz = p[2] - im.position(2, s.z[b]);
       const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 < r2max) f(b, std::sqrt(r2));
+      if (r2 < r2max) f(b, std::sqrt(r2), im);
     }
   });
 }
@@ -106,11 +109,11 @@ PointSample sample_point(const FluidField& field, const double p[3]) {
   const PhysicsParams& prm = field.params;
   const ParticleStore& s = field.particles;
   double wp = 0, wv[3] = {0, 0, 0};
-  for_fluid_near(field, p, [&](std::size_t b, double r) {
+  for_fluid_near(field, p, [&](std::size_t b, double r, const CellImage& im) {
     const double wvol = double(kernel_w(prm, float(r))) * prm.mass_fluid / s.rho[b];
     out.fraction += wvol;
     wp += wvol * prm.eos.pressure(s.rho[b]);
-    wv[0] += wvol * s.vx[b]; wv[1] += wvol * s.vy[b]; wv[2] += wvol * s.vz[b];
+    wv[0] += wvol * im.sign[0] * s.vx[b]; wv[1] += wvol * im.sign[1] * s.vy[b]; wv[2] += wvol * im.sign[2] * s.vz[b];
   });
   // Below a fluid fraction of 0.1 the point is dry: pressure 0 rather than a lone particle's value.
   if (out.fraction >= 0.1) {

@@ -6,15 +6,26 @@
 
 namespace froude {
 
-CellGrid CellGrid::make(int dim, const double lo[3], const double hi[3], double min_cell, const bool periodic[3]) {
+CellGrid CellGrid::make(int dim, const double lo[3], const double hi[3], double min_cell, const bool periodic[3],
+                        const bool mirror_lo[3], const bool mirror_hi[3]) {
   CellGrid g;
   g.dim = dim;
   for (int a = 0; a < 3; ++a) {
     g.origin[a] = lo[a];
+    g.plane_lo[a] = lo[a];
+    g.plane_hi[a] = hi[a];
     const bool used = a != 1 || dim == 3;
     const double len = hi[a] - lo[a];
     g.periodic[a] = used && periodic && periodic[a];
-    if (g.periodic[a]) {
+    g.mirror_lo[a] = used && mirror_lo && mirror_lo[a];
+    g.mirror_hi[a] = used && mirror_hi && mirror_hi[a];
+    if (g.periodic[a] && g.mirrored(a)) throw std::invalid_argument("an axis cannot be both periodic and mirrored");
+    if (g.mirrored(a)) {
+      // Whole cells, so both faces fall on cell faces: only the boundary row has images.
+      g.n[a] = int(std::floor(len / min_cell * (1 + 1e-12)));
+      if (g.n[a] < 1) throw std::invalid_argument("mirrored axis shorter than one cell");
+      g.cell[a] = len / g.n[a];
+    } else if (g.periodic[a]) {
       // Whole cells over the period, so the seam falls on a cell face.
       g.n[a] = int(std::floor(len / min_cell * (1 + 1e-12)));
       if (g.n[a] < 3) throw std::invalid_argument("periodic axis shorter than three cells");

@@ -4,8 +4,11 @@
 // ix + nx (iy + ny iz), so the three cells of a row ix-1..ix+1 form one contiguous range.
 // Along a periodic axis the cells tile the period exactly (at least three of them) and the
 // neighbour rows wrap around the seam, with the shift that brings the far side's particles next
-// to the cell: no ghost copies.
+// to the cell: no ghost copies. A mirror plane (a symmetry face of the domain) works the same way:
+// the cells tile the axis exactly, and the row beyond the plane is the boundary row itself seen
+// reflected (position 2 plane - x, the normal velocity reversed), so mirror images cost no memory.
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -21,10 +24,15 @@ struct CellGrid {
   int n[3] = {1, 1, 1};
   bool periodic[3] = {false, false, false};
   double period[3] = {0, 0, 0};    // hi - lo along periodic axes
+  bool mirror_lo[3] = {false, false, false}, mirror_hi[3] = {false, false, false}; // mirror planes at lo / hi
+  double plane_lo[3] = {0, 0, 0}, plane_hi[3] = {0, 0, 0}; // the domain faces (lo, hi)
 
-  // Throws std::invalid_argument if a periodic axis is shorter than three minimum cells.
+  // Throws std::invalid_argument if a periodic axis is shorter than three minimum cells, a
+  // mirrored one shorter than one, or an axis is both periodic and mirrored.
   static CellGrid make(int dim, const double lo[3], const double hi[3], double min_cell,
-                       const bool periodic[3] = nullptr);
+                       const bool periodic[3] = nullptr, const bool mirror_lo[3] = nullptr,
+                       const bool mirror_hi[3] = nullptr);
+  bool mirrored(int axis) const { return mirror_lo[axis] || mirror_hi[axis]; }
   std::size_t cell_count() const { return std::size_t(n[0]) * n[1] * n[2]; }
   int coord(int axis, double v) const {
     int c = int((v - origin[axis]) * inv_cell[axis]);
@@ -43,49 +51,95 @@ struct CellRanges {
   std::vector<std::uint32_t> begin;
 };
 
+// How the particles of one neighbour range appear to the cell being visited: along each axis at
+// sign x + shift, moving at sign v. The identity inside the grid; shift = +-period across a
+// periodic seam; sign = -1, shift = 2 plane across a mirror plane.
+struct CellImage {
+  double shift[3] = {0, 0, 0};
+  float sign[3] = {1.f, 1.f, 1.f};
+  bool mirrored = false; // some sign is -1
+  double position(int axis, double x) const { return double(sign[axis]) * x + shift[axis]; }
+  // Whether the image of a particle at (x, y, z) is the particle itself: it lies on the mirror
+  // plane(s), as a body particle on the centre plane of a body the plane cuts does. Such a
+  // particle is one particle of the whole problem, not two: its image must be skipped.
+  bool is_itself(double x, double y, double z) const {
+    return mirrored && std::fabs(position(0, x) - x) < kOnPlane && std::fabs(position(1, y) - y) < kOnPlane &&
+           std::fabs(position(2, z) - z) < kOnPlane;
+  }
+  static constexpr double kOnPlane = 2e-9; // m: twice the distance to the plane
+};
+
 namespace detail {
-// Maps a neighbour cell index along one axis into the grid: false if it falls outside a
-// non-periodic axis; for a periodic one, wraps it and sets the coordinate shift.
-inline bool wrap_cell(const CellGrid& g, int axis, int& c, double& shift) {
+// Maps a neighbour cell index along one axis into the grid: false if it falls outside a plain
+// axis; across a periodic seam, wraps it and sets the shift; across a mirror plane, takes the
+// boundary cell itself, reflected. Neighbours are one cell away, so c is in [-1, n].
+inline bool wrap_cell(const CellGrid& g, int axis, int& c, double& shift, float& sign) {
   shift = 0;
+  sign = 1.f;
   if (c >= 0 && c < g.n[axis]) return true;
-  if (!g.periodic[axis]) return false;
-  shift = c < 0 ? -g.period[axis] : g.period[axis];
-  c = c < 0 ? c + g.n[axis] : c - g.n[axis];
-  return true;
+  if (g.periodic[axis]) {
+    shift = c < 0 ? -g.period[axis] : g.period[axis];
+    c = c < 0 ? c + g.n[axis] : c - g.n[axis];
+    return true;
+  }
+  if (c < 0 && g.mirror_lo[axis]) {
+    c = 0;
+    sign = -1.f;
+    shift = 2 * g.plane_lo[axis];
+    return true;
+  }
+  if (c >= g.n[axis] && g.mirror_hi[axis]) {
+    c = g.n[axis] - 1;
+    sign = -1.f;
+    shift = 2 * g.plane_hi[axis];
+    return true;
+  }
+  return false;
 }
 } // namespace detail
 
-// Calls visit(first, last, shift) for the contiguous index ranges (base + begin[...]) of the
-// cells around cell (ix, iy, iz): one range per cell row ix-1..ix+1, split in two where a
-// periodic x wraps. shift[3] is added to those particles' coordinates (0 unless across a seam).
+// Calls visit(first, last, image) for the contiguous index ranges (base + begin[...]) of the
+// cells around cell (ix, iy, iz): one range per cell row ix-1..ix+1, split where a periodic x
+// wraps or a mirror plane reflects. `image` says how those particles appear (CellImage).
 template <class Visit>
 inline void for_each_neighbour_row(const CellGrid& g, int ix, int iy, int iz, const std::uint32_t* begin,
                                    std::size_t base, Visit&& visit) {
   const int nx = g.n[0];
   const int yr = g.dim == 3 ? 1 : 0;
+  // The x neighbours, mapped once: cell, shift and sign of ix-1, ix, ix+1 (those that exist).
+  int xs[3];
+  double shx[3];
+  float sgx[3];
+  int m = 0;
+  for (int dx = -1; dx <= 1; ++dx) {
+    int x = ix + dx;
+    if (detail::wrap_cell(g, 0, x, shx[m], sgx[m])) xs[m++] = x;
+  }
   for (int dz = -1; dz <= 1; ++dz) {
     int z = iz + dz;
     double sz;
-    if (!detail::wrap_cell(g, 2, z, sz)) continue;
+    float gz;
+    if (!detail::wrap_cell(g, 2, z, sz, gz)) continue;
     for (int dy = -yr; dy <= yr; ++dy) {
       int y = iy + dy;
       double sy;
-      if (!detail::wrap_cell(g, 1, y, sy)) continue;
+      float gy;
+      if (!detail::wrap_cell(g, 1, y, sy, gy)) continue;
       const std::size_t row = std::size_t(nx) * std::size_t(y + g.n[1] * z);
-      auto cells = [&](int x0, int x1, double sx) { // cells x0..x1 of this row, one range
-        const std::size_t first = base + begin[row + std::size_t(x0)], last = base + begin[row + std::size_t(x1) + 1];
-        const double shift[3] = {sx, sy, sz};
-        if (first < last) visit(first, last, shift);
-      };
-      if (!g.periodic[0] || (ix > 0 && ix < nx - 1)) {
-        cells(std::max(ix - 1, 0), std::min(ix + 1, nx - 1), 0.0);
-      } else if (ix == 0) {
-        cells(nx - 1, nx - 1, -g.period[0]);
-        cells(0, 1, 0.0);
-      } else {
-        cells(nx - 2, nx - 1, 0.0);
-        cells(0, 0, g.period[0]);
+      // Consecutive unreflected cells with the same shift form one range.
+      for (int i = 0; i < m;) {
+        int j = i;
+        while (j + 1 < m && sgx[i] > 0 && sgx[j + 1] > 0 && shx[j + 1] == shx[i] && xs[j + 1] == xs[j] + 1) ++j;
+        const std::size_t first = base + begin[row + std::size_t(xs[i])];
+        const std::size_t last = base + begin[row + std::size_t(xs[j]) + 1];
+        if (first < last) {
+          CellImage im;
+          im.shift[0] = shx[i]; im.shift[1] = sy; im.shift[2] = sz;
+          im.sign[0] = sgx[i]; im.sign[1] = gy; im.sign[2] = gz;
+          im.mirrored = sgx[i] < 0 || gy < 0 || gz < 0;
+          visit(first, last, im);
+        }
+        i = j + 1;
       }
     }
   }

@@ -9,6 +9,7 @@
 #include "froude/setup/body_builder.hpp"
 #include "froude/setup/particle_generator.hpp"
 #include "froude/setup/input_error.hpp"
+#include "froude/setup/symmetry_check.hpp"
 
 namespace froude {
 namespace {
@@ -178,10 +179,12 @@ BuiltCase build_case(const CaseConfig& c_in) {
   if (c.hydrostatic_walls) set_hydrostatic(b.physics, b.fluid.z_surface, g.walls);
   b.domain = c.domain ? *c.domain : default_domain(c, g, b.physics.h);
   check_periodic(c, b.physics, b.domain);
+  check_symmetry_planes(c, b.physics, b.domain);
   b.particles = ParticleStore(g.walls, g.fluid, b.physics.morris_no_slip || b.physics.wall_viscosity_normal_only);
   b.open_boundaries = c.open_boundaries;
   b.mesh_reports = g.mesh_reports;
   b.bodies = build_bodies(c);
+  cut_bodies_at_mirrors(c, b.domain, b.bodies);
   check_joint_points(c, b.domain);
   for (std::size_t k = 0; k < b.open_boundaries.size(); ++k)
     if (b.open_boundaries[k].level == ZoneLevel::extrapolated) b.open_boundaries[k].z_level = g.zone_levels[k];

@@ -94,6 +94,7 @@ struct CaseConfig {
   double dp = 0.01;
   double end_time = 1.0;
   double output_interval = 0.1;  // snapshot interval (s); 0 = no snapshots
+  bool output_mirror = false;    // output.mirror: snapshots hold the mirror images too
   Lattice lattice = Lattice::centred;
   double lattice_origin[3] = {0, 0, 0};
   std::optional<Domain> domain;

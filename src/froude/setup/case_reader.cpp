@@ -89,8 +89,10 @@ void check_box(const CaseConfig& c, YamlFields& f, const Box& b) {
   for (int a = 0; a < 3; ++a) {
     if (c.dim == 2 && a == 1) continue;
     if (!(b.max[a] > b.min[a])) f.fail("max", "a corner above 'min' on every axis");
-    if (c.domain && (b.min[a] < c.domain->lo[a] - 1e-12 || b.max[a] > c.domain->hi[a] + 1e-12))
-      f.fail("max", "a box inside the domain");
+    // A box may reach across a mirror face: its part beyond is the image of the part inside.
+    if (c.domain && ((b.min[a] < c.domain->lo[a] - 1e-12 && !c.domain->mirror_lo[a]) ||
+                     (b.max[a] > c.domain->hi[a] + 1e-12 && !c.domain->mirror_hi[a])))
+      f.fail("max", "a box inside the domain (it may reach across a 'symmetry' face)");
   }
 }
 
@@ -374,6 +376,25 @@ CaseConfig parse_root(const YAML::Node& root, const std::string& file) {
       if (a < 0 || (a == 1 && c.dim == 2)) f.fail("periodic", c.dim == 2 ? "axes among x, z" : "axes among x, y, z");
       c.domain->periodic[a] = true;
     }
+  }
+  if (f.has("symmetry")) {
+    if (!c.domain) f.fail("symmetry", "a 'domain' too: its faces are the mirror planes");
+    for (const auto& face : f.texts("symmetry")) {
+      const int a = face.size() == 4 && (face[0] == 'x' || face[0] == 'y') ? face[0] - 'x' : -1;
+      const bool lo = face.substr(1) == "min", hi = face.substr(1) == "max";
+      if (a < 0 || (!lo && !hi) || (a == 1 && c.dim == 2))
+        f.fail("symmetry", c.dim == 2 ? "faces among xmin, xmax" : "faces among xmin, xmax, ymin, ymax");
+      if (c.domain->periodic[a])
+        f.fail("symmetry", fmt::format("faces of axes that are not periodic ({} is)", "xyz"[a]));
+      (lo ? c.domain->mirror_lo : c.domain->mirror_hi)[a] = true;
+    }
+  }
+  if (f.has("output")) {
+    YamlFields o(f.child("output"), "output", file);
+    c.output_mirror = o.boolean("mirror", false);
+    if (c.output_mirror && !(c.domain && c.domain->any_mirror()))
+      o.fail("mirror", "a case with 'symmetry' faces (there is no mirror to write)");
+    o.reject_unknown();
   }
   if (f.has("physics")) read_physics(c, f.child("physics"));
   else read_physics(c, YAML::Node(YAML::NodeType::Map));

@@ -192,13 +192,24 @@ void check_size(const CaseConfig& c) {
 } // namespace
 
 // Along a periodic axis only [lo, hi) holds particles: a site at hi or beyond is the image of
-// one at the other end.
-bool outside_period(const CaseConfig& c, double x, double y, double z, double tol) {
+// one at the other end. Beyond a mirror face a site is the image of one inside (a body or wall
+// given whole keeps only its part in the domain); the fluid's lattice never puts one on the face
+// (check_symmetry_planes), a floating body's may (add_body).
+bool beyond_mirror(const CaseConfig& c, double x, double y, double z, double tol) {
+  if (!c.domain) return false;
+  const double p[3] = {x, y, z};
+  const Domain& d = *c.domain;
+  for (int a = 0; a < 3; ++a)
+    if ((d.mirror_lo[a] && p[a] < d.lo[a] - tol) || (d.mirror_hi[a] && p[a] > d.hi[a] + tol)) return true;
+  return false;
+}
+
+bool is_image_site(const CaseConfig& c, double x, double y, double z, double tol) {
   if (!c.domain) return false;
   const double p[3] = {x, y, z};
   for (int a = 0; a < 3; ++a)
     if (c.domain->periodic[a] && (p[a] < c.domain->lo[a] - tol || p[a] >= c.domain->hi[a] - tol)) return true;
-  return false;
+  return beyond_mirror(c, x, y, z, tol);
 }
 
 // The buffer of each open boundary: the lattice sites up to `layers` dp behind the threshold,
@@ -246,7 +257,7 @@ void add_buffers(const CaseConfig& c, const ParticleLattice& L, const Solids& so
     for_sites(L, b.min, b.max, [&](long i, long j, long kk, double x, double y, double z) {
       const double s = (x - zn.point[0]) * zn.normal[0] + (y - zn.point[1]) * zn.normal[1] + (z - zn.point[2]) * zn.normal[2];
       if (!(s < 0 && s >= -T - tol)) return;
-      if (wall_sites.count(site_key(i, j, kk)) || outside_period(c, x, y, z, tol)) return;
+      if (wall_sites.count(site_key(i, j, kk)) || is_image_site(c, x, y, z, tol)) return;
       if (solids.in_void(i, j, x, y, z) || solids.in_obstacle(i, j, x, y, z)) return;
       ParticleRecord r;
       r.x = x; r.y = y; r.z = z;
@@ -289,7 +300,7 @@ void add_mesh_walls(const CaseConfig& c, std::size_t item, const MeshSolid& soli
   const double tol = 1e-6 * c.dp;
   std::size_t kept = 0;
   for (const MeshSite& s : mesh_sites(solid, *g.mesh, g.fill, g.layers, rep.report)) {
-    if (solids.in_void(s.i, s.j, s.x, s.y, s.z) || outside_period(c, s.x, s.y, s.z, tol) ||
+    if (solids.in_void(s.i, s.j, s.x, s.y, s.z) || is_image_site(c, s.x, s.y, s.z, tol) ||
         !wall_sites.insert(site_key(s.i, s.j, s.k)).second)
       continue;
     out.walls.push_back(wall_record(c, g, s));
@@ -321,8 +332,11 @@ void add_body(const CaseConfig& c, std::size_t item, const ParticleLattice& L, G
   rep.layers = g.layers;
   const double inset = c.dp * (1 - 1e-6);
   std::size_t kept = 0;
+  // A body cut by a mirror plane keeps its sites on the domain side; its lattice (shifted) puts
+  // sites on the plane, each the one particle of the whole body there (CellImage::is_itself).
+  const double tol = 1e-6 * c.dp;
   for (const MeshSite& s : mesh_sites(solid, shape, g.fill, layers, rep.report)) {
-    if (!s.deep && s.depth < inset) continue;
+    if ((!s.deep && s.depth < inset) || beyond_mirror(c, s.x, s.y, s.z, tol)) continue;
     out.walls.push_back(wall_record(c, g, s));
     ++kept;
   }
@@ -345,7 +359,7 @@ GeneratedParticles generate_particles(const CaseConfig& c) {
     if (g.body >= 0) { add_body(c, n, L, out); continue; }
     if (g.mesh) { add_mesh_walls(c, n, *solids.mesh(n), solids, wall_sites, out); continue; }
     for_wall_sites(L, g, [&](long i, long j, long k, double x, double y, double z, const float* normal, float depth) {
-      if (solids.in_void(i, j, x, y, z) || outside_period(c, x, y, z, tol) || !wall_sites.insert(site_key(i, j, k)).second)
+      if (solids.in_void(i, j, x, y, z) || is_image_site(c, x, y, z, tol) || !wall_sites.insert(site_key(i, j, k)).second)
         return;
       ParticleRecord r;
       r.x = x; r.y = y; r.z = z;
@@ -369,7 +383,7 @@ GeneratedParticles generate_particles(const CaseConfig& c) {
     if (g.kind != GeometryKind::fluid) continue;
     for_sites(L, g.box.min, g.box.max, [&](long i, long j, long k, double x, double y, double z) {
       const std::uint64_t key = site_key(i, j, k);
-      if (wall_sites.count(key) || solids.in_void(i, j, x, y, z) || outside_period(c, x, y, z, tol) ||
+      if (wall_sites.count(key) || solids.in_void(i, j, x, y, z) || is_image_site(c, x, y, z, tol) ||
           behind_a_zone(x, y, z) || solids.in_obstacle(i, j, x, y, z))
         return;
       if (!fluid_sites.insert(key).second) return;

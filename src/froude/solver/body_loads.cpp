@@ -12,8 +12,8 @@
 namespace froude {
 namespace {
 
-// Calls visit(k, dx, dy, dz, r2) for every fluid particle k within `radius` of point (x, y, z);
-// d = point - particle, periodic seams included (the neighbour rows carry the shift).
+// Calls visit(k, dx, dy, dz, r2, image) for every fluid particle k within `radius` of point
+// (x, y, z); d = point - particle, periodic and mirror images included (CellImage).
 template <class Visit>
 void for_fluid_near(const Simulation& sim, double x, double y, double z, double radius, Visit&& visit) {
   const CellGrid& g = sim.grid();
@@ -21,13 +21,14 @@ void for_fluid_near(const Simulation& sim, double x, double y, double z, double 
   const double r2max = radius * radius;
   const int ix = g.coord(0, x), iy = g.dim == 3 ? g.coord(1, y) : 0, iz = g.coord(2, z);
   for_each_neighbour_row(g, ix, iy, iz, sim.fluid_cells().begin.data(), s.fluid_begin(),
-                         [&](std::size_t first, std::size_t last, const double shift[3]) {
+                         [&](std::size_t first, std::size_t last, const CellImage& im) {
                            for (std::size_t k = first; k < last; ++k) {
-                             const double dx = x - (s.x[k] + shift[0]);
-                             const double dy = g.dim == 3 ? y - (s.y[k] + shift[1]) : 0.0;
-                             const double dz = z - (s.z[k] + shift[2]);
+                             if (im.is_itself(s.x[k], s.y[k], s.z[k])) continue;
+                             const double dx = x - im.position(0, s.x[k]);
+                             const double dy = g.dim == 3 ? y - im.position(1, s.y[k]) : 0.0;
+                             const double dz = z - im.position(2, s.z[k]);
                              const double r2 = dx * dx + dy * dy + dz * dz;
-                             if (r2 <= r2max) visit(k, dx, dy, dz, r2);
+                             if (r2 <= r2max) visit(k, dx, dy, dz, r2, im);
                            }
                          });
 }
@@ -40,11 +41,12 @@ bool fluid_within(const Simulation& sim, const double p[3], double radius) {
   const int ix = g.coord(0, p[0]), iy = g.dim == 3 ? g.coord(1, p[1]) : 0, iz = g.coord(2, p[2]);
   bool found = false;
   for_each_neighbour_row(g, ix, iy, iz, sim.fluid_cells().begin.data(), s.fluid_begin(),
-                         [&](std::size_t first, std::size_t last, const double shift[3]) {
+                         [&](std::size_t first, std::size_t last, const CellImage& im) {
                            for (std::size_t k = first; k < last && !found; ++k) {
-                             const double dx = p[0] - (s.x[k] + shift[0]);
-                             const double dy = g.dim == 3 ? p[1] - (s.y[k] + shift[1]) : 0.0;
-                             const double dz = p[2] - (s.z[k] + shift[2]);
+                             if (im.is_itself(s.x[k], s.y[k], s.z[k])) continue;
+                             const double dx = p[0] - im.position(0, s.x[k]);
+                             const double dy = g.dim == 3 ? p[1] - im.position(1, s.y[k]) : 0.0;
+                             const double dz = p[2] - im.position(2, s.z[k]);
                              found = dx * dx + dy * dy + dz * dz <= r2max;
                            }
                          });
@@ -68,11 +70,13 @@ void split_forces(const Simulation& sim, std::size_t body, const Kernel& kern, B
     const std::size_t a = mine[i];
     const float rhoa = s.rho[a], ira = 1.f / rhoa, pa = prm.eos.pressure(rhoa);
     std::array<double, 6> acc{};
-    for_fluid_near(sim, s.x[a], s.y[a], s.z[a], support, [&](std::size_t k, double dx, double dy, double dz, double r2) {
+    for_fluid_near(sim, s.x[a], s.y[a], s.z[a], support, [&](std::size_t k, double dx, double dy, double dz, double r2, const CellImage& im) {
       wet[i] = 1;
       const float rhob = s.rho[k], irb = 1.f / rhob;
       const float fw = kern.grad_factor(float(std::sqrt(r2)));
-      const float dvx = s.vx[a] - s.vx[k], dvy = prm.dim == 3 ? s.vy[a] - s.vy[k] : 0.f, dvz = s.vz[a] - s.vz[k];
+      const float dvx = s.vx[a] - im.sign[0] * s.vx[k];
+      const float dvy = prm.dim == 3 ? s.vy[a] - im.sign[1] * s.vy[k] : 0.f;
+      const float dvz = s.vz[a] - im.sign[2] * s.vz[k];
       const float vr = float(dvx * dx + dvy * dy + dvz * dz);
       const sph::PairReciprocals inv = sph::pair_reciprocals(float(r2), eta2, rhoa, rhob);
       const float cp = sph::pressure_coefficient(pa, prm.eos.pressure(rhob), ira, irb, mb);
@@ -88,10 +92,16 @@ void split_forces(const Simulation& sim, std::size_t body, const Kernel& kern, B
     });
     f[i] = acc;
   }
+  const std::vector<int>& axes = sim.bodies()->spec().bodies[body].mirror_axes;
+  double wetted = 0;
   for (std::size_t i = 0; i < mine.size(); ++i) {
-    L.wetted_particles += wet[i];
-    for (std::size_t c = 0; c < 3; ++c) { L.pressure[c] += ma * f[i][c]; L.viscous[c] += ma * f[i][c + 3]; }
+    const std::size_t a = mine[i];
+    const double l[3] = {s.body_lx[a], s.body_ly[a], s.body_lz[a]};
+    const double w = mirror_weight(axes, l);
+    wetted += w * wet[i];
+    for (std::size_t c = 0; c < 3; ++c) { L.pressure[c] += w * ma * f[i][c]; L.viscous[c] += w * ma * f[i][c + 3]; }
   }
+  L.wetted_particles = std::size_t(std::lround(wetted * double(std::size_t(1) << axes.size())));
   if (prm.dim == 2) L.pressure[1] = L.viscous[1] = 0;
 }
 
@@ -129,6 +139,11 @@ BodyLoads body_loads(const Simulation& sim, std::size_t body) {
   if (prm.kernel == sph::KernelType::wendland) split_forces(sim, body, sph::WendlandKernel::make(prm.dim, prm.h), L);
   else split_forces(sim, body, sph::CubicSplineKernel::make(prm.dim, prm.h), L);
   if (prm.dim == 3) wetted_surface(sim, body, L);
+  // A body cut by mirror planes: the whole body's loads (its samples and particles are one side's).
+  const std::vector<int>& axes = sim.bodies()->spec().bodies[body].mirror_axes;
+  complete_by_symmetry(L.pressure, nullptr, axes);
+  complete_by_symmetry(L.viscous, nullptr, axes);
+  for (std::size_t k = 0; k < axes.size(); ++k) L.wetted_area *= 2;
   return L;
 }
 

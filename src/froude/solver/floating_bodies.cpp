@@ -138,7 +138,9 @@ void FloatingBodies::measure(const ParticleStore& s, const float* ax, const floa
   for (std::size_t i = 0; i < s.boundary_count(); ++i) {
     if (s.body[i] == 0) continue;
     const std::size_t b = s.body[i] - 1u;
-    const double f[3] = {mass_ * ax[i], mass_ * ay[i], mass_ * az[i]};
+    const double l[3] = {s.body_lx[i], s.body_ly[i], s.body_lz[i]};
+    const double m = mass_ * mirror_weight(spec_.bodies[b].mirror_axes, l);
+    const double f[3] = {m * ax[i], m * ay[i], m * az[i]};
     const double r[3] = {s.x[i] - st[b].x[0], s.y[i] - st[b].x[1], s.z[i] - st[b].x[2]};
     Wrench& w = fluid_[b];
     for (int a = 0; a < 3; ++a) w.f[a] += f[a];
@@ -146,6 +148,7 @@ void FloatingBodies::measure(const ParticleStore& s, const float* ax, const floa
     w.m[1] += r[2] * f[0] - r[0] * f[2];
     w.m[2] += r[0] * f[1] - r[1] * f[0];
   }
+  for (std::size_t b = 0; b < size(); ++b) complete_by_symmetry(fluid_[b].f, fluid_[b].m, spec_.bodies[b].mirror_axes);
   if (dim_ == 2)
     for (auto& w : fluid_) { w.f[1] = 0; w.m[0] = 0; w.m[2] = 0; }
 }

@@ -4,6 +4,7 @@
 // the multibody layer with the fluid's staging, and the body particles moved rigidly with them.
 // Bodies with an imposed velocity move kinematically (their forces are still measured).
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,11 @@ struct SurfaceSample {
 };
 
 struct FloatingBodySpec {
-  bodies::RigidBodySpec body;
+  bodies::RigidBodySpec body;         // the whole body, also where a mirror plane cuts it
   std::vector<SurfaceSample> surface; // 3-D bodies: samples at most dp/2 apart; empty in 2-D
+  // Normal axes of the mirror planes that cut the body through its CoG: its particles and surface
+  // samples are the part inside the domain, and the loads on that part are completed by symmetry.
+  std::vector<int> mirror_axes;
   bool imposed = false;            // moves at the imposed velocity, whatever the forces
   double imposed_velocity[3] = {0, 0, 0};
   // Or a velocity history: linear between the samples, held before the first and after the last.
@@ -43,6 +47,26 @@ struct SpringSpec {
   double stiffness = 0, damping = 0; // N/m, N s/m (2-D: per metre of span)
   double rest_length = -1;           // < 0: the length at t = 0
 };
+
+// The load on a whole symmetric body from the load on its part on one side of a mirror plane
+// with normal axis a (through the reference point): the force along a and the moments about the
+// other two axes cancel with the mirror half's, the rest doubles. Applied once per plane.
+inline void complete_by_symmetry(double f[3], double m[3], const std::vector<int>& axes) {
+  for (int a : axes)
+    for (int k = 0; k < 3; ++k) {
+      if (f) f[k] = k == a ? 0.0 : 2.0 * f[k];
+      if (m) m[k] = k == a ? 2.0 * m[k] : 0.0;
+    }
+}
+
+// A body particle on the mirror plane that cuts its body (l: its position relative to the CoG,
+// which is on the plane) is the one particle there of the whole body, not one of a mirror pair:
+// it counts half in the loads that complete_by_symmetry then doubles.
+inline double mirror_weight(const std::vector<int>& axes, const double l[3]) {
+  for (int a : axes)
+    if (std::fabs(l[a]) < 1e-9) return 0.5;
+  return 1.0;
+}
 
 struct BodySystemSpec {
   std::vector<FloatingBodySpec> bodies;

@@ -189,7 +189,7 @@ void Runner::snapshot_if_due(bool force) {
   if (!out_ || c_.output_interval <= 0) return;
   if (!force && sim_->time() < double(schedule_.next_snapshot) * c_.output_interval) return;
   const auto t0 = Clock::now();
-  out_->snapshot(*sim_);
+  out_->snapshot(*sim_, c_.output_mirror);
   out_->flush();
   schedule_.next_snapshot = std::int64_t(std::floor(sim_->time() / c_.output_interval + 1e-9)) + 1;
   output_s_ += since(t0);

@@ -61,9 +61,61 @@ void RunOutput::open_log(bool append) {
   log_->flush_on(spdlog::level::info);
 }
 
-void RunOutput::snapshot(const Simulation& sim) {
+namespace {
+
+// The particles and their images across one mirror plane per mirrored axis (every combination:
+// 2, 4 or 8 copies), boundary particles first as in the store.
+ParticleStore with_mirror_images(const ParticleStore& s, const Domain& d, const std::vector<float>& p_in,
+                                 std::vector<float>& p_out) {
+  std::vector<int> axes;
+  double plane[3] = {0, 0, 0};
+  for (int a = 0; a < 3; ++a)
+    if (d.mirror_lo[a] || d.mirror_hi[a]) {
+      axes.push_back(a);
+      plane[a] = d.mirror_lo[a] ? d.lo[a] : d.hi[a];
+    }
+  ParticleStore out;
+  p_out.clear();
+  const std::size_t copies = std::size_t(1) << axes.size(), nb = s.boundary_count();
+  auto add = [&](std::size_t i, std::size_t image) {
+    double x[3] = {s.x[i], s.y[i], s.z[i]};
+    float v[3] = {s.vx[i], s.vy[i], s.vz[i]};
+    bool itself = image != 0; // a particle on the planes it is reflected across is written once
+    for (std::size_t k = 0; k < axes.size(); ++k)
+      if (image >> k & 1u) {
+        const int a = axes[k];
+        itself = itself && std::fabs(x[a] - plane[a]) < 0.5 * CellImage::kOnPlane;
+        x[a] = 2 * plane[a] - x[a];
+        v[a] = -v[a];
+      }
+    if (itself) return false;
+    out.x.push_back(x[0]); out.y.push_back(x[1]); out.z.push_back(x[2]);
+    out.vx.push_back(v[0]); out.vy.push_back(v[1]); out.vz.push_back(v[2]);
+    out.rho.push_back(s.rho[i]); out.id.push_back(s.id[i]); out.kind.push_back(s.kind[i]);
+    p_out.push_back(p_in[i]);
+    return true;
+  };
+  std::size_t walls = 0;
+  for (std::size_t m = 0; m < copies; ++m)
+    for (std::size_t i = 0; i < nb; ++i) walls += add(i, m) ? 1 : 0;
+  for (std::size_t m = 0; m < copies; ++m)
+    for (std::size_t i = nb; i < s.size(); ++i) add(i, m);
+  out.set_boundary_count(walls);
+  return out;
+}
+
+} // namespace
+
+void RunOutput::snapshot(const Simulation& sim, bool mirrored) {
   const std::string name = fmt::format("particles_{:05d}.vtp", pvd_->entries().size());
-  io::write_vtp((fs::path(dir_) / "snapshots" / name).string(), sim.particles(), sim.pressures());
+  const std::string path = (fs::path(dir_) / "snapshots" / name).string();
+  if (mirrored && sim.domain().any_mirror()) {
+    std::vector<float> press;
+    const ParticleStore all = with_mirror_images(sim.particles(), sim.domain(), sim.pressures(), press);
+    io::write_vtp(path, all, press);
+  } else {
+    io::write_vtp(path, sim.particles(), sim.pressures());
+  }
   pvd_->add(sim.time(), name);
 }
 

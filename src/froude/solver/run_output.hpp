@@ -33,7 +33,9 @@ public:
 
   spdlog::logger& log() { return *log_; }
   io::CsvSeries& csv(std::size_t i) { return *csv_[i]; }
-  void snapshot(const Simulation& sim);
+  // mirrored: with the images across the domain's mirror planes (one plane per axis, the lo face
+  // where both are mirrors), so that a half domain shows the whole.
+  void snapshot(const Simulation& sim, bool mirrored = false);
   void flush();
   // Records the files' state (CSV lengths, snapshot list) into a schedule for a checkpoint;
   // flushes the CSVs first so what is recorded is on disk.

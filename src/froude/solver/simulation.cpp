@@ -66,7 +66,8 @@ Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Doma
     vx0_ = std::move(history.vx); vy0_ = std::move(history.vy); vz0_ = std::move(history.vz);
     rho0_ = std::move(history.rho);
   }
-  grid_ = CellGrid::make(prm_.dim, domain_.lo, domain_.hi, prm_.min_cell_side(), domain_.periodic);
+  grid_ = CellGrid::make(prm_.dim, domain_.lo, domain_.hi, prm_.min_cell_side(), domain_.periodic, domain_.mirror_lo,
+                         domain_.mirror_hi);
   skin_ = prm_.min_cell_side() - prm_.support(); // periodic cells may be larger: this is the least
   // Fixed walls are sorted by cell once; with floating bodies, after every step.
   sort_walls();
@@ -124,6 +125,33 @@ void Simulation::wrap_periodic() {
     // A particle moves far less than a period per step: one shift brings it back.
 #pragma omp parallel for schedule(static)
     for (std::size_t i = nb; i < n; ++i) q[i] += q[i] < lo ? len : (q[i] >= hi ? -len : 0.0);
+  }
+}
+
+// A fluid particle that crossed a mirror plane is put back as its own image: position reflected,
+// normal velocity reversed (Verlet's previous velocity too), so none is lost.
+void Simulation::reflect_at_mirrors() {
+  if (!domain_.any_mirror()) return;
+  const std::size_t nb = store_.boundary_count(), n = store_.size();
+  double* pos[3] = {store_.x.data(), store_.y.data(), store_.z.data()};
+  float* vel[3] = {store_.vx.data(), store_.vy.data(), store_.vz.data()};
+  const bool history = vx0_.size() == n && prm_.integrator == IntegratorType::verlet;
+  float* vel0[3] = {vx0_.data(), vy0_.data(), vz0_.data()};
+  for (int a = 0; a < 3; ++a) {
+    if (!grid_.mirror_lo[a] && !grid_.mirror_hi[a]) continue;
+    const bool mlo = grid_.mirror_lo[a], mhi = grid_.mirror_hi[a];
+    const double lo = domain_.lo[a], hi = domain_.hi[a];
+    double* q = pos[a];
+    float* v = vel[a];
+    float* v0 = history ? vel0[a] : nullptr;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = nb; i < n; ++i) {
+      const bool below = mlo && q[i] < lo, above = mhi && q[i] > hi;
+      if (!below && !above) continue;
+      q[i] = below ? 2 * lo - q[i] : 2 * hi - q[i];
+      v[i] = -v[i];
+      if (v0) v0[i] = -v0[i];
+    }
   }
 }
 
@@ -406,6 +434,7 @@ void Simulation::step() {
   time_ += dt_;
   ++steps_;
   wrap_periodic();
+  reflect_at_mirrors();
   update_open_boundaries();
   flag_excluded();
   if (instability_) return; // keep the offending particles for the report

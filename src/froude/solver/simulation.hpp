@@ -17,12 +17,21 @@
 
 namespace froude {
 
-// The region the particles live in. Fluid leaving it along a non-periodic axis is excluded;
-// along a periodic axis it re-enters on the other side (the period is hi - lo).
+// The region the particles live in. Fluid leaving it along a plain axis is excluded; along a
+// periodic axis it re-enters on the other side (the period is hi - lo); at a mirror face (a
+// symmetry plane) it is reflected back, and every particle near the face interacts with the
+// mirror images of its neighbours.
 struct Domain {
   double lo[3] = {0, 0, 0};
   double hi[3] = {1, 1, 1};
   bool periodic[3] = {false, false, false};
+  bool mirror_lo[3] = {false, false, false}; // the face at lo is a mirror plane (xmin, ymin, zmin)
+  bool mirror_hi[3] = {false, false, false}; // the face at hi is (xmax, ymax, zmax)
+  bool any_mirror() const {
+    for (int a = 0; a < 3; ++a)
+      if (mirror_lo[a] || mirror_hi[a]) return true;
+    return false;
+  }
 };
 
 // Wall-clock seconds spent in each phase of the step loop.
@@ -115,6 +124,7 @@ private:
   void symplectic_step();
   void verlet_step();
   void wrap_periodic();
+  void reflect_at_mirrors();
   void update_open_boundaries();
   void flag_excluded();
   void report_first_flagged();

@@ -36,14 +36,16 @@ struct TowHull {
 struct TowTank {
   double bow_to_inlet_loa = 0.2; // bow behind the inlet, in L_OA
   double length_loa = 2.0;       // inlet to outlet, in L_OA
-  double width_beams = 5.0;      // periodic side walls, in B (rounded to a whole number of every dp)
+  double width_beams = 5.0;      // periodic side walls, in B (rounded to a whole number of twice every
+                                 // dp, so that the centre plane falls between particle columns)
   double depth_drafts = 3.0;     // water depth, in T_max
   std::optional<double> length, width, depth, bow_to_inlet;
   double air_loa = 0.3;          // room above the water (and the hull's top) for spray, in L_OA
   double inlet_ramp = 0;         // s: the inlet's velocity ramp (the fluid starts at the current's speed)
   bool floor_moving = true;      // the floor moves with the current (the hull's frame)
   double coefsound = 10;         // c0 = coefsound x max(V, sqrt(g d))
-  bool symmetry = false;         // a mirror plane at the centre plane: not available yet (issue 14)
+  bool symmetry = true;          // mirror planes at the centre plane and the side wall: half the tank
+  bool mirror_output = true;     // with symmetry: snapshots hold both halves (twice the snapshot bytes)
 };
 
 struct TowTime {

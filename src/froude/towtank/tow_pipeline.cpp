@@ -137,7 +137,9 @@ int print_plan(const Sweep& s, int threads) {
     const double dt = dt_b * (r.dp / b.dp) * (sound_speed(s, b) / sound_speed(s, r));
     const double steps = end_time(s.c, r) / dt, wall = steps * n / pps;
     const double snaps = s.c.time.output_interval > 0 ? end_time(s.c, r) / s.c.time.output_interval + 1 : 0;
-    const double disk = n * (snaps * 45.0 + 3 * 60.0); // VTP ~45 B/particle per snapshot, 3 checkpoints ~60 B/particle
+    // VTP ~45 B/particle per snapshot (twice with the mirror images), 3 checkpoints ~60 B/particle.
+    const double images = s.c.tank.symmetry && s.c.tank.mirror_output ? 2.0 : 1.0;
+    const double disk = n * (snaps * 45.0 * images + 3 * 60.0);
     total_s += wall;
     total_b += disk;
     std::printf("%-26s %12.4g %10.3g %10.4g %12s %9.3g GB\n", r.id.c_str(), n, dt, steps, io::format_duration(wall).c_str(),

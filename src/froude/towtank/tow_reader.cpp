@@ -119,9 +119,8 @@ TowTank read_tank(YamlFields& f) {
   t.inlet_ramp = f.non_negative("inlet_ramp", t.inlet_ramp);
   t.floor_moving = f.boolean("floor_moving", t.floor_moving);
   t.coefsound = f.positive("coefsound", t.coefsound);
-  t.symmetry = f.boolean("symmetry", false);
-  if (t.symmetry)
-    f.fail("symmetry", "false: mirror planes are not available yet (issue 14); the tank is built whole");
+  t.symmetry = f.boolean("symmetry", t.symmetry);
+  t.mirror_output = f.boolean("mirror_output", t.mirror_output);
   f.reject_unknown();
   const double bow = t.bow_to_inlet ? *t.bow_to_inlet : -1, len = t.length ? *t.length : -1;
   if (bow >= 0 && len >= 0 && bow >= len) f.fail("bow_to_inlet", "a bow position inside the tank (less than its length)");

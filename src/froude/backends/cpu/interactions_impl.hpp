@@ -95,15 +95,15 @@ void fill_block(Block& blk, const CellGrid& g, const int ic[3], const CellRanges
                 const WallSurfaceView* surf = nullptr) {
   blk.clear();
   for_each_neighbour_row(g, ic[0], ic[1], ic[2], ranges.begin.data(), base,
-                         [&](std::size_t b0, std::size_t b1, const double* sh) {
-    // The origin moved by the periodic shift: one subtraction per particle, as without.
-    const double ox = o[0] - sh[0], oy = o[1] - sh[1], oz = o[2] - sh[2];
+                         [&](std::size_t b0, std::size_t b1, const CellImage& im) {
     const std::size_t j0 = blk.n, m = b1 - b0;
     blk.reserve(j0 + m + kPad);
+    // Mirror images: every vector (position, velocity, wall normal) reflected, scalars as they are.
+    const float sx = im.sign[0], sy = im.sign[1], sz = im.sign[2];
     if (surf) { // the wall normals and depths, for the wall models
       for (std::size_t k = 0; k < m; ++k) {
-        blk.nx[j0 + k] = surf->nx[b0 + k]; blk.ny[j0 + k] = Dim == 3 ? surf->ny[b0 + k] : 0.f;
-        blk.nz[j0 + k] = surf->nz[b0 + k]; blk.d[j0 + k] = surf->dist[b0 + k];
+        blk.nx[j0 + k] = sx * surf->nx[b0 + k]; blk.ny[j0 + k] = Dim == 3 ? sy * surf->ny[b0 + k] : 0.f;
+        blk.nz[j0 + k] = sz * surf->nz[b0 + k]; blk.d[j0 + k] = surf->dist[b0 + k];
       }
     }
     float* __restrict bx = blk.x.data() + j0; float* __restrict by = blk.y.data() + j0;
@@ -112,13 +112,29 @@ void fill_block(Block& blk, const CellGrid& g, const int ic[3], const CellRanges
     float* __restrict brho = blk.rho.data() + j0; float* __restrict bir = blk.ir.data() + j0;
     float* __restrict bp = blk.p.data() + j0;
     const sph::TaitEos e = eos;
+    if (!im.mirrored) {
+      // The origin moved by the periodic shift: one subtraction per particle, as without.
+      const double ox = o[0] - im.shift[0], oy = o[1] - im.shift[1], oz = o[2] - im.shift[2];
 #pragma omp simd
-    for (std::size_t k = 0; k < m; ++k) {
-      const std::size_t b = b0 + k;
-      bx[k] = float(p.x[b] - ox); by[k] = Dim == 3 ? float(p.y[b] - oy) : 0.f; bz[k] = float(p.z[b] - oz);
-      bvx[k] = p.vx[b]; bvy[k] = Dim == 3 ? p.vy[b] : 0.f; bvz[k] = p.vz[b];
-      const float r = p.rho[b];
-      brho[k] = r; bir[k] = 1.f / r;
+      for (std::size_t k = 0; k < m; ++k) {
+        const std::size_t b = b0 + k;
+        bx[k] = float(p.x[b] - ox); by[k] = Dim == 3 ? float(p.y[b] - oy) : 0.f; bz[k] = float(p.z[b] - oz);
+        bvx[k] = p.vx[b]; bvy[k] = Dim == 3 ? p.vy[b] : 0.f; bvz[k] = p.vz[b];
+        const float r = p.rho[b];
+        brho[k] = r; bir[k] = 1.f / r;
+      }
+    } else {
+      const double ox = im.shift[0] - o[0], oy = im.shift[1] - o[1], oz = im.shift[2] - o[2];
+      const double dsx = sx, dsy = sy, dsz = sz;
+      for (std::size_t k = 0; k < m; ++k) {
+        const std::size_t b = b0 + k;
+        bx[k] = float(dsx * p.x[b] + ox); by[k] = Dim == 3 ? float(dsy * p.y[b] + oy) : 0.f;
+        bz[k] = float(dsz * p.z[b] + oz);
+        if (im.is_itself(p.x[b], Dim == 3 ? p.y[b] : 0.0, p.z[b])) bx[k] = by[k] = bz[k] = 1e6f; // inert
+        bvx[k] = sx * p.vx[b]; bvy[k] = Dim == 3 ? sy * p.vy[b] : 0.f; bvz[k] = sz * p.vz[b];
+        const float r = p.rho[b];
+        brho[k] = r; bir[k] = 1.f / r;
+      }
     }
     if (e.gamma == 7.f) {
 #pragma omp simd
