@@ -31,12 +31,14 @@ add_library(froude_core
   froude/boundaries/open_boundary.cpp
   froude/boundaries/corrected_interpolation.cpp
   froude/gauges/gauges.cpp
+  froude/gauges/free_surface.cpp
   froude/towtank/savitsky.cpp
   froude/geometry/stl_mesh.cpp
   froude/geometry/mesh_transform.cpp
   froude/geometry/body_mass.cpp
   froude/geometry/mesh_solid.cpp
   froude/geometry/mesh_clip.cpp
+  froude/geometry/surface_samples.cpp
   froude/geometry/mesh_particles.cpp
   froude/bodies/dart_multibody.cpp
   froude/bodies/body_integrator.cpp
@@ -47,11 +49,13 @@ add_library(froude_core
   froude/towtank/tank_case.cpp
   froude/towtank/tow_statistics.cpp
   froude/towtank/tow_analysis.cpp
+  froude/towtank/tow_surface.cpp
   froude/towtank/tow_report.cpp
   froude/towtank/tow_pipeline.cpp
   froude/io/atomic_file.cpp
   froude/io/hdf5_archive.cpp
   froude/io/vtp_writer.cpp
+  froude/io/vtp_reader.cpp
   froude/io/csv_series.cpp
   froude/io/summary_json.cpp
   froude/io/progress.cpp

@@ -28,6 +28,7 @@ froude_test(test_interaction_paths unit test_interaction_paths.cpp)
 froude_test(test_case_reader unit test_case_reader.cpp)
 froude_test(test_periodic unit test_periodic.cpp)
 froude_test(test_symmetry unit test_symmetry.cpp)
+froude_test(test_free_surface unit test_free_surface.cpp)
 froude_test(test_savitsky unit test_savitsky.cpp)
 add_dependencies(test_savitsky froude)
 froude_test(test_bad_input unit test_bad_input.cpp)
@@ -57,6 +58,8 @@ froude_test(test_tow unit test_tow.cpp)
 # The tow chain on a tiny tow (issue 13): runs the CLI.
 froude_test(test_tow_chain integration test_tow_chain.cpp)
 add_dependencies(test_tow_chain froude)
+froude_test(test_tow_symmetry validation test_tow_symmetry.cpp)
+add_dependencies(test_tow_symmetry froude)
 
 # Checkpoint / resume, signals, instability guard, full disk (issue 7): runs the CLI.
 froude_test(test_long_runs integration test_long_runs.cpp)

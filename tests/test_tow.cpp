@@ -11,9 +11,11 @@
 #include <limits>
 
 #include "froude/setup/input_error.hpp"
+#include "froude/towtank/planing_hulls.hpp"
 #include "froude/towtank/tank_case.hpp"
 #include "froude/towtank/tow_analysis.hpp"
 #include "froude/towtank/tow_statistics.hpp"
+#include "froude/towtank/tow_surface.hpp"
 
 namespace {
 
@@ -197,6 +199,10 @@ TEST(TankLayout, WholeNumbersOfEveryDpAndTheHullAtItsWaterline) {
   const std::string whole = tank_case_text(parse_tow(kTow, "t.yaml", {"tank.symmetry=false"}), hull, tank, run, "hull.stl");
   EXPECT_NE(whole.find("periodic: [y]"), std::string::npos);
   EXPECT_EQ(whole.find("symmetry"), std::string::npos);
+  // snapshot_region: hull (issue 15): the snapshots of a box around the hull only, mirrored.
+  const std::string roi = tank_case_text(parse_tow(kTow, "t.yaml", {"time.snapshot_region=hull"}), hull, tank, run, "hull.stl");
+  EXPECT_NE(roi.find("output: {mirror: true, region: {min: ["), std::string::npos) << roi;
+  EXPECT_EQ(half.find("region"), std::string::npos);
 }
 
 TEST(TowHull, DeadriseRule) {
@@ -211,3 +217,57 @@ TEST(TowHull, DeadriseRule) {
 }
 
 } // namespace
+
+// Wetted lengths and the stagnation line (issue 15) on a synthetic bottom: the demo's prismatic
+// hull (b = 0.2 m, 20 deg) wetted aft of a stagnation line from (x, |y|) = (0.5, 0) to (0.3, 0.1)
+// plus a 0.03 m whisker-spray band ahead of it, the pressure peaking on the line.
+TEST(PlaningBottom, WettedLengthsAndStagnationLineOfASyntheticBottom) {
+  PrismaticHullSpec spec;
+  spec.length = 0.8; spec.beam = 0.2; spec.deadrise = 20 * M_PI / 180; spec.bow_length = 0.2; spec.topside = 0.1;
+  const PlaningBottom b = planing_bottom(prismatic_hull(spec), 0.1, 0.005);
+  ASSERT_NEAR(b.transom_x, 0.0, 1e-12);
+  BottomState s{std::vector<double>(b.samples.size(), 0), std::vector<double>(b.samples.size(), 0)};
+  auto line = [](double ay) { return 0.5 - 2.0 * ay; };
+  double band = 0;
+  for (std::size_t i = 0; i < b.samples.size(); ++i) {
+    if (!b.bottom[i]) continue;
+    const double x = b.samples[i].p[0], ay = std::fabs(b.samples[i].p[1]), d = x - line(ay);
+    if (d > 0.03) continue;
+    s.wet[i] = 1;
+    s.pressure[i] = 1000 * std::exp(-d * d / (0.01 * 0.01)) + 200;
+    if (d > 0.005) band += b.samples[i].area;
+  }
+  const WettedLengths w = wetted_lengths(b, s);
+  EXPECT_NEAR(w.keel, 0.5, 0.005);
+  EXPECT_NEAR(w.chine, 0.3, 0.005);
+  EXPECT_NEAR(w.lambda, (0.5 + 0.3) / (2 * 0.2), 0.03);
+  EXPECT_NEAR(w.stagnation_angle_deg, std::atan(0.1 / 0.2) * 180 / M_PI, 1.0);
+  // The band ahead of the line: 0.03 m in x over the 0.2 m beam, on a bottom sloped at 20 deg.
+  EXPECT_NEAR(w.whisker_area, 0.025 * 0.2 / std::cos(20 * M_PI / 180), 0.15 * 0.025 * 0.2);
+  EXPECT_NEAR(band, w.whisker_area, 0.1 * band);
+}
+
+// A hull riding on its keel: wetted only within |y| < 0.05 m up to x = 0.6 (the pressure ridge at
+// its front), and wetted at the transom corners (x < 0.05) outboard, the chine dry. The line is
+// fitted on the inner buttocks only, does not reach the chine, and L_C is the chine's own extent.
+TEST(PlaningBottom, ChineDryLineStaysOnTheWettedKeel) {
+  PrismaticHullSpec spec;
+  spec.length = 0.8; spec.beam = 0.2; spec.deadrise = 20 * M_PI / 180; spec.bow_length = 0.2; spec.topside = 0.1;
+  const PlaningBottom b = planing_bottom(prismatic_hull(spec), 0.1, 0.005);
+  BottomState s{std::vector<double>(b.samples.size(), 0), std::vector<double>(b.samples.size(), 0)};
+  for (std::size_t i = 0; i < b.samples.size(); ++i) {
+    if (!b.bottom[i]) continue;
+    const double x = b.samples[i].p[0], ay = std::fabs(b.samples[i].p[1]);
+    if (ay < 0.05 && x < 0.6) s.pressure[i] = 1000 * std::exp(-std::pow((x - 0.59) / 0.01, 2));
+    else if (ay >= 0.05 && ay < 0.09 && x < 0.05) s.pressure[i] = 800;
+    else continue;
+    s.wet[i] = 1;
+  }
+  const WettedLengths w = wetted_lengths(b, s);
+  EXPECT_NEAR(w.keel, 0.59, 0.01);
+  EXPECT_EQ(w.chine, 0.0);
+  EXPECT_TRUE(std::isnan(w.stagnation_chine_x));
+  EXPECT_LT(w.stagnation_reach, 0.05);
+  EXPECT_GT(w.stagnation_angle_deg, 80.0); // a ridge across the keel strip
+  for (const auto& p : w.stagnation_points) EXPECT_GT(p[0], 0.5);
+}

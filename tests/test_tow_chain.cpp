@@ -13,6 +13,7 @@
 
 #include "process.hpp"
 #include "test_support.hpp"
+#include "tow_test_support.hpp"
 #include "froude/towtank/savitsky.hpp"
 #include "froude/towtank/tow_analysis.hpp"
 
@@ -23,26 +24,11 @@ using froude::test::read_file;
 using froude::test::run_process;
 using froude::test::source_path;
 
-fs::path test_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("froude_tow_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
-
+fs::path test_dir(const std::string& name) { return froude::test::tow_test_dir(name); }
 std::vector<std::string> tow_args(const fs::path& out, std::vector<std::string> extra = {}) {
-  std::vector<std::string> a = {FROUDE_BINARY, "tow", source_path("tests/data/tow/tiny.yaml"), "-o", out.string(),
-                                "--threads", "2", "--no-plots"};
-  a.insert(a.end(), extra.begin(), extra.end());
-  return a;
+  return froude::test::tiny_tow_args(out, std::move(extra));
 }
-
-std::map<std::string, std::string> first_row(const std::string& csv) {
-  std::map<std::string, std::string> m;
-  const auto nl = csv.find('\n');
-  std::stringstream h(csv.substr(0, nl)), r(csv.substr(nl + 1, csv.find('\n', nl + 1) - nl - 1));
-  for (std::string k, v; std::getline(h, k, ',') && std::getline(r, v, ',');) m[k] = v;
-  return m;
-}
+using froude::test::first_row;
 
 TEST(TowChain, TinyTowRunsReportsAndResumes) {
   const fs::path out = test_dir("chain");
@@ -80,6 +66,19 @@ TEST(TowChain, TinyTowRunsReportsAndResumes) {
   // (+8 % measured at dp = 0.04 m after 1 s, docs/validation.md; 25 % allowed for this 0.3 s run.)
   EXPECT_NEAR(std::stod(h["wetted_area_m2"]), std::stod(h["mesh_wetted_surface_m2"]),
               0.25 * std::stod(h["mesh_wetted_surface_m2"]));
+  // The wetted surface and spray (issue 15) from the window's snapshots: the maps beside the run,
+  // the keel wetted length on the hull (0.8 m long) and at least the chine's, lambda from them.
+  for (const char* f : {"hull_surface.csv", "stagnation.csv", "planing.csv", "spray.csv"})
+    EXPECT_TRUE(fs::exists(out / "runs/V2.0000-dp0.04" / f)) << f;
+  for (const char* col : {"keel_wetted_length_m", "chine_wetted_length_m", "lambda", "stagnation_angle_deg",
+                          "whisker_spray_area_m2", "spray_mass_flux_kgps", "savitsky_lambda", "savitsky_lk_minus_lc_m",
+                          "savitsky_stagnation_angle_deg"})
+    EXPECT_FALSE(row[col].empty()) << col;
+  const double LK = std::stod(row["keel_wetted_length_m"]), LC = std::stod(row["chine_wetted_length_m"]);
+  EXPECT_GT(LK, 0.0);
+  EXPECT_LE(LK, 0.8);
+  EXPECT_LE(LC, LK);
+  EXPECT_NEAR(std::stod(row["lambda"]), (LK + LC) / (2 * 0.2), 1e-3);
   // Running the same command again redoes nothing and writes the same results.
   const auto again = run_process(tow_args(out));
   ASSERT_EQ(again.exit_code, 0) << again.err;
@@ -113,35 +112,6 @@ TEST(TowChain, TinyTowRunsReportsAndResumes) {
             read_file((out / "runs/V2.0000-dp0.04/loads/hull.csv").string()));
   fs::remove_all(killed);
   fs::remove_all(out);
-}
-
-// The half tank (tank.symmetry, the default) against the whole one (issue 14: resistance within 2 %,
-// trim within 0.1 deg, heave within 0.05 dp, half the particles). The whole tank is the half's exact
-// mirror twin, so they agree to round-off (measured: resistance to 1e-5, trim 1e-5 deg).
-TEST(TowChain, HalfTankMatchesTheWholeTank) {
-  const fs::path half = test_dir("half"), whole = test_dir("whole");
-  ASSERT_EQ(run_process(tow_args(half)).exit_code, 0);
-  ASSERT_EQ(run_process(tow_args(whole, {"--set", "tank.symmetry=false"})).exit_code, 0);
-  auto a = first_row(read_file((half / "results.csv").string()));
-  auto b = first_row(read_file((whole / "results.csv").string()));
-  const double Ra = std::stod(a["resistance_N"]), Rb = std::stod(b["resistance_N"]);
-  EXPECT_NEAR(Ra, Rb, 0.02 * Rb);
-  EXPECT_NEAR(std::stod(a["trim_deg"]), std::stod(b["trim_deg"]), 0.1);
-  EXPECT_NEAR(std::stod(a["heave_m"]), std::stod(b["heave_m"]), 0.05 * 0.04);
-  EXPECT_NEAR(std::stod(a["wetted_area_m2"]), std::stod(b["wetted_area_m2"]), 0.02 * std::stod(b["wetted_area_m2"]));
-  const double na = std::stod(a["particles"]), nb = std::stod(b["particles"]);
-  EXPECT_NEAR(na / nb, 0.5, 0.01);
-  // The snapshots show the whole (output.mirror): the first one holds the whole tank's particles.
-  auto points = [](const fs::path& f) {
-    const std::string v = read_file(f.string()), key = "NumberOfPoints=\"";
-    const auto k = v.find(key);
-    return k == std::string::npos ? -1L : std::stol(v.substr(k + key.size()));
-  };
-  const long pa = points(half / "runs/V2.0000-dp0.04/snapshots/particles_00000.vtp");
-  EXPECT_GT(pa, 0);
-  EXPECT_EQ(pa, points(whole / "runs/V2.0000-dp0.04/snapshots/particles_00000.vtp"));
-  fs::remove_all(half);
-  fs::remove_all(whole);
 }
 
 TEST(TowChain, PlanRunsNothing) {

@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Plots of a `froude tow` results folder: resistance, trim and heave against Froude number (a line
 per dp, Savitsky beside), the time series of every run with the averaging window shaded, the SPH
-hydrostatic test and the grid convergence. Usage: plot_tow.py DIR (writes DIR/plots/*.png).
+hydrostatic test and the grid convergence; per resistance run, the hull bottom seen from below
+coloured by pressure with the wetted region and the stagnation line, a top view of the free
+surface and the spray coloured by height, and a perspective view of them (issue 15).
+Usage: plot_tow.py DIR (writes DIR/plots/*.png).
 Run with /usr/bin/python3 and MPLBACKEND=Agg (Debian's matplotlib)."""
 import csv
 import json
@@ -136,6 +139,100 @@ def convergence(rows, out):
     plt.close(fig)
 
 
+def run_planing(info, run_id):
+    for r in info.get("runs", []):
+        if r.get("id") == run_id:
+            return r.get("planing")
+    return None
+
+
+def bottom_view(run_dir, pl, out, title):
+    rows = [r for r in read_csv(os.path.join(run_dir, "hull_surface.csv")) if r["bottom"] == "1"]
+    if not rows:
+        return
+    x = [num(r, "x_m") for r in rows]
+    y = [num(r, "y_m") for r in rows]
+    wet = [num(r, "wet_fraction") >= 0.5 for r in rows]
+    p = [num(r, "dynamic_pressure_Pa") for r in rows]
+    fig, ax = plt.subplots(figsize=(8, 4))
+    ax.scatter([a for a, w in zip(x, wet) if not w], [b for b, w in zip(y, wet) if not w], s=2, c="0.85", label="dry")
+    sc = ax.scatter([a for a, w in zip(x, wet) if w], [b for b, w in zip(y, wet) if w], s=3,
+                    c=[q for q, w in zip(p, wet) if w], cmap="viridis", label="wetted")
+    fig.colorbar(sc, ax=ax, label="mean hydrodynamic pressure (Pa)")
+    st = read_csv(os.path.join(run_dir, "stagnation.csv"))
+    if st:
+        sx = [num(r, "x_m") for r in st]
+        sy = [num(r, "abs_y_m") for r in st]
+        ax.plot(sx + sx, sy + [-v for v in sy], "r.", ms=4, label="pressure maxima (buttocks)")
+    if pl and pl.get("stagnation_keel_x_m") is not None and pl.get("stagnation_slope") is not None:
+        # x forward of the transom in the json; the map's x is the hull frame's (transom at its min x).
+        x_t = min(x)
+        reach = pl["stagnation_reach_m"]
+        xk = x_t + pl["stagnation_keel_x_m"]
+        xr = xk + pl["stagnation_slope"] * reach
+        ax.plot([xr, xk, xr], [-reach, 0, reach], "r-", lw=1.5, label="stagnation line (spray root)")
+    ax.set_xlabel("x forward of the transom (m)")
+    ax.set_ylabel("y (m), seen from below")
+    ax.invert_yaxis()
+    ax.set_aspect("equal")
+    ax.legend(loc="lower left", fontsize=7)
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def spray_views(run_dir, out_top, out_3d, title):
+    rows = read_csv(os.path.join(run_dir, "spray.csv"))
+    hull = [r for r in read_csv(os.path.join(run_dir, "hull_surface.csv")) if r["chine"] == "1" or r["keel"] == "1"]
+    if not rows:
+        return
+    x = [num(r, "x_m") for r in rows]
+    y = [num(r, "y_m") for r in rows]
+    z = [num(r, "above_calm_m") for r in rows]
+    cls = [int(num(r, "class")) for r in rows]
+    fig, ax = plt.subplots(figsize=(8, 5))
+    sc = ax.scatter(x, y, s=2, c=z, cmap="coolwarm", vmin=-max(map(abs, z)), vmax=max(map(abs, z)))
+    fig.colorbar(sc, ax=ax, label="height above the calm water (m)")
+    for k, mk, lab in ((1, "^", "whisker spray"), (2, "s", "main spray")):
+        xs = [a for a, c in zip(x, cls) if c == k]
+        if xs:
+            ax.scatter(xs, [b for b, c in zip(y, cls) if c == k], s=6, facecolors="none", edgecolors="k",
+                       marker=mk, linewidths=0.3, label=lab)
+    if hull:
+        ax.plot([num(r, "x_m") for r in hull], [num(r, "y_m") for r in hull], ",", color="0.3")
+    edge = read_csv(os.path.join(run_dir, "spray_edge.csv"))
+    if edge:
+        x_t = min(num(r, "x_m") for r in hull) if hull else 0.0
+        ex = [x_t + num(r, "x_m") for r in edge]
+        ey = [num(r, "abs_y_m") for r in edge]
+        ax.plot(ex, ey, "r-", lw=1, label="spray edge")
+        ax.plot(ex, [-v for v in ey], "r-", lw=1)
+    ax.set_xlabel("x forward of the transom (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_aspect("equal")
+    ax.legend(loc="lower left", fontsize=7)
+    ax.set_title(title + ": free surface and spray from above", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out_top, dpi=120)
+    plt.close(fig)
+    fig = plt.figure(figsize=(8, 5))
+    ax = fig.add_subplot(projection="3d")
+    zh = [num(r, "z_m") for r in rows] # hull frame, as the hull's keel and chines
+    ax.scatter(x, y, zh, s=1, c=z, cmap="coolwarm")
+    if hull:
+        ax.scatter([num(r, "x_m") for r in hull], [num(r, "y_m") for r in hull], [num(r, "z_m") for r in hull],
+                   s=1, c="0.3")
+    ax.view_init(elev=25, azim=-125)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_zlabel("z (m, hull frame); colour: height above calm")
+    ax.set_title(title + ": spray in perspective (cf. seed Fig. 7)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out_3d, dpi=120)
+    plt.close(fig)
+
+
 def main():
     d = sys.argv[1]
     p = os.path.join(d, "plots")
@@ -150,6 +247,15 @@ def main():
         convergence(rows, os.path.join(p, "convergence.png"))
     time_series(d, info, os.path.join(p, "time_series.png"))
     hydrostatic(d, info, os.path.join(p, "hydrostatic.png"))
+    for r in info.get("runs", []):
+        pl = r.get("planing")
+        if r.get("status") != "finished" or not pl:
+            continue
+        rd = os.path.join(d, "runs", r["id"])
+        title = (f"{r['id']}: L_K {pl['keel_wetted_length_m']:.3f} m, L_C {pl['chine_wetted_length_m']:.3f} m, "
+                 f"lambda {pl['lambda']:.2f}")
+        bottom_view(rd, pl, os.path.join(p, f"{r['id']}-bottom.png"), title)
+        spray_views(rd, os.path.join(p, f"{r['id']}-spray-top.png"), os.path.join(p, f"{r['id']}-spray-3d.png"), r["id"])
 
 
 if __name__ == "__main__":

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cstdint>
+#include <algorithm>
 #include <cstring>
 
 #include "froude/io/atomic_file.hpp"
@@ -37,20 +38,31 @@ template <class T> void put3(char* d, T a, T b, T c) {
 
 } // namespace
 
-void write_vtp(const std::string& path, const ParticleStore& s, const std::vector<float>& pressure) {
-  const std::size_t n = s.size();
+namespace {
+
+// The VTK PolyData file: n points (positions from `xyz`, 3 doubles each), one vertex per point,
+// and the point arrays, all appended raw.
+void write_poly_points(const std::string& path, std::size_t n, const std::vector<double>& xyz,
+                       const std::vector<const VtpField*>& std_fields, const std::vector<VtpField>& extra,
+                       const std::string& scalars_attr) {
   Appended app;
   // The appended block is not aligned for its element types: every value goes in by memcpy.
-  const std::size_t o_pos = app.add(n, 3 * sizeof(double), [&](char* d) {
-    for (std::size_t i = 0; i < n; ++i) put3(d + 24 * i, s.x[i], s.y[i], s.z[i]);
-  });
-  const std::size_t o_vel = app.add(n, 3 * sizeof(float), [&](char* d) {
-    for (std::size_t i = 0; i < n; ++i) put3(d + 12 * i, s.vx[i], s.vy[i], s.vz[i]);
-  });
-  const std::size_t o_rho = app.add(n, sizeof(float), [&](char* d) { std::memcpy(d, s.rho.data(), n * sizeof(float)); });
-  const std::size_t o_p = app.add(n, sizeof(float), [&](char* d) { std::memcpy(d, pressure.data(), n * sizeof(float)); });
-  const std::size_t o_type = app.add(n, 1, [&](char* d) { std::memcpy(d, s.kind.data(), n); });
-  const std::size_t o_id = app.add(n, 4, [&](char* d) { std::memcpy(d, s.id.data(), n * 4); });
+  const std::size_t o_pos = app.add(n, 3 * sizeof(double), [&](char* d) { std::memcpy(d, xyz.data(), n * 24); });
+  std::string arrays;
+  auto add_field = [&](const VtpField& f) {
+    const bool f32 = !f.f32.empty(), u32 = !f.u32.empty();
+    const std::size_t elem = f32 || u32 ? 4 : 1;
+    const std::size_t size = f32 ? f.f32.size() : u32 ? f.u32.size() : f.u8.size();
+    const std::size_t comps = n ? std::max<std::size_t>(1, size / n) : 1;
+    const void* src = f32 ? static_cast<const void*>(f.f32.data()) : u32 ? static_cast<const void*>(f.u32.data())
+                                                                         : static_cast<const void*>(f.u8.data());
+    const std::size_t off = app.add(n, elem * comps, [&](char* d) { if (n) std::memcpy(d, src, n * comps * elem); });
+    arrays += fmt::format("<DataArray type=\"{}\" Name=\"{}\"{} format=\"appended\" offset=\"{}\"/>\n",
+                          f32 ? "Float32" : u32 ? "UInt32" : "UInt8", f.name,
+                          comps > 1 ? fmt::format(" NumberOfComponents=\"{}\"", comps) : std::string(), off);
+  };
+  for (const VtpField* f : std_fields) add_field(*f);
+  for (const VtpField& f : extra) add_field(f);
   const std::size_t o_conn = app.add(n, 4, [&](char* d) {
     for (std::size_t i = 0; i < n; ++i) put(d + 4 * i, std::uint32_t(i));
   });
@@ -61,21 +73,32 @@ void write_vtp(const std::string& path, const ParticleStore& s, const std::vecto
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt32\">\n"
       "<PolyData>\n<Piece NumberOfPoints=\"{0}\" NumberOfVerts=\"{0}\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
-      "<PointData Scalars=\"density\" Vectors=\"velocity\">\n"
-      "<DataArray type=\"Float32\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{2}\"/>\n"
-      "<DataArray type=\"Float32\" Name=\"density\" format=\"appended\" offset=\"{3}\"/>\n"
-      "<DataArray type=\"Float32\" Name=\"pressure\" format=\"appended\" offset=\"{4}\"/>\n"
-      "<DataArray type=\"UInt8\" Name=\"type\" format=\"appended\" offset=\"{5}\"/>\n"
-      "<DataArray type=\"UInt32\" Name=\"id\" format=\"appended\" offset=\"{6}\"/>\n"
-      "</PointData>\n"
-      "<Points>\n<DataArray type=\"Float64\" Name=\"position\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{1}\"/>\n</Points>\n"
-      "<Verts>\n<DataArray type=\"UInt32\" Name=\"connectivity\" format=\"appended\" offset=\"{7}\"/>\n"
-      "<DataArray type=\"UInt32\" Name=\"offsets\" format=\"appended\" offset=\"{8}\"/>\n</Verts>\n"
+      "<PointData{4}>\n{1}</PointData>\n"
+      "<Points>\n<DataArray type=\"Float64\" Name=\"position\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{5}\"/>\n</Points>\n"
+      "<Verts>\n<DataArray type=\"UInt32\" Name=\"connectivity\" format=\"appended\" offset=\"{2}\"/>\n"
+      "<DataArray type=\"UInt32\" Name=\"offsets\" format=\"appended\" offset=\"{3}\"/>\n</Verts>\n"
       "</Piece>\n</PolyData>\n<AppendedData encoding=\"raw\">\n_",
-      n, o_pos, o_vel, o_rho, o_p, o_type, o_id, o_conn, o_off);
+      n, arrays, o_conn, o_off, scalars_attr, o_pos);
   xml += app.data();
   xml += "\n</AppendedData>\n</VTKFile>\n";
   write_file_atomic(path, xml);
+}
+
+} // namespace
+
+void write_vtp(const std::string& path, const ParticleStore& s, const std::vector<float>& pressure,
+               const std::vector<VtpField>& extra) {
+  const std::size_t n = s.size();
+  std::vector<double> xyz(3 * n);
+  for (std::size_t i = 0; i < n; ++i) { xyz[3 * i] = s.x[i]; xyz[3 * i + 1] = s.y[i]; xyz[3 * i + 2] = s.z[i]; }
+  VtpField vel{"velocity", std::vector<float>(3 * n), {}, {}}, rho{"density", s.rho, {}, {}}, p{"pressure", pressure, {}, {}};
+  for (std::size_t i = 0; i < n; ++i) { vel.f32[3 * i] = s.vx[i]; vel.f32[3 * i + 1] = s.vy[i]; vel.f32[3 * i + 2] = s.vz[i]; }
+  VtpField type{"type", {}, s.kind, {}}, id{"id", {}, {}, s.id};
+  write_poly_points(path, n, xyz, {&vel, &rho, &p, &type, &id}, extra, " Scalars=\"density\" Vectors=\"velocity\"");
+}
+
+void write_points_vtp(const std::string& path, const std::vector<double>& xyz, const std::vector<VtpField>& fields) {
+  write_poly_points(path, xyz.size() / 3, xyz, {}, fields, "");
 }
 
 void PvdSeries::add(double time, const std::string& relative_file) {

@@ -1,6 +1,7 @@
 #pragma once
 // ParaView PolyData (.vtp) snapshots with the data appended raw after the XML header, and the
 // .pvd collection that lists them by time. Files are written atomically.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -8,8 +9,19 @@
 
 namespace froude::io {
 
-// Writes position, velocity, density, pressure, type and id of every particle.
-void write_vtp(const std::string& path, const ParticleStore& s, const std::vector<float>& pressure);
+// A named per-point array (one of the vectors filled: n entries, or 3 n for a vector).
+struct VtpField {
+  std::string name;
+  std::vector<float> f32;
+  std::vector<std::uint8_t> u8;
+  std::vector<std::uint32_t> u32;
+};
+
+// Writes position, velocity, density, pressure, type and id of every particle, and `extra`.
+void write_vtp(const std::string& path, const ParticleStore& s, const std::vector<float>& pressure,
+               const std::vector<VtpField>& extra = {});
+// Writes points (x, y, z per point) with the given per-point arrays only.
+void write_points_vtp(const std::string& path, const std::vector<double>& xyz, const std::vector<VtpField>& fields);
 
 class PvdSeries {
 public:

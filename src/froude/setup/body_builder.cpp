@@ -7,6 +7,7 @@
 
 #include "froude/geometry/body_mass.hpp"
 #include "froude/geometry/mesh_clip.hpp"
+#include "froude/geometry/surface_samples.hpp"
 #include "froude/setup/input_error.hpp"
 
 namespace froude {
@@ -89,53 +90,31 @@ bodies::RigidBodySpec rigid_body(const CaseConfig& c, const BodyCase& bc) {
   return r;
 }
 
-// Surface samples at most `spacing` apart: each triangle cut into n x n similar triangles, one
-// sample at each one's centroid.
-void add_triangle_samples(const double* a, const double* b, const double* c, const double* cog, double spacing,
-                          std::vector<SurfaceSample>& out) {
-  double e1[3], e2[3], len = 0;
-  for (int i = 0; i < 3; ++i) { e1[i] = b[i] - a[i]; e2[i] = c[i] - a[i]; }
-  for (int i = 0; i < 3; ++i) len = std::max(len, std::fabs(e1[i]) + std::fabs(e2[i]));
-  const double cr[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
-  const double area = 0.5 * std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
-  if (!(area > 0)) return;
-  const int n = std::max(1, int(std::ceil(len / spacing)));
-  const double sub = area / (double(n) * n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; i + j < n; ++j)
-      for (int up = 0; up < (i + j + 1 < n ? 2 : 1); ++up) {
-        // Barycentric centroid of the sub-triangle (i, j) pointing up or down.
-        const double u = up == 0 ? (i + 1.0 / 3) / n : (i + 2.0 / 3) / n;
-        const double v = up == 0 ? (j + 1.0 / 3) / n : (j + 2.0 / 3) / n;
-        SurfaceSample q;
-        for (int k = 0; k < 3; ++k) q.l[k] = a[k] + u * e1[k] + v * e2[k] - cog[k];
-        q.area = sub;
-        out.push_back(q);
-      }
-}
-
+// The body's surface samples (geometry/surface_samples.hpp), relative to its CoG.
 std::vector<SurfaceSample> surface_samples(const GeometryItem& g, const double* cog, double spacing) {
-  std::vector<SurfaceSample> out;
+  std::vector<MeshSample> ms;
   if (g.mesh) {
-    for (const auto& t : g.mesh->triangles)
-      add_triangle_samples(g.mesh->vertices[t[0]].data(), g.mesh->vertices[t[1]].data(),
-                           g.mesh->vertices[t[2]].data(), cog, spacing, out);
-    return out;
-  }
-  // A box: its six faces as two triangles each.
-  const Box& b = g.box;
-  for (int axis = 0; axis < 3; ++axis)
-    for (int side = 0; side < 2; ++side) {
-      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      double p[4][3];
-      for (int k = 0; k < 4; ++k) {
-        p[k][axis] = side ? b.max[axis] : b.min[axis];
-        p[k][u] = (k == 1 || k == 2) ? b.max[u] : b.min[u];
-        p[k][v] = k >= 2 ? b.max[v] : b.min[v];
+    ms = mesh_samples(*g.mesh, spacing);
+  } else { // a box: its six faces as two triangles each
+    const Box& b = g.box;
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side = 0; side < 2; ++side) {
+        const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+        double p[4][3];
+        for (int k = 0; k < 4; ++k) {
+          p[k][axis] = side ? b.max[axis] : b.min[axis];
+          p[k][u] = (k == 1 || k == 2) ? b.max[u] : b.min[u];
+          p[k][v] = k >= 2 ? b.max[v] : b.min[v];
+        }
+        add_triangle_samples(p[0], p[1], p[2], spacing, ms);
+        add_triangle_samples(p[0], p[2], p[3], spacing, ms);
       }
-      add_triangle_samples(p[0], p[1], p[2], cog, spacing, out);
-      add_triangle_samples(p[0], p[2], p[3], cog, spacing, out);
-    }
+  }
+  std::vector<SurfaceSample> out(ms.size());
+  for (std::size_t i = 0; i < ms.size(); ++i) {
+    for (int k = 0; k < 3; ++k) out[i].l[k] = ms[i].p[std::size_t(k)] - cog[k];
+    out[i].area = ms[i].area;
+  }
   return out;
 }
 

@@ -95,6 +95,8 @@ struct CaseConfig {
   double end_time = 1.0;
   double output_interval = 0.1;  // snapshot interval (s); 0 = no snapshots
   bool output_mirror = false;    // output.mirror: snapshots hold the mirror images too
+  std::optional<Box> output_region; // output.region: snapshots hold only the particles inside it
+  bool output_free_surface_only = false; // output.only: free_surface
   Lattice lattice = Lattice::centred;
   double lattice_origin[3] = {0, 0, 0};
   std::optional<Domain> domain;

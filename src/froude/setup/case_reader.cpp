@@ -394,6 +394,18 @@ CaseConfig parse_root(const YAML::Node& root, const std::string& file) {
     c.output_mirror = o.boolean("mirror", false);
     if (c.output_mirror && !(c.domain && c.domain->any_mirror()))
       o.fail("mirror", "a case with 'symmetry' faces (there is no mirror to write)");
+    if (o.has("region")) {
+      YamlFields r(o.child("region"), "output.region", file);
+      Box b;
+      read_point(r, "min", c.dim, b.min);
+      read_point(r, "max", c.dim, b.max);
+      if (c.dim == 2) { b.min[1] = -1e300; b.max[1] = 1e300; }
+      for (int a = 0; a < 3; ++a)
+        if (!(b.max[a] > b.min[a])) r.fail("max", "a corner above 'min' on every axis");
+      r.reject_unknown();
+      c.output_region = b;
+    }
+    c.output_free_surface_only = o.choice("only", "all", {"all", "free_surface"}) == "free_surface";
     o.reject_unknown();
   }
   if (f.has("physics")) read_physics(c, f.child("physics"));

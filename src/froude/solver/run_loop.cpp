@@ -189,7 +189,14 @@ void Runner::snapshot_if_due(bool force) {
   if (!out_ || c_.output_interval <= 0) return;
   if (!force && sim_->time() < double(schedule_.next_snapshot) * c_.output_interval) return;
   const auto t0 = Clock::now();
-  out_->snapshot(*sim_, c_.output_mirror);
+  SnapshotOptions so;
+  so.mirror = c_.output_mirror;
+  so.free_surface_only = c_.output_free_surface_only;
+  if (c_.output_region) {
+    so.region = true;
+    for (int a = 0; a < 3; ++a) { so.lo[a] = c_.output_region->min[a]; so.hi[a] = c_.output_region->max[a]; }
+  }
+  out_->snapshot(*sim_, so);
   out_->flush();
   schedule_.next_snapshot = std::int64_t(std::floor(sim_->time() / c_.output_interval + 1e-9)) + 1;
   output_s_ += since(t0);

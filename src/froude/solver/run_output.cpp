@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <set>
 
+#include "froude/gauges/free_surface.hpp"
+
 namespace froude {
 namespace {
 
@@ -64,9 +66,9 @@ void RunOutput::open_log(bool append) {
 namespace {
 
 // The particles and their images across one mirror plane per mirrored axis (every combination:
-// 2, 4 or 8 copies), boundary particles first as in the store.
-ParticleStore with_mirror_images(const ParticleStore& s, const Domain& d, const std::vector<float>& p_in,
-                                 std::vector<float>& p_out) {
+// 2, 4 or 8 copies), boundary particles first as in the store; `source` gets each output
+// particle's index in the store, so that per-particle fields follow.
+ParticleStore with_mirror_images(const ParticleStore& s, const Domain& d, std::vector<std::size_t>& source) {
   std::vector<int> axes;
   double plane[3] = {0, 0, 0};
   for (int a = 0; a < 3; ++a)
@@ -75,7 +77,7 @@ ParticleStore with_mirror_images(const ParticleStore& s, const Domain& d, const 
       plane[a] = d.mirror_lo[a] ? d.lo[a] : d.hi[a];
     }
   ParticleStore out;
-  p_out.clear();
+  source.clear();
   const std::size_t copies = std::size_t(1) << axes.size(), nb = s.boundary_count();
   auto add = [&](std::size_t i, std::size_t image) {
     double x[3] = {s.x[i], s.y[i], s.z[i]};
@@ -92,7 +94,7 @@ ParticleStore with_mirror_images(const ParticleStore& s, const Domain& d, const 
     out.x.push_back(x[0]); out.y.push_back(x[1]); out.z.push_back(x[2]);
     out.vx.push_back(v[0]); out.vy.push_back(v[1]); out.vz.push_back(v[2]);
     out.rho.push_back(s.rho[i]); out.id.push_back(s.id[i]); out.kind.push_back(s.kind[i]);
-    p_out.push_back(p_in[i]);
+    source.push_back(i);
     return true;
   };
   std::size_t walls = 0;
@@ -104,18 +106,62 @@ ParticleStore with_mirror_images(const ParticleStore& s, const Domain& d, const 
   return out;
 }
 
+template <class T>
+std::vector<T> gathered(const std::vector<T>& v, const std::vector<std::size_t>& source) {
+  std::vector<T> out(source.size());
+  for (std::size_t k = 0; k < source.size(); ++k) out[k] = v[source[k]];
+  return out;
+}
+
 } // namespace
 
-void RunOutput::snapshot(const Simulation& sim, bool mirrored) {
+void RunOutput::snapshot(const Simulation& sim, const SnapshotOptions& o) {
   const std::string name = fmt::format("particles_{:05d}.vtp", pvd_->entries().size());
   const std::string path = (fs::path(dir_) / "snapshots" / name).string();
-  if (mirrored && sim.domain().any_mirror()) {
-    std::vector<float> press;
-    const ParticleStore all = with_mirror_images(sim.particles(), sim.domain(), sim.pressures(), press);
-    io::write_vtp(path, all, press);
-  } else {
-    io::write_vtp(path, sim.particles(), sim.pressures());
+  // The free-surface flag of every particle (gauges/free_surface.hpp), for ParaView and the
+  // spray analysis.
+  const FreeSurface fsf = detect_free_surface(sim);
+  const ParticleStore& s = sim.particles();
+  std::vector<std::size_t> source;
+  ParticleStore all;
+  if (o.mirror && sim.domain().any_mirror()) {
+    all = with_mirror_images(s, sim.domain(), source);
+  } else if (o.region || o.free_surface_only) {
+    source.resize(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) source[i] = i;
+    all = s;
   }
+  if (o.region || o.free_surface_only) {
+    // Keep the particles inside the region and, with free_surface_only, the free surface and the bodies.
+    const bool bodies = !s.body.empty();
+    std::vector<std::size_t> kept;
+    std::size_t walls = 0;
+    for (std::size_t k = 0; k < source.size(); ++k) {
+      const std::size_t i = source[k];
+      const double x[3] = {all.x[k], all.y[k], all.z[k]};
+      bool in = true;
+      for (int a = 0; a < 3 && o.region; ++a) in = in && x[a] >= o.lo[a] && x[a] <= o.hi[a];
+      if (o.free_surface_only) in = in && (i < s.boundary_count() ? bodies && s.body[i] != 0 : fsf.flag[i] != 0);
+      if (!in) continue;
+      kept.push_back(k);
+      walls += k < all.boundary_count() ? 1 : 0;
+    }
+    ParticleStore cut;
+    std::vector<std::size_t> cut_source;
+    for (std::size_t k : kept) {
+      cut.x.push_back(all.x[k]); cut.y.push_back(all.y[k]); cut.z.push_back(all.z[k]);
+      cut.vx.push_back(all.vx[k]); cut.vy.push_back(all.vy[k]); cut.vz.push_back(all.vz[k]);
+      cut.rho.push_back(all.rho[k]); cut.id.push_back(all.id[k]); cut.kind.push_back(all.kind[k]);
+      cut_source.push_back(source[k]);
+    }
+    cut.set_boundary_count(walls);
+    all = std::move(cut);
+    source = std::move(cut_source);
+  }
+  if (source.empty() && !(o.region || o.free_surface_only || (o.mirror && sim.domain().any_mirror())))
+    io::write_vtp(path, s, sim.pressures(), {{"free_surface", {}, fsf.flag, {}}});
+  else
+    io::write_vtp(path, all, gathered(sim.pressures(), source), {{"free_surface", {}, gathered(fsf.flag, source), {}}});
   pvd_->add(sim.time(), name);
 }
 

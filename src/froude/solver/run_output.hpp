@@ -23,6 +23,19 @@ struct CsvFile {
   std::vector<std::string> columns;
 };
 
+// What a snapshot holds (key `output` of a case).
+struct SnapshotOptions {
+  // With the images across the domain's mirror planes (one plane per axis, the lo face where both
+  // are mirrors), so that a half domain shows the whole.
+  bool mirror = false;
+  // Only the particles inside this box (after mirroring), e.g. around a hull, so that a large
+  // run's snapshots stay small.
+  bool region = false;
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  // Only the fluid at the free surface, and the floating bodies' particles.
+  bool free_surface_only = false;
+};
+
 class RunOutput {
 public:
   // A fresh run: creates the folder, empties what an earlier run left in it.
@@ -33,9 +46,7 @@ public:
 
   spdlog::logger& log() { return *log_; }
   io::CsvSeries& csv(std::size_t i) { return *csv_[i]; }
-  // mirrored: with the images across the domain's mirror planes (one plane per axis, the lo face
-  // where both are mirrors), so that a half domain shows the whole.
-  void snapshot(const Simulation& sim, bool mirrored = false);
+  void snapshot(const Simulation& sim, const SnapshotOptions& o = {});
   void flush();
   // Records the files' state (CSV lengths, snapshot list) into a schedule for a checkpoint;
   // flushes the CSVs first so what is recorded is on disk.

@@ -105,6 +105,7 @@ public:
   const ParticleStore& particles() const { return store_; }
   const CellGrid& grid() const { return grid_; }
   const CellRanges& fluid_cells() const { return fluid_cells_; }
+  const CellRanges& wall_cells() const { return wall_cells_; }
   const OpenBoundaries& open_boundaries() const { return zones_; }
   const FloatingBodies* bodies() const { return bodies_.get(); }
   // Pressure of every particle from its density (computed on demand, for output and gauges).

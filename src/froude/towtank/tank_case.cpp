@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "froude/setup/input_error.hpp"
 
@@ -32,11 +33,6 @@ double common_unit(const TowConfig& c, double limit) {
 }
 
 double rounded(double target, double unit) { return std::max(unit, std::round(target / unit) * unit); }
-
-double h_over_dp(const TowConfig& c) {
-  const double coefh = tow_physics_number(c, "coefh", 0);
-  return coefh > 0 ? coefh * std::sqrt(3.0) : tow_physics_number(c, "h_over_dp", 2.0);
-}
 
 std::string pt(const double* p) { return fmt::format("[{:.10g}, {:.10g}, {:.10g}]", p[0], p[1], p[2]); }
 
@@ -83,6 +79,20 @@ double gravity_of(const TowConfig& c) {
   } catch (const YAML::Exception&) {
   }
   throw InputError(fmt::format("{}: key 'physics.gravity': a towing tank needs vertical gravity [0, 0, -g]", c.file));
+}
+
+double tow_h_over_dp(const TowConfig& c) {
+  const double coefh = tow_physics_number(c, "coefh", 0);
+  return coefh > 0 ? coefh * std::sqrt(3.0) : tow_physics_number(c, "h_over_dp", 2.0);
+}
+
+void HullPlacement::to_hull(const double w[3], double out[3], bool vector) const {
+  const double d[3] = {w[0] - (vector ? 0 : origin[0]), w[1] - (vector ? 0 : origin[1]), w[2] - (vector ? 0 : origin[2])};
+  const double cs = std::cos(trim), sn = std::sin(trim);
+  const double q[3] = {cs * d[0] - sn * d[2], d[1], sn * d[0] + cs * d[2]};
+  out[0] = -q[0]; // Rz(pi) undone
+  out[1] = -q[1];
+  out[2] = q[2];
 }
 
 void HullPlacement::to_world(const double p[3], double out[3]) const {
@@ -140,11 +150,8 @@ std::vector<TowRun> sweep_runs(const TowConfig& c, const TowHullModel& hull) {
   return runs;
 }
 
-HullPlacement place_hull(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank, const TowRun& run) {
-  HullPlacement p;
-  p.trim = hull.hydro.trim;
-  p.origin[1] = 0.5 * tank.width;
-  p.origin[2] = tank.depth - hull.hydro.waterplane_height;
+// The hull's extent along x in the world for a placement (its origin's x included).
+std::pair<double, double> world_x_extent(const HullPlacement& p, const TowHullModel& hull) {
   double lo = std::numeric_limits<double>::max(), hi = -lo;
   for (const auto& v : hull.mesh.vertices) {
     double w[3];
@@ -152,6 +159,15 @@ HullPlacement place_hull(const TowConfig& c, const TowHullModel& hull, const Tan
     lo = std::min(lo, w[0]);
     hi = std::max(hi, w[0]);
   }
+  return {lo, hi};
+}
+
+HullPlacement place_hull(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank, const TowRun& run) {
+  HullPlacement p;
+  p.trim = hull.hydro.trim;
+  p.origin[1] = 0.5 * tank.width;
+  p.origin[2] = tank.depth - hull.hydro.waterplane_height;
+  const auto [lo, hi] = world_x_extent(p, hull);
   p.origin[0] = run.kind == TowRunKind::resistance ? tank.bow_x - lo : 0.5 * tank.hydrostatic_length - 0.5 * (lo + hi);
   p.to_world(c.hull.cog.data(), p.cog);
   p.to_world(hull.towing_point.data(), p.towing_point);
@@ -162,7 +178,7 @@ std::string tank_case_text(const TowConfig& c, const TowHullModel& hull, const T
                            const std::string& hull_path) {
   const bool still = run.kind == TowRunKind::hydrostatic;
   const double dp = run.dp, V = still ? 0.0 : run.speed;
-  const double hr = h_over_dp(c);
+  const double hr = tow_h_over_dp(c);
   const int support_layers = int(std::ceil(2 * hr - 1e-9));
   const double margin = (support_layers + 5) * dp; // room behind the inlet and outlet for their buffers
   const double L = still ? tank.hydrostatic_length : tank.length, W = tank.width, d = tank.depth;
@@ -194,7 +210,18 @@ std::string tank_case_text(const TowConfig& c, const TowHullModel& hull, const T
   s += fmt::format("domain: {{min: [{:.10g}, {:.10g}, {:.10g}], max: [{:.10g}, {:.10g}, {:.10g}]}}\n", x_lo,
                    half ? 0.5 * W : 0.0, z_lo, x_hi, W, z_hi);
   s += still ? (half ? "periodic: [x]\n" : "periodic: [x, y]\n") : (half ? "" : "periodic: [y]\n");
-  if (half) s += c.tank.mirror_output ? "symmetry: [ymin, ymax]\noutput: {mirror: true}\n" : "symmetry: [ymin, ymax]\n";
+  if (half) s += "symmetry: [ymin, ymax]\n";
+  // Snapshots: the mirror images (the whole tank in ParaView) and, with snapshot_region: hull, only
+  // a box of half a hull length around the hull (all the spray analysis reads).
+  std::string output;
+  if (half && c.tank.mirror_output) output += "mirror: true";
+  if (c.time.snapshot_near_hull) {
+    const auto [lo, hi] = world_x_extent(pl, hull);
+    const double m = 0.5 * hull.loa, yc = 0.5 * W, yr = 0.5 * hull.max_beam + m;
+    output += fmt::format("{}region: {{min: [{:.10g}, {:.10g}, {:.10g}], max: [{:.10g}, {:.10g}, {:.10g}]}}",
+                          output.empty() ? "" : ", ", lo - m, std::max(0.0, yc - yr), z_lo, hi + m, std::min(W, yc + yr), z_hi);
+  }
+  if (!output.empty()) s += "output: {" + output + "}\n";
   s += fmt::format("physics: {}\n", physics_text(c, V));
   s += fmt::format("checkpoints: {{every: {:.10g}, every_wall_minutes: 10}}\n", c.time.checkpoint_every);
   const double floor_v = still || !c.tank.floor_moving ? 0.0 : V;

@@ -50,7 +50,12 @@ struct HullPlacement {
   double cog[3] = {0, 0, 0}, towing_point[3] = {0, 0, 0};
   // world = origin + Ry(trim) Rz(pi) p_hull: bow to -x (the inlet), port to -y.
   void to_world(const double p[3], double out[3]) const;
+  // The inverse: a world point (or, with `vector`, a world direction) in the hull frame.
+  void to_hull(const double w[3], double out[3], bool vector = false) const;
 };
+
+// The smoothing length over dp of the tow's runs (h = coefh sqrt(3) dp, or h_over_dp dp).
+double tow_h_over_dp(const TowConfig& c);
 HullPlacement place_hull(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank, const TowRun& run);
 
 } // namespace froude

@@ -90,7 +90,7 @@ HydrostaticResult analyse_hydrostatic(const TowConfig& c, const TowHullModel& hu
   return r;
 }
 
-ResistanceResult analyse_resistance(const TowConfig& c, const TowHullModel& hull, const TowRun& run,
+ResistanceResult analyse_resistance(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank, const TowRun& run,
                                     const std::string& dir, const HydrostaticResult* still) {
   ResistanceResult r;
   r.run = run;
@@ -118,6 +118,8 @@ ResistanceResult analyse_resistance(const TowConfig& c, const TowHullModel& hull
   r.savitsky_spray = sp.spray;
   r.savitsky_trim_deg = sp.trim_deg;
   r.savitsky_lambda = sp.lambda;
+  r.savitsky_keel_length = sp.keel_length;
+  r.savitsky_chine_length = sp.chine_length;
   r.savitsky_warning = sp.warning;
   const double t0 = c.time.average_from, t1 = c.time.end;
   const std::string bf = (fs::path(dir) / "bodies/hull.csv").string(), jf = (fs::path(dir) / "joints/rig.csv").string();
@@ -142,6 +144,12 @@ ResistanceResult analyse_resistance(const TowConfig& c, const TowHullModel& hull
   r.ittc57_friction = 0.5 * rho * run.speed * run.speed * r.wetted_area.mean * r.ittc57_cf;
   r.reported_resistance = c.resistance_model == ResistanceModel::sph ? r.resistance.mean
                                                                      : r.pressure.mean + r.ittc57_friction;
+  // The wetted surface and the spray from the window's snapshots; a run without them still reports.
+  try {
+    r.surface = analyse_surface(c, hull, tank, run, dir, r.trim_deg.mean);
+  } catch (const std::exception& e) {
+    r.surface.note = e.what();
+  }
   return r;
 }
 

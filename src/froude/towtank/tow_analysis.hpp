@@ -9,6 +9,7 @@
 
 #include "froude/towtank/tank_case.hpp"
 #include "froude/towtank/tow_statistics.hpp"
+#include "froude/towtank/tow_surface.hpp"
 
 namespace froude {
 
@@ -37,6 +38,8 @@ struct ResistanceResult {
   bool steady = false;        // |resistance drift between the window's halves| <= 2 %
   double ittc57_friction = 0, ittc57_cf = 0, reynolds = 0;
   double savitsky_resistance = 0, savitsky_trim_deg = 0, savitsky_spray = 0, savitsky_lambda = 0;
+  double savitsky_keel_length = 0, savitsky_chine_length = 0; // L_K, L_C of Savitsky's solution (m)
+  SurfaceResult surface;      // wetted lengths, stagnation line, spray (from the snapshots)
   std::string savitsky_warning;
   double reported_resistance = 0; // by the tow's resistance_model
   double particles = 0, steps = 0, wall_time_s = 0, particle_steps_per_s = 0;
@@ -47,7 +50,7 @@ double summary_number(const std::string& json, const std::string& key);
 std::string summary_text(const std::string& json, const std::string& key);
 
 HydrostaticResult analyse_hydrostatic(const TowConfig& c, const TowHullModel& hull, const std::string& run_dir, double dp);
-ResistanceResult analyse_resistance(const TowConfig& c, const TowHullModel& hull, const TowRun& run,
+ResistanceResult analyse_resistance(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank, const TowRun& run,
                                     const std::string& run_dir, const HydrostaticResult* still);
 
 // ITTC-1957 model-ship correlation line: C_F = 0.075 / (log10 Re - 2)^2.

@@ -53,6 +53,7 @@ struct TowTime {
   double hydrostatic_end = 2.0, hydrostatic_average_from = 1.0; // SPH hydrostatic test (s)
   double hold = 0.2, release_ramp = 0.3;           // hull held still, then released over the ramp (s)
   double output_interval = 0.1;                    // ParaView snapshots (s); 0 = none
+  bool snapshot_near_hull = false;                 // snapshot_region: hull (only the particles near the hull)
   double body_output_interval = 0.005;             // bodies/, joints/, loads/ rows (s)
   double checkpoint_every = 0.5;                   // simulated seconds between checkpoints
 };

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -138,7 +139,9 @@ int print_plan(const Sweep& s, int threads) {
     const double steps = end_time(s.c, r) / dt, wall = steps * n / pps;
     const double snaps = s.c.time.output_interval > 0 ? end_time(s.c, r) / s.c.time.output_interval + 1 : 0;
     // VTP ~45 B/particle per snapshot (twice with the mirror images), 3 checkpoints ~60 B/particle.
-    const double images = s.c.tank.symmetry && s.c.tank.mirror_output ? 2.0 : 1.0;
+    double images = s.c.tank.symmetry && s.c.tank.mirror_output ? 2.0 : 1.0;
+    if (s.c.time.snapshot_near_hull) // a box of half a hull length around the hull, of the whole tank
+      images *= std::min(1.0, 2 * s.hull.loa / s.tank.length) * std::min(1.0, (s.hull.max_beam + s.hull.loa) / s.tank.width);
     const double disk = n * (snaps * 45.0 * images + 3 * 60.0);
     total_s += wall;
     total_b += disk;
@@ -215,6 +218,14 @@ std::vector<std::string> make_plots(const fs::path& dir) {
   std::vector<std::string> out;
   for (const char* p : {"resistance.png", "trim.png", "heave.png", "time_series.png", "hydrostatic.png", "convergence.png"})
     if (fs::exists(dir / "plots" / p)) out.push_back(std::string("plots/") + p);
+  // Per run: the bottom, the spray from above and in perspective (names sorted: the same report).
+  std::vector<std::string> runs;
+  for (const auto& e : fs::directory_iterator(dir / "plots")) {
+    const std::string n = e.path().filename().string();
+    if (n.ends_with("-bottom.png") || n.ends_with("-spray-top.png") || n.ends_with("-spray-3d.png")) runs.push_back("plots/" + n);
+  }
+  std::sort(runs.begin(), runs.end());
+  out.insert(out.end(), runs.begin(), runs.end());
   return out;
 }
 
@@ -236,7 +247,7 @@ void write_results(const Sweep& s, const TowOptions& o) {
     for (const auto& x : res.hydrostatic)
       if (near(x.dp, r.dp)) h = &x;
     if (done == Done::finished) {
-      res.resistance.push_back(analyse_resistance(s.c, s.hull, r, d.string(), h));
+      res.resistance.push_back(analyse_resistance(s.c, s.hull, s.tank, r, d.string(), h));
     } else {
       ResistanceResult f;
       f.run = r;

@@ -136,6 +136,7 @@ TowTime read_time(YamlFields& f) {
   t.hold = f.non_negative("hold", t.hold);
   t.release_ramp = f.non_negative("release_ramp", t.release_ramp);
   t.output_interval = f.non_negative("output_interval", t.output_interval);
+  t.snapshot_near_hull = f.choice("snapshot_region", "whole", {"whole", "hull"}) == "hull";
   t.body_output_interval = f.positive("body_output_interval", t.body_output_interval);
   t.checkpoint_every = f.non_negative("checkpoint_every", t.checkpoint_every);
   if (t.average_from >= t.end) f.fail("average_from", fmt::format("a start of the averaging window before end ({} s)", t.end));

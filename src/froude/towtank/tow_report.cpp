@@ -45,15 +45,27 @@ std::string results_csv(const TowResults& t) {
   std::string s = "speed_mps,froude_number,dp_m,status,resistance_N,resistance_std_N,resistance_drift,resistance_period_s,"
                   "trim_deg,trim_std_deg,trim_change_deg,heave_m,heave_std_m,steady,savitsky_resistance_N,"
                   "savitsky_spray_N,savitsky_trim_deg,pressure_resistance_N,viscous_resistance_N,wetted_area_m2,"
-                  "wetted_length_m,ittc57_friction_N,pressure_plus_ittc57_N,reported_resistance_N,particles,steps\n";
-  for (const auto& r : t.resistance)
-    s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", num(r.run.speed),
+                  "wetted_length_m,ittc57_friction_N,pressure_plus_ittc57_N,reported_resistance_N,particles,steps,"
+                  "keel_wetted_length_m,chine_wetted_length_m,lambda,stagnation_angle_deg,whisker_spray_area_m2,"
+                  "spray_mass_kg,spray_mass_flux_kgps,main_spray_height_m,main_spray_reach_m,"
+                  "savitsky_keel_wetted_length_m,savitsky_chine_wetted_length_m,savitsky_lambda,savitsky_lk_minus_lc_m,"
+                  "savitsky_stagnation_angle_deg\n";
+  for (const auto& r : t.resistance) {
+    const SurfaceResult& f = r.surface;
+    const double nan = std::nan("");
+    auto sv = [&](double v) { return num(f.available ? v : nan); };
+    s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},", num(r.run.speed),
                      num(r.froude_number), num(r.run.dp), r.status, num(r.resistance.mean), num(r.resistance.std),
                      num(r.resistance.drift), num(r.resistance.period), num(r.trim_deg.mean), num(r.trim_deg.std),
                      num(r.trim_change_deg), num(r.heave_m), num(r.heave.std), r.steady ? "true" : "false",
                      num(r.savitsky_resistance), num(r.savitsky_spray), num(r.savitsky_trim_deg), num(r.pressure.mean),
                      num(r.viscous.mean), num(r.wetted_area.mean), num(r.wetted_length.mean), num(r.ittc57_friction),
                      num(r.pressure.mean + r.ittc57_friction), num(r.reported_resistance), num(r.particles), num(r.steps));
+    s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", sv(f.mean.keel), sv(f.mean.chine), sv(f.mean.lambda),
+                     sv(f.mean.stagnation_angle_deg), sv(f.mean.whisker_area), sv(f.spray_mass.mean), sv(f.spray_flux.mean),
+                     sv(f.spray_height), sv(f.spray_reach), num(r.savitsky_keel_length), num(r.savitsky_chine_length),
+                     num(r.savitsky_lambda), num(f.savitsky_lk_minus_lc), num(f.savitsky_stagnation_angle_deg));
+  }
   return s;
 }
 
@@ -121,6 +133,25 @@ std::string results_json(const TowConfig& c, const TowHullModel& hull, const Tan
                      jnum(r.ittc57_friction), jnum(r.reynolds), jnum(r.savitsky_resistance), jnum(r.savitsky_spray),
                      jnum(r.savitsky_trim_deg), quote(r.savitsky_warning), jnum(r.particles), jnum(r.steps),
                      jnum(r.wall_time_s), jnum(r.particle_steps_per_s));
+    const SurfaceResult& f = r.surface;
+    if (f.available) {
+      s.pop_back(); // the run's closing brace: the planing numbers go inside
+      s += fmt::format(", \"planing\": {{\"keel_wetted_length_m\": {}, \"keel_wetted_length_std_m\": {}, "
+                       "\"chine_wetted_length_m\": {}, \"chine_wetted_length_std_m\": {}, \"lambda\": {}, \"lambda_std\": {}, "
+                       "\"stagnation_angle_deg\": {}, \"stagnation_keel_x_m\": {}, \"stagnation_chine_x_m\": {}, "
+                       "\"stagnation_slope\": {}, \"stagnation_reach_m\": {}, "
+                       "\"whisker_spray_area_m2\": {}, \"spray_mass_kg\": {}, \"main_spray_mass_kg\": {}, "
+                       "\"whisker_spray_mass_kg\": {}, \"spray_mass_flux_kgps\": {}, \"main_spray_height_m\": {}, "
+                       "\"main_spray_reach_m\": {}, \"savitsky_keel_wetted_length_m\": {}, \"savitsky_chine_wetted_length_m\": {}, "
+                       "\"savitsky_lambda\": {}, \"savitsky_lk_minus_lc_m\": {}, \"savitsky_stagnation_angle_deg\": {}}}}}",
+                       jnum(f.mean.keel), jnum(f.keel.std), jnum(f.mean.chine), jnum(f.chine.std), jnum(f.mean.lambda),
+                       jnum(f.lambda.std), jnum(f.mean.stagnation_angle_deg), jnum(f.mean.stagnation_keel_x),
+                       jnum(f.mean.stagnation_chine_x), jnum(f.mean.stagnation_slope), jnum(f.mean.stagnation_reach),
+                       jnum(f.mean.whisker_area), jnum(f.spray_mass.mean),
+                       jnum(f.main_spray_mass), jnum(f.whisker_spray_mass), jnum(f.spray_flux.mean), jnum(f.spray_height),
+                       jnum(f.spray_reach), jnum(r.savitsky_keel_length), jnum(r.savitsky_chine_length),
+                       jnum(r.savitsky_lambda), jnum(f.savitsky_lk_minus_lc), jnum(f.savitsky_stagnation_angle_deg));
+    }
   }
   s += "\n  ],\n  \"convergence\": [";
   for (std::size_t i = 0; i < t.convergence.size(); ++i) {
@@ -170,6 +201,26 @@ std::string report_markdown(const TowConfig& c, const TowHullModel& hull, const 
                      r.trim_change_deg, 1000 * r.heave_m, r.savitsky_resistance, r.savitsky_trim_deg, r.pressure.mean,
                      r.viscous.mean, r.wetted_area.mean, r.ittc57_friction);
   }
+  s += "\n## Wetted surface and spray (from the snapshots of the averaging window)\n\n"
+       "| V (m/s) | dp (m) | L_K (m) | L_C (m) | lambda | Savitsky lambda | L_K - L_C | Savitsky at this trim | "
+       "stagnation angle (deg) | Savitsky at this trim | whisker spray area (m2) | spray mass flux (kg/s) |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : t.resistance) {
+    const SurfaceResult& f = r.surface;
+    if (!f.available) {
+      if (r.status == "finished")
+        s += fmt::format("| {:.4g} | {} | {} | | | | | | | | | |\n", r.run.speed, num(r.run.dp), f.note);
+      continue;
+    }
+    s += fmt::format("| {:.4g} | {} | {:.4g} | {:.4g} | {:.3g} | {:.3g} | {:.4g} | {:.4g} | {:.3g} | {:.3g} | {:.3g} | {:.3g} |\n",
+                     r.run.speed, num(r.run.dp), f.mean.keel, f.mean.chine, f.mean.lambda, r.savitsky_lambda,
+                     f.mean.keel - f.mean.chine, f.savitsky_lk_minus_lc, f.mean.stagnation_angle_deg,
+                     f.savitsky_stagnation_angle_deg, f.mean.whisker_area, f.spray_flux.mean);
+  }
+  s += "\nL_K, L_C: keel and chine wetted lengths forward of the transom (the chine's where the stagnation line meets it); "
+       "lambda = (L_K + L_C) / 2b. Savitsky's L_K - L_C = b tan(beta) / (pi tan(tau)) and stagnation angle "
+       "atan(pi tan(tau) / (2 tan(beta))) at the run's own trim; his lambda at his own trim. "
+       "Maps: runs/<id>/hull_surface.csv, stagnation.csv, spray.csv, planing.csv.\n";
   s += "\nR: the rig's horizontal reaction, drag positive. Trim: the hull's keel line to the calm water, bow up positive; "
        "trim change and heave (CoG, positive up) relative to the SPH hydrostatic test at the same dp (seed section 5.1). "
        "Steady: the mean resistance of the window's two halves differs by at most 2 %.\n";
