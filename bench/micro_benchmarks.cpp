@@ -1,5 +1,6 @@
 // Micro-benchmarks of the hot spots on the 2-D and 3-D DualSPHysics benchmark twins: a whole step,
-// one pass of the pair interactions per instruction set, the cell sort, and the two-thread ceiling
+// one pass of the pair interactions per instruction set, the cell sort, the free-surface detection,
+// and the two-thread ceiling
 // of the machine itself. Run: build/bench/froude_microbench
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -8,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "froude/gauges/free_surface.hpp"
 #include "froude/setup/case_builder.hpp"
 #include "froude/setup/case_reader.hpp"
 #include "froude/solver/simulation.hpp"
@@ -29,6 +31,19 @@ void BM_Step(benchmark::State& state) {
   state.counters["interactions/step"] = double(sim.interactions()) / double(sim.steps());
 }
 BENCHMARK(BM_Step)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The free-surface detection written into every snapshot (issue 15): against BM_Step, its cost
+// per snapshot in steps.
+void BM_FreeSurface(benchmark::State& state) {
+  froude::BuiltCase b = built(kCases[state.range(0)]);
+  froude::Simulation sim(b.physics, std::move(b.particles), b.domain);
+  sim.step(); // the first step's sort
+  std::size_t flagged = 0;
+  for (auto _ : state) flagged = froude::detect_free_surface(sim).count;
+  state.SetItemsProcessed(state.iterations() * std::int64_t(sim.particles().size()));
+  state.counters["flagged"] = double(flagged);
+}
+BENCHMARK(BM_FreeSurface)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The counting sort of the fluid by cell alone.
 void BM_CellSort(benchmark::State& state) {
