@@ -30,6 +30,39 @@ find_package(CGAL REQUIRED)
 # src/froude/bodies/dart_multibody.cpp includes it.
 find_package(DART 6 REQUIRED CONFIG)
 
+# The device backend (src/froude/backends/device/) is one Thrust source compiled twice: with g++ on
+# Thrust's OpenMP device system (always, when Thrust's headers are found: CUDA's CCCL or Debian's
+# libthrust-dev) and with nvcc for CUDA GPUs (when nvcc is found and FROUDE_CUDA is on).
+option(FROUDE_CUDA "Build the device backend for CUDA GPUs when nvcc is found" ON)
+find_package(CUDAToolkit QUIET)
+set(_froude_cccl "")
+if(CUDAToolkit_FOUND)
+  foreach(_dir ${CUDAToolkit_INCLUDE_DIRS})
+    list(APPEND _froude_cccl ${_dir}/cccl)
+  endforeach()
+endif()
+find_path(FROUDE_THRUST_INCLUDE_DIR thrust/version.h HINTS ${_froude_cccl} PATHS /usr/include)
+if(NOT FROUDE_THRUST_INCLUDE_DIR)
+  message(FATAL_ERROR "Thrust headers not found: install libthrust-dev (./setup.sh does) or the CUDA toolkit")
+endif()
+set(FROUDE_HAVE_CUDA OFF)
+if(FROUDE_CUDA AND CUDAToolkit_FOUND AND CUDAToolkit_NVCC_EXECUTABLE)
+  if(NOT CMAKE_CUDA_COMPILER)
+    set(CMAKE_CUDA_COMPILER ${CUDAToolkit_NVCC_EXECUTABLE})
+  endif()
+  if(NOT CMAKE_CUDA_ARCHITECTURES)
+    set(CMAKE_CUDA_ARCHITECTURES 80 90) # A100 and H100 class; sm_75 is the least the code needs
+  endif()
+  # CMake 3.25 does not know nvcc 13's C++20 flag.
+  set(CMAKE_CUDA20_STANDARD_COMPILE_OPTION -std=c++20)
+  set(CMAKE_CUDA20_EXTENSION_COMPILE_OPTION -std=c++20)
+  enable_language(CUDA)
+  set(CMAKE_CUDA_STANDARD 20)
+  set(CMAKE_CUDA_STANDARD_REQUIRED ON)
+  set(FROUDE_HAVE_CUDA ON)
+endif()
+message(STATUS "froude device backend: OpenMP build (Thrust in ${FROUDE_THRUST_INCLUDE_DIR}), CUDA build ${FROUDE_HAVE_CUDA}")
+
 add_library(froude_warnings INTERFACE)
 target_compile_options(froude_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unknown-pragmas)
 if(FROUDE_WERROR)

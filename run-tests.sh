@@ -15,6 +15,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   ctest --test-dir build-sanitize --output-on-failure -j2 --timeout 1500 -L "unit|integration" "$@"
   exit
 fi
-cmake --preset release > /dev/null
-cmake --build --preset release
+preset="${FROUDE_PRESET:-release}" # .ci/run sets ci: warnings as errors
+cmake --preset "$preset" > /dev/null
+cmake --build --preset "$preset"
 ctest --test-dir build --output-on-failure -j2 --timeout 1500 "$@"

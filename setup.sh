@@ -8,7 +8,8 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(build-essential cmake libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
-          libhdf5-dev libcgal-dev libdart-dev libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy)
+          libhdf5-dev libcgal-dev libdart-dev libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy
+          libthrust-dev libcub-dev) # Thrust: the device backend's OpenMP build (CUDA's own copy is used when present)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -22,8 +23,10 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-cmake --preset release > /dev/null
-cmake --build --preset release
+# FROUDE_PRESET=ci (what .ci/run sets) builds with warnings as errors.
+preset="${FROUDE_PRESET:-release}"
+cmake --preset "$preset" > /dev/null
+cmake --build --preset "$preset"
 
 if [ "${1:-}" != "--no-demo" ]; then
   echo "setup: running the demo (froude tow tows/demo.yaml: a planing hull in the towing tank, about 10 minutes)"

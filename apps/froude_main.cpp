@@ -46,8 +46,11 @@ struct CaseArgs {
   double dp = 0;
   double end_time = 0;
   std::vector<std::string> sets;
+  std::string backend;
 
   void add_to(CLI::App* cmd) {
+    cmd->add_option("--backend", backend, "cpu or device (overrides the case's backend)")
+        ->check(CLI::IsMember({"cpu", "device"}));
     cmd->add_option("case", case_file, "case file (YAML)")->required();
     cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
     cmd->add_option("--dp", dp, "particle spacing (m), overrides the case's dp");
@@ -58,6 +61,7 @@ struct CaseArgs {
     std::vector<std::string> o = sets;
     if (dp != 0) o.push_back(fmt::format("dp={}", dp));
     if (end_time != 0) o.push_back(fmt::format("end_time={}", end_time));
+    if (!backend.empty()) o.push_back("backend=" + backend);
     return o;
   }
   froude::CaseSource source() const { return {case_file, froude::read_case_text(case_file), overrides()}; }
@@ -177,6 +181,7 @@ int bench_command(const CaseArgs& a, long steps, const std::string& json_out) {
   std::printf("case                  %s\n", c.file.c_str());
   std::printf("particles             %zu (%zu fluid, %zu boundary)\n", r.particles, r.fluid_particles, r.boundary_particles);
   std::printf("threads               %d\n", r.threads);
+  std::printf("backend               %s%s%s\n", r.backend.c_str(), r.device.empty() ? "" : " on ", r.device.c_str());
   std::printf("instruction set       %s\n", r.instruction_set.c_str());
   std::printf("steps                 %lld (to t = %.6g s)\n", static_cast<long long>(r.steps), r.sim_time_s);
   std::printf("steps/s               %.2f\n", r.steps_per_s);

@@ -13,6 +13,8 @@ add_library(froude_core
   froude/backends/cpu/interactions_generic.cpp
   froude/backends/cpu/interactions_avx2.cpp
   froude/backends/cpu/interactions_avx512.cpp
+  froude/backends/device/device_engine.cpp
+  froude/backends/device/device_engine_omp.cpp
   froude/solver/simulation.cpp
   froude/solver/floating_bodies.cpp
   froude/solver/body_output.cpp
@@ -80,3 +82,16 @@ target_link_libraries(froude_core
 set_source_files_properties(froude/backends/cpu/interactions_generic.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
 set_source_files_properties(froude/backends/cpu/interactions_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-fno-trapping-math")
 set_source_files_properties(froude/backends/cpu/interactions_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512vl;-mavx2;-mfma;-mprefer-vector-width=512;-fno-trapping-math")
+# The device backend's OpenMP build: Thrust's OpenMP device system, for this file only.
+set_source_files_properties(froude/backends/device/device_engine_omp.cpp PROPERTIES
+  COMPILE_DEFINITIONS "THRUST_DEVICE_SYSTEM=THRUST_DEVICE_SYSTEM_OMP"
+  COMPILE_OPTIONS "-isystem;${FROUDE_THRUST_INCLUDE_DIR}") # a system directory: its warnings are not ours
+if(FROUDE_HAVE_CUDA)
+  add_library(froude_device_cuda OBJECT froude/backends/device/device_engine_cuda.cu)
+  target_include_directories(froude_device_cuda PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(froude_device_cuda PRIVATE --expt-relaxed-constexpr)
+  target_link_libraries(froude_device_cuda PRIVATE CUDA::cudart)
+  target_sources(froude_core PRIVATE $<TARGET_OBJECTS:froude_device_cuda>)
+  target_link_libraries(froude_core PRIVATE CUDA::cudart)
+  set_source_files_properties(froude/backends/device/device_engine.cpp PROPERTIES COMPILE_DEFINITIONS FROUDE_HAVE_CUDA)
+endif()

@@ -7,7 +7,7 @@ target_compile_definitions(froude_test_support PUBLIC FROUDE_SOURCE_DIR="${PROJE
 
 # Tests that run the solver on two threads: ctest -j2 must not run another beside them (OpenMP's
 # spinning threads made an oversubscribed tow 30 times slower).
-set(FROUDE_TWO_CORE_TESTS test_tow_chain)
+set(FROUDE_TWO_CORE_TESTS test_tow_chain test_device_backend)
 
 # Fast unit tests (label "unit") and physical validations (label "validation"); CI runs both.
 function(froude_test name label)
@@ -27,6 +27,7 @@ froude_test(test_eos_and_pairs unit test_eos_and_pairs.cpp)
 froude_test(test_interaction_paths unit test_interaction_paths.cpp)
 froude_test(test_case_reader unit test_case_reader.cpp)
 froude_test(test_periodic unit test_periodic.cpp)
+froude_test(test_device_backend unit test_device_backend.cpp)
 froude_test(test_symmetry unit test_symmetry.cpp)
 froude_test(test_free_surface unit test_free_surface.cpp)
 froude_test(test_savitsky unit test_savitsky.cpp)

@@ -14,6 +14,8 @@
 #include <span>
 #include <vector>
 
+#include "froude/sph/host_device.hpp"
+
 namespace froude {
 
 struct CellGrid {
@@ -34,14 +36,14 @@ struct CellGrid {
                        const bool mirror_hi[3] = nullptr);
   bool mirrored(int axis) const { return mirror_lo[axis] || mirror_hi[axis]; }
   std::size_t cell_count() const { return std::size_t(n[0]) * n[1] * n[2]; }
-  int coord(int axis, double v) const {
+  FROUDE_HD int coord(int axis, double v) const {
     int c = int((v - origin[axis]) * inv_cell[axis]);
     return c < 0 ? 0 : (c >= n[axis] ? n[axis] - 1 : c);
   }
-  std::uint32_t index(int ix, int iy, int iz) const {
+  FROUDE_HD std::uint32_t index(int ix, int iy, int iz) const {
     return std::uint32_t(ix + n[0] * (iy + n[1] * iz));
   }
-  std::uint32_t cell_of(double x, double y, double z) const {
+  FROUDE_HD std::uint32_t cell_of(double x, double y, double z) const {
     return index(coord(0, x), dim == 3 ? coord(1, y) : 0, coord(2, z));
   }
 };
@@ -58,11 +60,11 @@ struct CellImage {
   double shift[3] = {0, 0, 0};
   float sign[3] = {1.f, 1.f, 1.f};
   bool mirrored = false; // some sign is -1
-  double position(int axis, double x) const { return double(sign[axis]) * x + shift[axis]; }
+  FROUDE_HD double position(int axis, double x) const { return double(sign[axis]) * x + shift[axis]; }
   // Whether the image of a particle at (x, y, z) is the particle itself: it lies on the mirror
   // plane(s), as a body particle on the centre plane of a body the plane cuts does. Such a
   // particle is one particle of the whole problem, not two: its image must be skipped.
-  bool is_itself(double x, double y, double z) const {
+  FROUDE_HD bool is_itself(double x, double y, double z) const {
     return mirrored && std::fabs(position(0, x) - x) < kOnPlane && std::fabs(position(1, y) - y) < kOnPlane &&
            std::fabs(position(2, z) - z) < kOnPlane;
   }
@@ -73,7 +75,7 @@ namespace detail {
 // Maps a neighbour cell index along one axis into the grid: false if it falls outside a plain
 // axis; across a periodic seam, wraps it and sets the shift; across a mirror plane, takes the
 // boundary cell itself, reflected. Neighbours are one cell away, so c is in [-1, n].
-inline bool wrap_cell(const CellGrid& g, int axis, int& c, double& shift, float& sign) {
+FROUDE_HD bool wrap_cell(const CellGrid& g, int axis, int& c, double& shift, float& sign) {
   shift = 0;
   sign = 1.f;
   if (c >= 0 && c < g.n[axis]) return true;
@@ -102,7 +104,7 @@ inline bool wrap_cell(const CellGrid& g, int axis, int& c, double& shift, float&
 // cells around cell (ix, iy, iz): one range per cell row ix-1..ix+1, split where a periodic x
 // wraps or a mirror plane reflects. `image` says how those particles appear (CellImage).
 template <class Visit>
-inline void for_each_neighbour_row(const CellGrid& g, int ix, int iy, int iz, const std::uint32_t* begin,
+FROUDE_HD void for_each_neighbour_row(const CellGrid& g, int ix, int iy, int iz, const std::uint32_t* begin,
                                    std::size_t base, Visit&& visit) {
   const int nx = g.n[0];
   const int yr = g.dim == 3 ? 1 : 0;

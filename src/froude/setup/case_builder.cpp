@@ -83,6 +83,7 @@ PhysicsParams derive_physics(const CaseConfig& c, double depth) {
   p.delta = float(c.delta);
   p.diffusion_with_walls = c.diffusion_with_walls;
   p.integrator = c.integrator;
+  p.backend = c.backend;
   p.verlet_euler_every = c.verlet_euler_every;
   p.cfl = c.cfl;
   p.dtmin = c.dtmin;

@@ -4,7 +4,7 @@
 #include "froude/particles/particle_store.hpp"
 #include "froude/setup/case_config.hpp"
 #include "froude/setup/particle_generator.hpp"
-#include "froude/solver/physics_params.hpp"
+#include "froude/sph/physics_params.hpp"
 #include "froude/solver/simulation.hpp"
 
 namespace froude {

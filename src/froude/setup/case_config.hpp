@@ -9,7 +9,7 @@
 #include "froude/geometry/mesh_particles.hpp"
 #include "froude/geometry/stl_mesh.hpp"
 
-#include "froude/solver/physics_params.hpp"
+#include "froude/sph/physics_params.hpp"
 #include "froude/solver/simulation.hpp"
 
 namespace froude {
@@ -121,6 +121,7 @@ struct CaseConfig {
   double delta = 0.1;
   bool diffusion_with_walls = false;
   IntegratorType integrator = IntegratorType::symplectic;
+  BackendKind backend = BackendKind::cpu; // top-level `backend`
   int verlet_euler_every = 40;
   double cfl = 0.2;
   double dtmin = 1e-9;

@@ -430,6 +430,10 @@ CaseConfig parse_root(const YAML::Node& root, const std::string& file) {
       f.fail("open_boundaries", "the symplectic integrator (physics.integrator)");
   }
   read_bodies(f, c);
+  c.backend = f.choice("backend", "cpu", {"cpu", "device"}) == "device" ? BackendKind::device : BackendKind::cpu;
+  if (c.backend == BackendKind::device && (!c.bodies.empty() || !c.open_boundaries.empty()))
+    f.fail("backend", "cpu for a case with floating bodies or open boundaries (the device backend does not run "
+                      "them yet)");
   std::set<std::string> names;
   const YAML::Node gauges = f.child("gauges");
   if (gauges) {

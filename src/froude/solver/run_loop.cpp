@@ -309,6 +309,8 @@ void Runner::finish_report() {
   r_.dt_last = sim.last_dt();
   r_.threads = omp_get_max_threads();
   r_.instruction_set = sim.instruction_set();
+  r_.backend = sim.backend_name();
+  r_.device = sim.device_name();
   r_.wall_time_s = since(t_start_);
 }
 
@@ -391,6 +393,8 @@ io::JsonSummary RunReport::summary() const {
   j.set("last_dt_s", dt_last);
   j.set("threads", double(threads));
   j.set("instruction_set", instruction_set);
+  j.set("backend", backend);
+  if (backend == "device") j.set("device", device);
   if (resumed_from_s >= 0) j.set("resumed_from_s", resumed_from_s);
   if (!last_checkpoint.empty()) j.set("last_checkpoint", last_checkpoint);
   return j;

@@ -51,7 +51,9 @@ struct RunReport {
   std::int64_t dt_clamped_steps = 0;
   double c0 = 0, h = 0, dt_last = 0;
   int threads = 1;
-  std::string instruction_set;  // the copy of the interaction loops that ran (generic, avx2, avx512)
+  std::string instruction_set;  // the copy of the interaction loops that ran (generic, avx2, avx512; device)
+  std::string backend = "cpu";  // cpu or device
+  std::string device;           // the device backend's device: the GPU's name, or openmp (empty for cpu)
   double resumed_from_s = -1; // simulated time of the checkpoint it resumed from; < 0: fresh start
   std::string last_checkpoint;
   io::JsonSummary summary() const;

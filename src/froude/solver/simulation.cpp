@@ -8,6 +8,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "froude/backends/device/device_engine.hpp"
+#include "froude/sph/time_integration.hpp"
+
 namespace froude {
 namespace {
 
@@ -76,6 +79,60 @@ Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Doma
   // Buffer values consistent with the fluid from the start (recomputing them on resume gives the
   // values they had: the same fluid state).
   if (!zones_.empty()) zones_.assign_buffers(store_, grid_, fluid_cells_, time_);
+  if (prm_.backend == BackendKind::device) {
+    if (bodies_ || !zones_.empty())
+      throw std::invalid_argument("the device backend does not run floating bodies or open boundaries yet");
+    device::EngineStart st{&prm_, &grid_, skin_, &store_};
+    if (vx0_.size() == store_.size()) { st.vx0 = &vx0_; st.vy0 = &vy0_; st.vz0 = &vz0_; st.rho0 = &rho0_; }
+    device_ = device::make_engine(st);
+  }
+}
+
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+std::string Simulation::device_name() const { return device_ ? device_->device_name() : std::string(); }
+
+// The device runs the whole step; the host copy is refreshed only when something reads it.
+void Simulation::device_step() {
+  const auto t0 = Clock::now();
+  const device::StepReport r = device_->step(steps_);
+  host_stale_ = true;
+  interactions_ += r.pairs;
+  pairs_here_ += r.pairs;
+  lanes_here_ += r.pairs; // no SIMD lanes: every pair evaluated is in the support
+  phase_.forces += seconds_since(t0); // one phase: the device step is not split by phase
+  if (r.outcome == device::StepReport::Outcome::dt_below_min) {
+    sync_host();
+    report_dt_below_min(r.dt);
+    return;
+  }
+  dt_ = r.dt;
+  if (r.clamped) ++dt_clamped_;
+  time_ += dt_;
+  ++steps_;
+  if (r.outcome == device::StepReport::Outcome::flagged) {
+    sync_host();
+    report_first_flagged();
+    return;
+  }
+  excluded_ += r.excluded;
+}
+
+void Simulation::sync_host() const {
+  if (!device_ || !host_stale_) return;
+  // The host copy is a cache of the device state: refreshing it does not change the simulation.
+  auto* self = const_cast<Simulation*>(this);
+  device::HostState h;
+  h.store = &self->store_;
+  h.fluid_cells = &self->fluid_cells_;
+  h.exclude = &self->exclude_;
+  h.x0 = &self->x0_; h.y0 = &self->y0_; h.z0 = &self->z0_;
+  h.vx0 = &self->vx0_; h.vy0 = &self->vy0_; h.vz0 = &self->vz0_; h.rho0 = &self->rho0_;
+  h.ax = &self->ax_; h.ay = &self->ay_; h.az = &self->az_; h.drho = &self->drho_;
+  device_->download(h);
+  host_stale_ = false;
 }
 
 void Simulation::update_open_boundaries() {
@@ -240,6 +297,7 @@ void Simulation::sort_walls() {
 }
 
 cpu::InteractionStats Simulation::pair_pass(cpu::Isa isa, const cpu::InteractionOutput& out) {
+  sync_host();
   cpu::InteractionInput in{store_.view(), store_.boundary_count(), store_.size(),
                            &fluid_cells_, &wall_cells_, &grid_,
                            {store_.wall_nx.data(), store_.wall_ny.data(), store_.wall_nz.data(), store_.wall_dist.data()}};
@@ -327,16 +385,16 @@ void Simulation::symplectic_step() {
   const float rho_ref = prm_.eos.rho0;
   ParticleView p = store_.view();
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < nb; ++i) p.rho[i] = std::max(rho_ref, rho0_[i] + hdt * drho_[i]);
+  for (std::size_t i = 0; i < nb; ++i) p.rho[i] = sph::wall_density(sph::symplectic_predict_value(rho0_[i], drho_[i], hdt), rho_ref);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = nb; i < n; ++i) {
-    p.rho[i] = rho0_[i] + hdt * drho_[i];
-    p.x[i] = x0_[i] + 0.5 * dt * double(vx0_[i]);
-    p.y[i] = y0_[i] + 0.5 * dt * double(vy0_[i]);
-    p.z[i] = z0_[i] + 0.5 * dt * double(vz0_[i]);
-    p.vx[i] = vx0_[i] + hdt * (ax_[i] + gx);
-    p.vy[i] = vy0_[i] + hdt * (ay_[i] + gy);
-    p.vz[i] = vz0_[i] + hdt * (az_[i] + gz);
+    p.rho[i] = sph::symplectic_predict_value(rho0_[i], drho_[i], hdt);
+    p.x[i] = sph::symplectic_predict_position(x0_[i], vx0_[i], dt);
+    p.y[i] = sph::symplectic_predict_position(y0_[i], vy0_[i], dt);
+    p.z[i] = sph::symplectic_predict_position(z0_[i], vz0_[i], dt);
+    p.vx[i] = sph::symplectic_predict_value(vx0_[i], ax_[i] + gx, hdt);
+    p.vy[i] = sph::symplectic_predict_value(vy0_[i], ay_[i] + gy, hdt);
+    p.vz[i] = sph::symplectic_predict_value(vz0_[i], az_[i] + gz, hdt);
   }
   // The cell skin must cover the relative motion of two particles over the half step.
   const float vmax = std::max(max_fluid_speed(), bodies_ ? bodies_->max_particle_speed(store_) : 0.f);
@@ -358,20 +416,17 @@ void Simulation::symplectic_step() {
   if (bodies_) bodies_->corrector(time_, dt, store_, ax_.data(), ay_.data(), az_.data());
   const float fdt = float(dt);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < nb; ++i) {
-    const float eps = -drho_[i] / p.rho[i] * fdt;
-    p.rho[i] = std::max(rho_ref, rho0_[i] * (2.f - eps) / (2.f + eps));
-  }
+  for (std::size_t i = 0; i < nb; ++i)
+    p.rho[i] = sph::wall_density(sph::symplectic_correct_density(rho0_[i], p.rho[i], drho_[i], fdt), rho_ref);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = nb; i < n; ++i) {
-    const float eps = -drho_[i] / p.rho[i] * fdt;
-    p.rho[i] = rho0_[i] * (2.f - eps) / (2.f + eps);
-    const float vx = vx0_[i] + fdt * (ax_[i] + gx);
-    const float vy = vy0_[i] + fdt * (ay_[i] + gy);
-    const float vz = vz0_[i] + fdt * (az_[i] + gz);
-    p.x[i] = x0_[i] + 0.5 * dt * double(vx + vx0_[i]);
-    p.y[i] = y0_[i] + 0.5 * dt * double(vy + vy0_[i]);
-    p.z[i] = z0_[i] + 0.5 * dt * double(vz + vz0_[i]);
+    p.rho[i] = sph::symplectic_correct_density(rho0_[i], p.rho[i], drho_[i], fdt);
+    const float vx = sph::symplectic_correct_velocity(vx0_[i], ax_[i] + gx, fdt);
+    const float vy = sph::symplectic_correct_velocity(vy0_[i], ay_[i] + gy, fdt);
+    const float vz = sph::symplectic_correct_velocity(vz0_[i], az_[i] + gz, fdt);
+    p.x[i] = sph::symplectic_correct_position(x0_[i], vx0_[i], vx, dt);
+    p.y[i] = sph::symplectic_correct_position(y0_[i], vy0_[i], vy, dt);
+    p.z[i] = sph::symplectic_correct_position(z0_[i], vz0_[i], vz, dt);
     p.vx[i] = vx;
     p.vy[i] = vy;
     p.vz[i] = vz;
@@ -404,21 +459,21 @@ void Simulation::verlet_step() {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < nb; ++i) {
     const float base = euler ? p.rho[i] : rho0_[i];
-    const float rnew = std::max(rho_ref, base + (euler ? fdt : dt2) * drho_[i]);
+    const float rnew = sph::wall_density(sph::verlet_value(base, euler ? fdt : dt2, drho_[i]), rho_ref);
     rho0_[i] = p.rho[i];
     p.rho[i] = rnew;
   }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = nb; i < n; ++i) {
     const float fx = ax_[i] + gx, fy = ay_[i] + gy, fz = az_[i] + gz;
-    p.x[i] += dt * double(p.vx[i]) + double(hdt2 * fx);
-    p.y[i] += dt * double(p.vy[i]) + double(hdt2 * fy);
-    p.z[i] += dt * double(p.vz[i]) + double(hdt2 * fz);
+    p.x[i] = sph::verlet_position(p.x[i], p.vx[i], fx, dt, hdt2);
+    p.y[i] = sph::verlet_position(p.y[i], p.vy[i], fy, dt, hdt2);
+    p.z[i] = sph::verlet_position(p.z[i], p.vz[i], fz, dt, hdt2);
     const float k = euler ? fdt : dt2;
-    const float vx = (euler ? p.vx[i] : vx0_[i]) + k * fx;
-    const float vy = (euler ? p.vy[i] : vy0_[i]) + k * fy;
-    const float vz = (euler ? p.vz[i] : vz0_[i]) + k * fz;
-    const float r = (euler ? p.rho[i] : rho0_[i]) + k * drho_[i];
+    const float vx = sph::verlet_value(euler ? p.vx[i] : vx0_[i], k, fx);
+    const float vy = sph::verlet_value(euler ? p.vy[i] : vy0_[i], k, fy);
+    const float vz = sph::verlet_value(euler ? p.vz[i] : vz0_[i], k, fz);
+    const float r = sph::verlet_value(euler ? p.rho[i] : rho0_[i], k, drho_[i]);
     vx0_[i] = p.vx[i]; vy0_[i] = p.vy[i]; vz0_[i] = p.vz[i]; rho0_[i] = p.rho[i];
     p.vx[i] = vx; p.vy[i] = vy; p.vz[i] = vz; p.rho[i] = r;
   }
@@ -428,6 +483,7 @@ void Simulation::verlet_step() {
 
 void Simulation::step() {
   if (instability_) throw std::logic_error("Simulation::step after an instability");
+  if (device_) return device_step();
   if (prm_.integrator == IntegratorType::symplectic) symplectic_step();
   else verlet_step();
   if (instability_) return; // the step was not taken
@@ -446,21 +502,25 @@ void Simulation::step() {
 
 VerletHistory Simulation::verlet_history() const {
   if (prm_.integrator != IntegratorType::verlet) return {};
+  sync_host();
   return {vx0_, vy0_, vz0_, rho0_};
 }
 
 SimulationClock Simulation::clock() const {
+  sync_host();
   return {time_, dt_, steps_, dt_clamped_, std::uint64_t(excluded_), interactions_,
           zones_.empty() ? OpenBoundaryCounters{std::uint64_t(store_.size()), 0, 0, 0} : zones_.counters()};
 }
 
 std::vector<float> Simulation::pressures() const {
+  sync_host();
   std::vector<float> p(store_.size());
   for (std::size_t i = 0; i < p.size(); ++i) p[i] = prm_.eos.pressure(store_.rho[i]);
   return p;
 }
 
 double Simulation::bytes_per_particle() const {
+  if (device_) return device_->bytes_per_particle(); // device memory (the host copy is a cache)
   const double n = double(std::max<std::size_t>(store_.size(), 1));
   const double nf = double(std::max<std::size_t>(store_.fluid_count(), 1));
   auto bytes = [](const auto& v) { return double(v.capacity() * sizeof(v[0])); };

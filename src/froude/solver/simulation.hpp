@@ -13,9 +13,10 @@
 #include "froude/neighbours/cell_grid.hpp"
 #include "froude/particles/particle_store.hpp"
 #include "froude/solver/floating_bodies.hpp"
-#include "froude/solver/physics_params.hpp"
+#include "froude/sph/physics_params.hpp"
 
 namespace froude {
+namespace device { class Engine; }
 
 // The region the particles live in. Fluid leaving it along a plain axis is excluded; along a
 // periodic axis it re-enters on the other side (the period is hi - lo); at a mirror face (a
@@ -80,6 +81,9 @@ public:
   Simulation(const PhysicsParams& prm, ParticleStore store, const Domain& domain, const SimulationClock& clock,
              VerletHistory history, std::vector<OpenBoundarySpec> zones = {}, const BodySystemSpec* bodies = nullptr,
              const std::vector<double>& body_state = {});
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
 
   // One time step. If the step goes unstable (see PhysicsParams guards), instability() is set
   // and the simulation must not be stepped again.
@@ -98,13 +102,18 @@ public:
   // (since this object was made): the rest is the cell blocks' corners and padding.
   double lane_use() const { return lanes_here_ > 0 ? double(pairs_here_) / double(lanes_here_) : 0.0; }
   const PhaseTimes& phase_times() const { return phase_; }
-  const char* instruction_set() const { return cpu::isa_name(isa_); }
+  const char* instruction_set() const { return device_ ? "device" : cpu::isa_name(isa_); }
+  // "cpu" or "device", and the device's name ("openmp" for the device backend's CPU build).
+  const char* backend_name() const { return device_ ? "device" : "cpu"; }
+  std::string device_name() const;
 
   const PhysicsParams& params() const { return prm_; }
   const Domain& domain() const { return domain_; }
-  const ParticleStore& particles() const { return store_; }
+  // With the device backend these copy the device's state to the host first (only when a step
+  // has run since the last copy): output, gauges and checkpoints read the host copy.
+  const ParticleStore& particles() const { sync_host(); return store_; }
   const CellGrid& grid() const { return grid_; }
-  const CellRanges& fluid_cells() const { return fluid_cells_; }
+  const CellRanges& fluid_cells() const { sync_host(); return fluid_cells_; }
   const CellRanges& wall_cells() const { return wall_cells_; }
   const OpenBoundaries& open_boundaries() const { return zones_; }
   const FloatingBodies* bodies() const { return bodies_.get(); }
@@ -118,6 +127,8 @@ public:
   cpu::InteractionStats pair_pass(cpu::Isa isa, const cpu::InteractionOutput& out);
 
 private:
+  void device_step();
+  void sync_host() const;
   void sort_fluid();
   void sort_walls();
   void compute_forces();
@@ -166,6 +177,9 @@ private:
   std::uint64_t pairs_here_ = 0, lanes_here_ = 0; // not checkpointed: lane_use() of this run
   PhaseTimes phase_;
   std::optional<Instability> instability_;
+  // The device backend (null: the CPU loops) and whether the host copy is behind it.
+  std::unique_ptr<device::Engine> device_;
+  mutable bool host_stale_ = false;
 };
 
 } // namespace froude

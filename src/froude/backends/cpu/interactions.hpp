@@ -9,7 +9,7 @@
 
 #include "froude/neighbours/cell_grid.hpp"
 #include "froude/particles/particle_store.hpp"
-#include "froude/solver/physics_params.hpp"
+#include "froude/sph/physics_params.hpp"
 
 namespace froude::cpu {
 

@@ -8,6 +8,9 @@ namespace froude {
 enum class ViscosityType { artificial, laminar };
 enum class DiffusionType { none, molteni_colagrossi, fourtakas };
 enum class IntegratorType { symplectic, verlet };
+// Which engine advances the step: the CPU loops (SIMD, OpenMP) or the device backend (CUDA on a
+// GPU, its OpenMP build elsewhere). The physics are the same functions either way.
+enum class BackendKind { cpu, device };
 
 struct PhysicsParams {
   int dim = 2;
@@ -35,6 +38,7 @@ struct PhysicsParams {
   bool diffusion_with_walls = false; // Fourtakas "full": also between fluid and wall particles
 
   IntegratorType integrator = IntegratorType::symplectic;
+  BackendKind backend = BackendKind::cpu;
   int verlet_euler_every = 40;
   double cfl = 0.2;
   double dtmin = 1e-9;

@@ -1,0 +1,604 @@
+// The device engine, included once per device system: by device_engine_omp.cpp (g++, Thrust's
+// OpenMP system) and device_engine_cuda.cu (nvcc), each defining FROUDE_DEVICE_NS. Every loop is
+// a Thrust algorithm over a FROUDE_HD functor; the physics inside are the sph/ functions the
+// CPU loops use. No loop here touches host memory.
+#include <thrust/binary_search.h>
+#include <thrust/copy.h>
+#include <thrust/device_vector.h>
+#include <thrust/execution_policy.h>
+#include <thrust/fill.h>
+#include <thrust/for_each.h>
+#include <thrust/gather.h>
+#include <thrust/iterator/counting_iterator.h>
+#include <thrust/sequence.h>
+#include <thrust/sort.h>
+#include <thrust/transform_reduce.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <type_traits>
+
+#include "froude/backends/device/device_engine.hpp"
+#include "froude/sph/fluid_pair.hpp"
+#include "froude/sph/kernels.hpp"
+#include "froude/sph/time_integration.hpp"
+
+namespace froude::device::FROUDE_DEVICE_NS {
+namespace {
+
+template <class T>
+using dvec = thrust::device_vector<T>;
+using Index = std::size_t;
+
+template <class T>
+T* raw(dvec<T>& v) { return thrust::raw_pointer_cast(v.data()); }
+template <class T>
+const T* raw(const dvec<T>& v) { return thrust::raw_pointer_cast(v.data()); }
+
+struct MaxOf {
+  FROUDE_HD float operator()(float a, float b) const { return a > b ? a : b; }
+};
+struct SumOf {
+  FROUDE_HD std::uint64_t operator()(std::uint64_t a, std::uint64_t b) const { return a + b; }
+};
+
+// Read-only view of the particle arrays a pass needs.
+struct Particles {
+  const double *x, *y, *z;
+  const float *vx, *vy, *vz, *rho;
+  const float *nx, *ny, *nz, *d; // wall surfaces (null without)
+  const std::uint32_t* cell;      // per particle: the cell it was sorted into
+};
+
+// The pair pass: every particle gathers over the 3 x 3 (x 3) cells around the cell it was sorted
+// into, neighbours seen through the CellImage of their row (periodic shift, mirror reflection),
+// positions relative to the target's cell corner in float, as the CPU blocks hold them.
+template <int Dim, class Kernel>
+struct PairPass {
+  sph::PairConstants k;
+  Kernel kern;
+  CellGrid g;
+  Index nb;
+  Particles p;
+  const std::uint32_t* fluid_begin; // ranges offset from nb
+  const std::uint32_t* wall_begin;  // ranges offset from 0
+  sph::NeighbourModel wall_model;
+  float *ax, *ay, *az, *drho, *visc;
+  std::uint32_t* pairs;
+
+  // A neighbour's position as the target's cell sees it (false: the image is the particle
+  // itself, on a mirror plane). Only candidates within the support are completed (below), so
+  // the divisions of 1/rho and the pressure are paid per pair, not per candidate.
+  FROUDE_HD bool place(Index b, const CellImage& im, const double o[3], sph::PairParticle& q) const {
+    if (!im.mirrored) {
+      q.x = float(p.x[b] - (o[0] - im.shift[0]));
+      q.y = Dim == 3 ? float(p.y[b] - (o[1] - im.shift[1])) : 0.f;
+      q.z = float(p.z[b] - (o[2] - im.shift[2]));
+      return true;
+    }
+    q.x = float(double(im.sign[0]) * p.x[b] + (im.shift[0] - o[0]));
+    q.y = Dim == 3 ? float(double(im.sign[1]) * p.y[b] + (im.shift[1] - o[1])) : 0.f;
+    q.z = float(double(im.sign[2]) * p.z[b] + (im.shift[2] - o[2]));
+    return !im.is_itself(p.x[b], Dim == 3 ? p.y[b] : 0.0, p.z[b]);
+  }
+  FROUDE_HD static bool within(const sph::PairParticle& t, const sph::PairParticle& q, float r2max) {
+    const float dx = t.x - q.x, dy = Dim == 3 ? t.y - q.y : 0.f, dz = t.z - q.z;
+    const float r2 = dx * dx + dy * dy + dz * dz;
+    return r2 < r2max && r2 > 1e-18f;
+  }
+  FROUDE_HD void complete(Index b, const CellImage& im, sph::PairParticle& q) const {
+    q.vx = im.sign[0] * p.vx[b];
+    q.vy = Dim == 3 ? im.sign[1] * p.vy[b] : 0.f;
+    q.vz = im.sign[2] * p.vz[b];
+    q.rho = p.rho[b];
+    q.ir = 1.f / q.rho;
+    q.p = k.eos.pressure(q.rho);
+    if (p.nx && b < nb) {
+      q.nx = im.sign[0] * p.nx[b];
+      q.ny = Dim == 3 ? im.sign[1] * p.ny[b] : 0.f;
+      q.nz = im.sign[2] * p.nz[b];
+      q.d = p.d[b];
+    }
+  }
+
+  FROUDE_HD void operator()(Index a) const {
+    const std::uint32_t c = p.cell[a];
+    const int rest = int(c / std::uint32_t(g.n[0]));
+    const int ic[3] = {int(c % std::uint32_t(g.n[0])), rest % g.n[1], rest / g.n[1]};
+    const double o[3] = {g.origin[0] + ic[0] * g.cell[0], g.origin[1] + ic[1] * g.cell[1],
+                         g.origin[2] + ic[2] * g.cell[2]};
+    sph::PairParticle t;
+    t.x = float(p.x[a] - o[0]);
+    t.y = Dim == 3 ? float(p.y[a] - o[1]) : 0.f;
+    t.z = float(p.z[a] - o[2]);
+    t.vx = p.vx[a];
+    t.vy = Dim == 3 ? p.vy[a] : 0.f;
+    t.vz = p.vz[a];
+    t.rho = p.rho[a];
+    t.ir = 1.f / t.rho;
+    t.p = k.eos.pressure(t.rho);
+    sph::PairSums s;
+    const bool fluid_target = a >= nb;
+    // Fluid neighbours: the full momentum and continuity for a fluid target, DBC continuity for
+    // a wall target.
+    for_each_neighbour_row(g, ic[0], ic[1], ic[2], fluid_begin, nb, [&](Index b0, Index b1, const CellImage& im) {
+      for (Index b = b0; b < b1; ++b) {
+        sph::PairParticle q;
+        if (!place(b, im, o, q) || !within(t, q, k.r2max)) continue;
+        complete(b, im, q);
+        if (fluid_target) sph::add_fluid_pair<Dim>(k, kern, t, q, sph::NeighbourModel::fluid, s);
+        else sph::add_wall_pair<Dim>(k, kern, t, q, s);
+      }
+    });
+    if (fluid_target && nb > 0) {
+      for_each_neighbour_row(g, ic[0], ic[1], ic[2], wall_begin, 0, [&](Index b0, Index b1, const CellImage& im) {
+        for (Index b = b0; b < b1; ++b) {
+          sph::PairParticle q;
+          if (!place(b, im, o, q) || !within(t, q, k.r2max)) continue;
+          complete(b, im, q);
+          sph::add_fluid_pair<Dim>(k, kern, t, q, wall_model, s);
+        }
+      });
+    }
+    ax[a] = fluid_target ? s.ax : 0.f;
+    ay[a] = fluid_target ? s.ay : 0.f;
+    az[a] = fluid_target ? s.az : 0.f;
+    drho[a] = s.ar;
+    visc[a] = s.visc;
+    pairs[a] = s.pairs;
+  }
+};
+
+// |a + g|^2 of a fluid particle, for the force limit of the time step.
+struct ForceSquared {
+  const float *ax, *ay, *az;
+  float gx, gy, gz;
+  FROUDE_HD float operator()(Index i) const {
+    const float fx = ax[i] + gx, fy = ay[i] + gy, fz = az[i] + gz;
+    return fx * fx + fy * fy + fz * fz;
+  }
+};
+struct SpeedSquared {
+  const float *vx, *vy, *vz;
+  FROUDE_HD float operator()(Index i) const { return vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]; }
+};
+
+// The arrays the integrators change, and the start-of-step (Symplectic) or previous-step
+// (Verlet) state.
+struct State {
+  double *x, *y, *z;
+  float *vx, *vy, *vz, *rho;
+  double *x0, *y0, *z0;
+  float *vx0, *vy0, *vz0, *rho0;
+  const float *ax, *ay, *az, *drho;
+};
+
+struct SymplecticPredict {
+  State s;
+  Index nb;
+  double dt;
+  float hdt, gx, gy, gz, rho_ref;
+  FROUDE_HD void operator()(Index i) const {
+    if (i < nb) {
+      s.rho[i] = sph::wall_density(sph::symplectic_predict_value(s.rho0[i], s.drho[i], hdt), rho_ref);
+      return;
+    }
+    s.rho[i] = sph::symplectic_predict_value(s.rho0[i], s.drho[i], hdt);
+    s.x[i] = sph::symplectic_predict_position(s.x0[i], s.vx0[i], dt);
+    s.y[i] = sph::symplectic_predict_position(s.y0[i], s.vy0[i], dt);
+    s.z[i] = sph::symplectic_predict_position(s.z0[i], s.vz0[i], dt);
+    s.vx[i] = sph::symplectic_predict_value(s.vx0[i], s.ax[i] + gx, hdt);
+    s.vy[i] = sph::symplectic_predict_value(s.vy0[i], s.ay[i] + gy, hdt);
+    s.vz[i] = sph::symplectic_predict_value(s.vz0[i], s.az[i] + gz, hdt);
+  }
+};
+
+struct SymplecticCorrect {
+  State s;
+  Index nb;
+  double dt;
+  float fdt, gx, gy, gz, rho_ref;
+  bool two_d;
+  FROUDE_HD void operator()(Index i) const {
+    if (i < nb) {
+      s.rho[i] = sph::wall_density(sph::symplectic_correct_density(s.rho0[i], s.rho[i], s.drho[i], fdt), rho_ref);
+      return;
+    }
+    s.rho[i] = sph::symplectic_correct_density(s.rho0[i], s.rho[i], s.drho[i], fdt);
+    const float vx = sph::symplectic_correct_velocity(s.vx0[i], s.ax[i] + gx, fdt);
+    const float vy = sph::symplectic_correct_velocity(s.vy0[i], s.ay[i] + gy, fdt);
+    const float vz = sph::symplectic_correct_velocity(s.vz0[i], s.az[i] + gz, fdt);
+    s.x[i] = sph::symplectic_correct_position(s.x0[i], s.vx0[i], vx, dt);
+    s.y[i] = two_d ? 0.0 : sph::symplectic_correct_position(s.y0[i], s.vy0[i], vy, dt);
+    s.z[i] = sph::symplectic_correct_position(s.z0[i], s.vz0[i], vz, dt);
+    s.vx[i] = vx;
+    s.vy[i] = vy;
+    s.vz[i] = vz;
+  }
+};
+
+struct VerletUpdate {
+  State s;
+  Index nb;
+  double dt;
+  float fdt, dt2, hdt2, gx, gy, gz, rho_ref;
+  bool euler, two_d;
+  FROUDE_HD void operator()(Index i) const {
+    if (i < nb) {
+      const float base = euler ? s.rho[i] : s.rho0[i];
+      const float rnew = sph::wall_density(sph::verlet_value(base, euler ? fdt : dt2, s.drho[i]), rho_ref);
+      s.rho0[i] = s.rho[i];
+      s.rho[i] = rnew;
+      return;
+    }
+    const float fx = s.ax[i] + gx, fy = s.ay[i] + gy, fz = s.az[i] + gz;
+    s.x[i] = sph::verlet_position(s.x[i], s.vx[i], fx, dt, hdt2);
+    s.y[i] = two_d ? 0.0 : sph::verlet_position(s.y[i], s.vy[i], fy, dt, hdt2);
+    s.z[i] = sph::verlet_position(s.z[i], s.vz[i], fz, dt, hdt2);
+    const float k = euler ? fdt : dt2;
+    const float vx = sph::verlet_value(euler ? s.vx[i] : s.vx0[i], k, fx);
+    const float vy = sph::verlet_value(euler ? s.vy[i] : s.vy0[i], k, fy);
+    const float vz = sph::verlet_value(euler ? s.vz[i] : s.vz0[i], k, fz);
+    const float r = sph::verlet_value(euler ? s.rho[i] : s.rho0[i], k, s.drho[i]);
+    s.vx0[i] = s.vx[i]; s.vy0[i] = s.vy[i]; s.vz0[i] = s.vz[i]; s.rho0[i] = s.rho[i];
+    s.vx[i] = vx; s.vy[i] = vy; s.vz[i] = vz; s.rho[i] = r;
+  }
+};
+
+// A periodic axis: one shift brings a particle back (it moves far less than a period per step).
+struct WrapPeriodic {
+  double* q;
+  double lo, hi, len;
+  FROUDE_HD void operator()(Index i) const { q[i] += q[i] < lo ? len : (q[i] >= hi ? -len : 0.0); }
+};
+
+// A mirror face: fluid that crossed it comes back as its own image (Verlet's previous velocity too).
+struct ReflectAtMirror {
+  double* q;
+  float *v, *v0;
+  bool mlo, mhi;
+  double lo, hi;
+  FROUDE_HD void operator()(Index i) const {
+    const bool below = mlo && q[i] < lo, above = mhi && q[i] > hi;
+    if (!below && !above) return;
+    q[i] = below ? 2 * lo - q[i] : 2 * hi - q[i];
+    v[i] = -v[i];
+    if (v0) v0[i] = -v0[i];
+  }
+};
+
+// The guard: a flag per fluid particle; returns 1 where it must stop the run.
+struct FlagParticle {
+  const double *x, *y, *z;
+  const float *vx, *vy, *vz, *rho;
+  std::uint8_t* flag; // indexed from nb
+  Index nb;
+  double lo[3], hi[3];
+  bool periodic[3], three, stop_density;
+  float rmin, rmax;
+  FROUDE_HD int operator()(Index i) const {
+    if (i < nb) return std::isfinite(rho[i]) ? 0 : 1;
+    const bool finite = std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(z[i]) && std::isfinite(vx[i]) &&
+                        std::isfinite(vy[i]) && std::isfinite(vz[i]) && std::isfinite(rho[i]);
+    const bool inside = (periodic[0] || (x[i] >= lo[0] && x[i] <= hi[0])) &&
+                        (periodic[2] || (z[i] >= lo[2] && z[i] <= hi[2])) &&
+                        (!three || periodic[1] || (y[i] >= lo[1] && y[i] <= hi[1]));
+    const bool rho_ok = rho[i] >= rmin && rho[i] <= rmax;
+    const std::uint8_t f = !finite ? non_finite : !rho_ok ? density_limits : !inside ? outside_domain : keep;
+    flag[i - nb] = f;
+    return (f == non_finite || (f == density_limits && stop_density)) ? 1 : 0;
+  }
+};
+
+// The sort key of a fluid particle: its cell, or one past the last cell when flagged (so the
+// sorted range ends with the particles to drop).
+struct CellKey {
+  CellGrid g;
+  const double *x, *y, *z;
+  const std::uint8_t* flag; // null: none flagged
+  Index nb;
+  std::uint32_t past_end;
+  FROUDE_HD std::uint32_t operator()(Index k) const {
+    const Index i = nb + k;
+    if (flag && flag[k] != keep) return past_end;
+    return g.cell_of(x[i], y[i], z[i]);
+  }
+};
+struct WriteKey {
+  CellKey key;
+  std::uint32_t* out;
+  FROUDE_HD void operator()(Index k) const { out[k] = key(k); }
+};
+
+class DeviceEngine final : public Engine {
+public:
+  DeviceEngine(const EngineStart& st, std::string name)
+      : prm_(*st.prm), grid_(*st.grid), skin_(st.skin), name_(std::move(name)) {
+    const ParticleStore& s = *st.store;
+    nb_ = s.boundary_count();
+    n_ = s.size();
+    upload(x_, s.x); upload(y_, s.y); upload(z_, s.z);
+    upload(vx_, s.vx); upload(vy_, s.vy); upload(vz_, s.vz); upload(rho_, s.rho);
+    upload(id_, s.id); upload(kind_, s.kind);
+    surfaces_ = !s.wall_nx.empty() && nb_ > 0 &&
+                ((prm_.viscosity == ViscosityType::laminar && prm_.morris_no_slip) || prm_.wall_viscosity_normal_only);
+    if (surfaces_) { upload(nx_, s.wall_nx); upload(ny_, s.wall_ny); upload(nz_, s.wall_nz); upload(d_, s.wall_dist); }
+    if (st.vx0 && !st.vx0->empty()) {
+      upload(vx0_, *st.vx0); upload(vy0_, *st.vy0); upload(vz0_, *st.vz0); upload(rho0_, *st.rho0);
+      have_history_ = true;
+    }
+    const std::uint32_t ncell = std::uint32_t(grid_.cell_count());
+    cell_.resize(n_);
+    // Walls are fixed (no floating bodies here): their cells and ranges once.
+    const CellKey wkey{grid_, raw(x_), raw(y_), raw(z_), nullptr, 0, ncell};
+    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), nb_, WriteKey{wkey, raw(cell_)});
+    wall_begin_.resize(ncell + 1);
+    thrust::lower_bound(thrust::device, cell_.begin(), cell_.begin() + long(nb_), thrust::counting_iterator<std::uint32_t>(0),
+                        thrust::counting_iterator<std::uint32_t>(ncell + 1), wall_begin_.begin());
+    flag_.assign(n_ - nb_, keep);
+    sort_fluid(false);
+  }
+
+  std::string device_name() const override { return name_; }
+  std::size_t size() const override { return n_; }
+
+  StepReport step(std::int64_t steps_done) override {
+    StepReport r;
+    pairs_ = 0;
+    if (prm_.integrator == IntegratorType::symplectic) symplectic(r);
+    else verlet(r, steps_done);
+    r.pairs = pairs_;
+    if (r.outcome != StepReport::Outcome::ok) return r;
+    wrap_and_reflect();
+    if (flag()) { r.outcome = StepReport::Outcome::flagged; return r; }
+    r.excluded = sort_fluid(false);
+    return r;
+  }
+
+  void download(const HostState& h) override {
+    ParticleStore& s = *h.store;
+    const std::size_t nb_host = s.boundary_count();
+    down(s.x, x_); down(s.y, y_); down(s.z, z_);
+    down(s.vx, vx_); down(s.vy, vy_); down(s.vz, vz_); down(s.rho, rho_);
+    down(s.id, id_); down(s.kind, kind_);
+    if (nb_host != nb_) s.set_boundary_count(nb_);
+    if (h.fluid_cells) down(h.fluid_cells->begin, fluid_begin_);
+    if (h.exclude) down(*h.exclude, flag_);
+    if (h.x0 && x0_.size() == n_) { down(*h.x0, x0_); down(*h.y0, y0_); down(*h.z0, z0_); }
+    if (h.vx0 && vx0_.size() == n_) { down(*h.vx0, vx0_); down(*h.vy0, vy0_); down(*h.vz0, vz0_); down(*h.rho0, rho0_); }
+    if (h.ax && ax_.size() == n_) { down(*h.ax, ax_); down(*h.ay, ay_); down(*h.az, az_); down(*h.drho, drho_); }
+  }
+
+  double bytes_per_particle() const override {
+    double total = 0;
+    auto add = [&](const auto& v) { total += double(v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type)); };
+    add(x_); add(y_); add(z_); add(vx_); add(vy_); add(vz_); add(rho_); add(id_); add(kind_);
+    add(nx_); add(ny_); add(nz_); add(d_); add(x0_); add(y0_); add(z0_); add(vx0_); add(vy0_); add(vz0_); add(rho0_);
+    add(ax_); add(ay_); add(az_); add(drho_); add(cell_); add(perm_); add(key_);
+    add(flag_); add(fluid_begin_); add(wall_begin_); add(scratch_);
+    return total / double(n_ > 0 ? n_ : 1);
+  }
+
+private:
+  template <class T>
+  static void upload(dvec<T>& d, const std::vector<T>& h) { d.assign(h.begin(), h.end()); }
+  template <class T>
+  static void down(std::vector<T>& h, const dvec<T>& d) {
+    h.resize(d.size());
+    thrust::copy(d.begin(), d.end(), h.begin());
+  }
+
+  State state() {
+    return {raw(x_), raw(y_), raw(z_), raw(vx_), raw(vy_), raw(vz_), raw(rho_),
+            raw(x0_), raw(y0_), raw(z0_), raw(vx0_), raw(vy0_), raw(vz0_), raw(rho0_),
+            raw(ax_), raw(ay_), raw(az_), raw(drho_)};
+  }
+
+  template <int Dim, class Kernel>
+  void pair_pass_with(const Kernel& kern) {
+    sph::PairConstants k = sph::make_pair_constants(prm_);
+    k.morris = k.morris && surfaces_;
+    k.normal_viscosity = k.normal_viscosity && surfaces_;
+    const sph::NeighbourModel wm = k.normal_viscosity ? sph::NeighbourModel::wall_normal_only
+                                   : k.morris         ? sph::NeighbourModel::wall_no_slip
+                                                      : sph::NeighbourModel::wall;
+    const Particles p{raw(x_), raw(y_), raw(z_), raw(vx_), raw(vy_), raw(vz_), raw(rho_),
+                      surfaces_ ? raw(nx_) : nullptr, surfaces_ ? raw(ny_) : nullptr,
+                      surfaces_ ? raw(nz_) : nullptr, surfaces_ ? raw(d_) : nullptr, raw(cell_)};
+    const PairPass<Dim, Kernel> pass{k, kern, grid_, nb_, p, raw(fluid_begin_), raw(wall_begin_), wm,
+                                     raw(ax_), raw(ay_), raw(az_), raw(drho_), visc(), pairs_per()};
+    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), n_, pass);
+  }
+
+  // The per-particle viscous dt term and pair count of the last pass live in the scratch buffer
+  // (n doubles: floats [0, n), counts [n, 2n)), which the sort uses only between passes.
+  float* visc() { return reinterpret_cast<float*>(raw(scratch_)); }
+  std::uint32_t* pairs_per() { return reinterpret_cast<std::uint32_t*>(raw(scratch_)) + n_; }
+
+  // Both pair passes of a step come here: forces, density rates, the viscous dt term, pairs.
+  void forces() {
+    for (auto* v : {&ax_, &ay_, &az_, &drho_}) v->resize(n_);
+    if (scratch_.size() < n_) scratch_.resize(n_);
+    const bool wendland = prm_.kernel == sph::KernelType::wendland;
+    if (prm_.dim == 2) {
+      if (wendland) pair_pass_with<2>(sph::WendlandKernel::make(2, prm_.h));
+      else pair_pass_with<2>(sph::CubicSplineKernel::make(2, prm_.h));
+    } else {
+      if (wendland) pair_pass_with<3>(sph::WendlandKernel::make(3, prm_.h));
+      else pair_pass_with<3>(sph::CubicSplineKernel::make(3, prm_.h));
+    }
+    std::uint32_t* counts = pairs_per();
+    pairs_ += thrust::reduce(thrust::device, counts, counts + n_, std::uint64_t(0), SumOf{});
+    visc_max_ = thrust::reduce(thrust::device, visc(), visc() + n_, 0.f, MaxOf{});
+  }
+
+  // Seed eq. 10 (as Simulation::compute_dt).
+  double time_step() {
+    if (prm_.fixed_dt > 0) return prm_.fixed_dt;
+    const ForceSquared f2{raw(ax_), raw(ay_), raw(az_), prm_.gravity[0], prm_.gravity[1], prm_.gravity[2]};
+    const float f2max = thrust::transform_reduce(thrust::device, thrust::counting_iterator<Index>(nb_),
+                                                 thrust::counting_iterator<Index>(n_), f2, 0.f, MaxOf{});
+    const float vmax = visc_max_;
+    const double h = prm_.h;
+    const double fmax = std::sqrt(double(f2max));
+    const double dt_f = fmax > 0 ? std::sqrt(h / fmax) : std::numeric_limits<double>::infinity();
+    const double dt_cv = h / (double(prm_.eos.c0) + double(vmax));
+    double dt = prm_.cfl * std::min(dt_f, dt_cv);
+    if (prm_.viscosity == ViscosityType::laminar && prm_.nu > 0) dt = std::min(dt, 0.125 * h * h / double(prm_.nu));
+    return dt;
+  }
+
+  // The guard on dt; false when the step must not be taken.
+  bool accept_dt(double& dt, StepReport& r) {
+    if (dt < prm_.dtmin || !std::isfinite(dt)) {
+      if (prm_.stop_on_dt_below_min || !std::isfinite(dt)) {
+        r.outcome = StepReport::Outcome::dt_below_min;
+        r.dt = dt;
+        return false;
+      }
+      dt = prm_.dtmin;
+      r.clamped = true;
+    }
+    r.dt = dt;
+    return true;
+  }
+
+  void symplectic(StepReport& r) {
+    forces();
+    double dt = time_step();
+    if (!accept_dt(dt, r)) return;
+    x0_ = x_; y0_ = y_; z0_ = z_; vx0_ = vx_; vy0_ = vy_; vz0_ = vz_; rho0_ = rho_;
+    const float g[3] = {prm_.gravity[0], prm_.gravity[1], prm_.gravity[2]};
+    const float rho_ref = prm_.eos.rho0;
+    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), n_,
+                       SymplecticPredict{state(), nb_, dt, float(0.5 * dt), g[0], g[1], g[2], rho_ref});
+    const SpeedSquared v2{raw(vx_), raw(vy_), raw(vz_)};
+    const float vmax = std::sqrt(thrust::transform_reduce(thrust::device, thrust::counting_iterator<Index>(nb_),
+                                                          thrust::counting_iterator<Index>(n_), v2, 0.f, MaxOf{}));
+    // The cell skin must cover the relative motion of two particles over the half step.
+    if (2.0 * 0.5 * dt * double(vmax) > skin_) {
+      thrust::fill(flag_.begin(), flag_.end(), std::uint8_t(keep));
+      sort_fluid(true);
+    }
+    forces();
+    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), n_,
+                       SymplecticCorrect{state(), nb_, dt, float(dt), g[0], g[1], g[2], rho_ref, prm_.dim == 2});
+  }
+
+  void verlet(StepReport& r, std::int64_t steps_done) {
+    forces();
+    double dt = time_step();
+    if (!accept_dt(dt, r)) return;
+    if (!have_history_) { // first step: the previous state is the initial one
+      vx0_ = vx_; vy0_ = vy_; vz0_ = vz_; rho0_ = rho_;
+      have_history_ = true;
+    }
+    const bool euler = prm_.verlet_euler_every > 0 && (steps_done + 1) % prm_.verlet_euler_every == 0;
+    const float g[3] = {prm_.gravity[0], prm_.gravity[1], prm_.gravity[2]};
+    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), n_,
+                       VerletUpdate{state(), nb_, dt, float(dt), float(2.0 * dt), float(0.5 * dt * dt), g[0], g[1],
+                                    g[2], prm_.eos.rho0, euler, prm_.dim == 2});
+  }
+
+  void wrap_and_reflect() {
+    dvec<double>* pos[3] = {&x_, &y_, &z_};
+    dvec<float>* vel[3] = {&vx_, &vy_, &vz_};
+    dvec<float>* vel0[3] = {&vx0_, &vy0_, &vz0_};
+    const bool history = prm_.integrator == IntegratorType::verlet && vx0_.size() == n_;
+    const auto first = thrust::counting_iterator<Index>(nb_);
+    for (int a = 0; a < 3; ++a) {
+      const double lo = grid_.plane_lo[a], hi = grid_.plane_hi[a];
+      if (grid_.periodic[a])
+        thrust::for_each_n(thrust::device, first, n_ - nb_, WrapPeriodic{raw(*pos[a]), lo, hi, hi - lo});
+      if (grid_.mirror_lo[a] || grid_.mirror_hi[a])
+        thrust::for_each_n(thrust::device, first, n_ - nb_,
+                           ReflectAtMirror{raw(*pos[a]), raw(*vel[a]), history ? raw(*vel0[a]) : nullptr,
+                                           grid_.mirror_lo[a], grid_.mirror_hi[a], lo, hi});
+    }
+  }
+
+  // Flags every fluid particle; true when the run must stop.
+  bool flag() {
+    flag_.resize(n_ - nb_);
+    FlagParticle f{raw(x_), raw(y_), raw(z_), raw(vx_), raw(vy_), raw(vz_), raw(rho_), raw(flag_), nb_,
+                   {}, {}, {}, prm_.dim == 3, prm_.stop_on_density_limits, prm_.rho_min, prm_.rho_max};
+    for (int a = 0; a < 3; ++a) {
+      f.lo[a] = grid_.plane_lo[a];
+      f.hi[a] = grid_.plane_hi[a];
+      f.periodic[a] = grid_.periodic[a];
+    }
+    const int bad = thrust::transform_reduce(thrust::device, thrust::counting_iterator<Index>(0),
+                                             thrust::counting_iterator<Index>(n_), f, 0, thrust::plus<int>());
+    return bad > 0;
+  }
+
+  template <class T>
+  void permute(dvec<T>& v) {
+    static_assert(sizeof(T) <= sizeof(double));
+    const Index m = n_ - nb_;
+    if (scratch_.size() < m) scratch_.resize(m);
+    T* tmp = reinterpret_cast<T*>(raw(scratch_));
+    thrust::gather(thrust::device, perm_.begin(), perm_.end(), v.begin() + long(nb_), tmp);
+    thrust::copy(thrust::device, tmp, tmp + m, v.begin() + long(nb_));
+  }
+
+  // Counting order by cell (stable: the order does not depend on the thread count), flagged
+  // particles last and dropped; carry_start also reorders the Symplectic start-of-step state.
+  // Returns the particles dropped.
+  std::size_t sort_fluid(bool carry_start) {
+    const Index m = n_ - nb_;
+    const std::uint32_t ncell = std::uint32_t(grid_.cell_count());
+    key_.resize(m);
+    perm_.resize(m);
+    const CellKey ck{grid_, raw(x_), raw(y_), raw(z_), raw(flag_), nb_, ncell};
+    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), m, WriteKey{ck, raw(key_)});
+    thrust::sequence(thrust::device, perm_.begin(), perm_.end());
+    thrust::stable_sort_by_key(thrust::device, key_.begin(), key_.end(), perm_.begin());
+    for (auto* v : {&x_, &y_, &z_}) permute(*v);
+    for (auto* v : {&vx_, &vy_, &vz_, &rho_}) permute(*v);
+    permute(id_);
+    permute(kind_);
+    if (carry_start && x0_.size() == n_)
+      for (auto* v : {&x0_, &y0_, &z0_}) permute(*v);
+    if ((carry_start || prm_.integrator == IntegratorType::verlet) && vx0_.size() == n_)
+      for (auto* v : {&vx0_, &vy0_, &vz0_, &rho0_}) permute(*v);
+    fluid_begin_.resize(ncell + 1);
+    thrust::lower_bound(thrust::device, key_.begin(), key_.end(), thrust::counting_iterator<std::uint32_t>(0),
+                        thrust::counting_iterator<std::uint32_t>(ncell + 1), fluid_begin_.begin());
+    const Index kept = fluid_begin_[ncell];
+    thrust::copy(thrust::device, key_.begin(), key_.begin() + long(kept), cell_.begin() + long(nb_));
+    if (kept == m) return 0;
+    n_ = nb_ + kept;
+    for (auto* v : {&x_, &y_, &z_}) v->resize(n_);
+    for (auto* v : {&vx_, &vy_, &vz_, &rho_}) v->resize(n_);
+    id_.resize(n_); kind_.resize(n_); cell_.resize(n_);
+    for (auto* v : {&x0_, &y0_, &z0_}) if (v->size() > n_) v->resize(n_);
+    for (auto* v : {&vx0_, &vy0_, &vz0_, &rho0_}) if (v->size() > n_) v->resize(n_);
+    flag_.assign(kept, keep);
+    return m - kept;
+  }
+
+  PhysicsParams prm_;
+  CellGrid grid_;
+  double skin_;
+  std::string name_;
+  Index nb_ = 0, n_ = 0;
+  bool surfaces_ = false, have_history_ = false;
+  std::uint64_t pairs_ = 0;
+  float visc_max_ = 0.f; // max over particles of the last pass's viscous dt term
+  dvec<double> x_, y_, z_, x0_, y0_, z0_;
+  dvec<double> scratch_; // the sort's gather buffer and the pair pass's per-particle reductions
+  dvec<float> vx_, vy_, vz_, rho_, vx0_, vy0_, vz0_, rho0_, nx_, ny_, nz_, d_;
+  dvec<float> ax_, ay_, az_, drho_;
+  dvec<std::uint32_t> id_, cell_, perm_, key_, fluid_begin_, wall_begin_;
+  dvec<std::uint8_t> kind_, flag_;
+};
+
+} // namespace
+
+std::unique_ptr<Engine> make_device_engine(const EngineStart& start, std::string name) {
+  return std::make_unique<DeviceEngine>(start, std::move(name));
+}
+
+} // namespace froude::device::FROUDE_DEVICE_NS
