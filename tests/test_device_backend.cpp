@@ -193,3 +193,28 @@ TEST(DeviceBackend, RefusesBodiesAndOpenBoundaries) {
     }
   }
 }
+
+// A run continued from the state a checkpoint holds (the host copy, its clock and the Verlet
+// history) goes on bit for bit like the uninterrupted one: the device's cell + offset positions
+// survive the round trip through double (docs/running-long-jobs.md).
+TEST(DeviceBackend, ContinuesFromTheHostCopyBitForBit) {
+  for (const char* integrator : {"symplectic", "verlet"}) {
+    SCOPED_TRACE(integrator);
+    BuiltCase b = from_file("cases/dambreak-2d.yaml", {"dp=0.04", std::string("physics.integrator=") + integrator});
+    b.physics.backend = BackendKind::device;
+    Simulation whole(b.physics, b.particles, b.domain);
+    Simulation first(b.physics, b.particles, b.domain);
+    for (int s = 0; s < 60; ++s) whole.step();
+    for (int s = 0; s < 30; ++s) first.step();
+    Simulation second(b.physics, first.particles(), b.domain, first.clock(), first.verlet_history());
+    for (int s = 0; s < 30; ++s) second.step();
+    const ParticleStore& a = whole.particles();
+    const ParticleStore& c = second.particles();
+    ASSERT_EQ(a.size(), c.size());
+    EXPECT_EQ(whole.time(), second.time());
+    EXPECT_EQ(a.x, c.x);
+    EXPECT_EQ(a.z, c.z);
+    EXPECT_EQ(a.vx, c.vx);
+    EXPECT_EQ(a.rho, c.rho);
+  }
+}

@@ -147,6 +147,35 @@ FROUDE_HD void for_each_neighbour_row(const CellGrid& g, int ix, int iy, int iz,
   }
 }
 
+// Calls visit(first, last, image, cell) for each cell around cell (ix, iy, iz) that holds
+// particles (base + begin[...], one cell at a time, unlike the rows above), with the image its
+// particles appear through and the cell's own coordinates: for loops that place each neighbour
+// relative to its cell's corner (the device backend's positions are stored that way).
+template <class Visit>
+FROUDE_HD void for_each_neighbour_cell(const CellGrid& g, int ix, int iy, int iz, const std::uint32_t* begin,
+                                       std::size_t base, Visit&& visit) {
+  const int yr = g.dim == 3 ? 1 : 0;
+  for (int dz = -1; dz <= 1; ++dz) {
+    int z = iz + dz;
+    CellImage im;
+    if (!detail::wrap_cell(g, 2, z, im.shift[2], im.sign[2])) continue;
+    for (int dy = -yr; dy <= yr; ++dy) {
+      int y = iy + dy;
+      if (!detail::wrap_cell(g, 1, y, im.shift[1], im.sign[1])) continue;
+      for (int dx = -1; dx <= 1; ++dx) {
+        int x = ix + dx;
+        if (!detail::wrap_cell(g, 0, x, im.shift[0], im.sign[0])) continue;
+        const std::uint32_t c = g.index(x, y, z);
+        const std::size_t first = base + begin[c], last = base + begin[c + 1];
+        if (first == last) continue;
+        im.mirrored = im.sign[0] < 0 || im.sign[1] < 0 || im.sign[2] < 0;
+        const int cell[3] = {x, y, z};
+        visit(first, last, im, cell);
+      }
+    }
+  }
+}
+
 // Counting sort of one particle range by cell. Reuses its buffers from step to step.
 class CellSorter {
 public:

@@ -43,9 +43,28 @@ struct SumOf {
   FROUDE_HD std::uint64_t operator()(std::uint64_t a, std::uint64_t b) const { return a + b; }
 };
 
+// Positions are stored as float offsets from the corner of the cell the particle was last sorted
+// into (`cell`), as DualSPHysics and GPUSPH keep them: a 5 m tank at dp 0.006 keeps 1e-9 m
+// resolution in 4 bytes, and a pair's separation is a float difference of numbers of cell size.
+// The corner of a cell, in double (y is 0 in 2-D, where every particle has y = 0).
+struct Corners {
+  CellGrid g;
+  FROUDE_HD void of(std::uint32_t c, double o[3]) const {
+    const std::uint32_t nx = std::uint32_t(g.n[0]), ny = std::uint32_t(g.n[1]);
+    o[0] = g.origin[0] + double(c % nx) * g.cell[0];
+    o[1] = g.dim == 3 ? g.origin[1] + double((c / nx) % ny) * g.cell[1] : 0.0;
+    o[2] = g.origin[2] + double(c / (nx * ny)) * g.cell[2];
+  }
+  FROUDE_HD void of_cell(const int ic[3], double o[3]) const {
+    o[0] = g.origin[0] + ic[0] * g.cell[0];
+    o[1] = g.dim == 3 ? g.origin[1] + ic[1] * g.cell[1] : 0.0;
+    o[2] = g.origin[2] + ic[2] * g.cell[2];
+  }
+};
+
 // Read-only view of the particle arrays a pass needs.
 struct Particles {
-  const double *x, *y, *z;
+  const float *x, *y, *z; // offsets from the corner of `cell`
   const float *vx, *vy, *vz, *rho;
   const float *nx, *ny, *nz, *d; // wall surfaces (null without)
   const std::uint32_t* cell;      // per particle: the cell it was sorted into
@@ -67,20 +86,14 @@ struct PairPass {
   float *ax, *ay, *az, *drho, *visc;
   std::uint32_t* pairs;
 
-  // A neighbour's position as the target's cell sees it (false: the image is the particle
-  // itself, on a mirror plane). Only candidates within the support are completed (below), so
-  // the divisions of 1/rho and the pressure are paid per pair, not per candidate.
-  FROUDE_HD bool place(Index b, const CellImage& im, const double o[3], sph::PairParticle& q) const {
-    if (!im.mirrored) {
-      q.x = float(p.x[b] - (o[0] - im.shift[0]));
-      q.y = Dim == 3 ? float(p.y[b] - (o[1] - im.shift[1])) : 0.f;
-      q.z = float(p.z[b] - (o[2] - im.shift[2]));
-      return true;
-    }
-    q.x = float(double(im.sign[0]) * p.x[b] + (im.shift[0] - o[0]));
-    q.y = Dim == 3 ? float(double(im.sign[1]) * p.y[b] + (im.shift[1] - o[1])) : 0.f;
-    q.z = float(double(im.sign[2]) * p.z[b] + (im.shift[2] - o[2]));
-    return !im.is_itself(p.x[b], Dim == 3 ? p.y[b] : 0.0, p.z[b]);
+  // A neighbour's position relative to the target's cell corner: `base` (per neighbour cell: the
+  // image of that cell's corner, less the target's corner) plus its own offset, reflected where
+  // the image is mirrored. False: the image is the particle itself (on a mirror plane).
+  FROUDE_HD bool place(Index b, const CellImage& im, const float base[3], const double cb[3], sph::PairParticle& q) const {
+    q.x = base[0] + im.sign[0] * p.x[b];
+    q.y = Dim == 3 ? base[1] + im.sign[1] * p.y[b] : 0.f;
+    q.z = base[2] + im.sign[2] * p.z[b];
+    return !im.mirrored || !im.is_itself(cb[0] + p.x[b], Dim == 3 ? cb[1] + p.y[b] : 0.0, cb[2] + p.z[b]);
   }
   FROUDE_HD static bool within(const sph::PairParticle& t, const sph::PairParticle& q, float r2max) {
     const float dx = t.x - q.x, dy = Dim == 3 ? t.y - q.y : 0.f, dz = t.z - q.z;
@@ -102,16 +115,22 @@ struct PairPass {
     }
   }
 
+  // The image of neighbour cell `cell` seen from the target's corner `o`, and the cell's corner.
+  FROUDE_HD void cell_base(const int cell[3], const CellImage& im, const double o[3], float base[3], double cb[3]) const {
+    Corners{g}.of_cell(cell, cb);
+    for (int ax3 = 0; ax3 < 3; ++ax3) base[ax3] = float(double(im.sign[ax3]) * cb[ax3] + im.shift[ax3] - o[ax3]);
+  }
+
   FROUDE_HD void operator()(Index a) const {
     const std::uint32_t c = p.cell[a];
     const int rest = int(c / std::uint32_t(g.n[0]));
     const int ic[3] = {int(c % std::uint32_t(g.n[0])), rest % g.n[1], rest / g.n[1]};
-    const double o[3] = {g.origin[0] + ic[0] * g.cell[0], g.origin[1] + ic[1] * g.cell[1],
-                         g.origin[2] + ic[2] * g.cell[2]};
+    double o[3];
+    Corners{g}.of_cell(ic, o);
     sph::PairParticle t;
-    t.x = float(p.x[a] - o[0]);
-    t.y = Dim == 3 ? float(p.y[a] - o[1]) : 0.f;
-    t.z = float(p.z[a] - o[2]);
+    t.x = p.x[a];
+    t.y = Dim == 3 ? p.y[a] : 0.f;
+    t.z = p.z[a];
     t.vx = p.vx[a];
     t.vy = Dim == 3 ? p.vy[a] : 0.f;
     t.vz = p.vz[a];
@@ -122,20 +141,28 @@ struct PairPass {
     const bool fluid_target = a >= nb;
     // Fluid neighbours: the full momentum and continuity for a fluid target, DBC continuity for
     // a wall target.
-    for_each_neighbour_row(g, ic[0], ic[1], ic[2], fluid_begin, nb, [&](Index b0, Index b1, const CellImage& im) {
+    for_each_neighbour_cell(g, ic[0], ic[1], ic[2], fluid_begin, nb,
+                            [&](Index b0, Index b1, const CellImage& im, const int cell[3]) {
+      float base[3];
+      double cb[3];
+      cell_base(cell, im, o, base, cb);
       for (Index b = b0; b < b1; ++b) {
         sph::PairParticle q;
-        if (!place(b, im, o, q) || !within(t, q, k.r2max)) continue;
+        if (!place(b, im, base, cb, q) || !within(t, q, k.r2max)) continue;
         complete(b, im, q);
         if (fluid_target) sph::add_fluid_pair<Dim>(k, kern, t, q, sph::NeighbourModel::fluid, s);
         else sph::add_wall_pair<Dim>(k, kern, t, q, s);
       }
     });
     if (fluid_target && nb > 0) {
-      for_each_neighbour_row(g, ic[0], ic[1], ic[2], wall_begin, 0, [&](Index b0, Index b1, const CellImage& im) {
+      for_each_neighbour_cell(g, ic[0], ic[1], ic[2], wall_begin, 0,
+                              [&](Index b0, Index b1, const CellImage& im, const int cell[3]) {
+        float base[3];
+        double cb[3];
+        cell_base(cell, im, o, base, cb);
         for (Index b = b0; b < b1; ++b) {
           sph::PairParticle q;
-          if (!place(b, im, o, q) || !within(t, q, k.r2max)) continue;
+          if (!place(b, im, base, cb, q) || !within(t, q, k.r2max)) continue;
           complete(b, im, q);
           sph::add_fluid_pair<Dim>(k, kern, t, q, wall_model, s);
         }
@@ -167,9 +194,9 @@ struct SpeedSquared {
 // The arrays the integrators change, and the start-of-step (Symplectic) or previous-step
 // (Verlet) state.
 struct State {
-  double *x, *y, *z;
+  float *x, *y, *z; // offsets from the cell corner (x0: from the same corner)
   float *vx, *vy, *vz, *rho;
-  double *x0, *y0, *z0;
+  float *x0, *y0, *z0;
   float *vx0, *vy0, *vz0, *rho0;
   const float *ax, *ay, *az, *drho;
 };
@@ -185,9 +212,9 @@ struct SymplecticPredict {
       return;
     }
     s.rho[i] = sph::symplectic_predict_value(s.rho0[i], s.drho[i], hdt);
-    s.x[i] = sph::symplectic_predict_position(s.x0[i], s.vx0[i], dt);
-    s.y[i] = sph::symplectic_predict_position(s.y0[i], s.vy0[i], dt);
-    s.z[i] = sph::symplectic_predict_position(s.z0[i], s.vz0[i], dt);
+    s.x[i] = float(sph::symplectic_predict_position(s.x0[i], s.vx0[i], dt));
+    s.y[i] = float(sph::symplectic_predict_position(s.y0[i], s.vy0[i], dt));
+    s.z[i] = float(sph::symplectic_predict_position(s.z0[i], s.vz0[i], dt));
     s.vx[i] = sph::symplectic_predict_value(s.vx0[i], s.ax[i] + gx, hdt);
     s.vy[i] = sph::symplectic_predict_value(s.vy0[i], s.ay[i] + gy, hdt);
     s.vz[i] = sph::symplectic_predict_value(s.vz0[i], s.az[i] + gz, hdt);
@@ -209,9 +236,9 @@ struct SymplecticCorrect {
     const float vx = sph::symplectic_correct_velocity(s.vx0[i], s.ax[i] + gx, fdt);
     const float vy = sph::symplectic_correct_velocity(s.vy0[i], s.ay[i] + gy, fdt);
     const float vz = sph::symplectic_correct_velocity(s.vz0[i], s.az[i] + gz, fdt);
-    s.x[i] = sph::symplectic_correct_position(s.x0[i], s.vx0[i], vx, dt);
-    s.y[i] = two_d ? 0.0 : sph::symplectic_correct_position(s.y0[i], s.vy0[i], vy, dt);
-    s.z[i] = sph::symplectic_correct_position(s.z0[i], s.vz0[i], vz, dt);
+    s.x[i] = float(sph::symplectic_correct_position(s.x0[i], s.vx0[i], vx, dt));
+    s.y[i] = two_d ? 0.f : float(sph::symplectic_correct_position(s.y0[i], s.vy0[i], vy, dt));
+    s.z[i] = float(sph::symplectic_correct_position(s.z0[i], s.vz0[i], vz, dt));
     s.vx[i] = vx;
     s.vy[i] = vy;
     s.vz[i] = vz;
@@ -233,9 +260,9 @@ struct VerletUpdate {
       return;
     }
     const float fx = s.ax[i] + gx, fy = s.ay[i] + gy, fz = s.az[i] + gz;
-    s.x[i] = sph::verlet_position(s.x[i], s.vx[i], fx, dt, hdt2);
-    s.y[i] = two_d ? 0.0 : sph::verlet_position(s.y[i], s.vy[i], fy, dt, hdt2);
-    s.z[i] = sph::verlet_position(s.z[i], s.vz[i], fz, dt, hdt2);
+    s.x[i] = float(sph::verlet_position(s.x[i], s.vx[i], fx, dt, hdt2));
+    s.y[i] = two_d ? 0.f : float(sph::verlet_position(s.y[i], s.vy[i], fy, dt, hdt2));
+    s.z[i] = float(sph::verlet_position(s.z[i], s.vz[i], fz, dt, hdt2));
     const float k = euler ? fdt : dt2;
     const float vx = sph::verlet_value(euler ? s.vx[i] : s.vx0[i], k, fx);
     const float vy = sph::verlet_value(euler ? s.vy[i] : s.vy0[i], k, fy);
@@ -246,23 +273,51 @@ struct VerletUpdate {
   }
 };
 
-// A periodic axis: one shift brings a particle back (it moves far less than a period per step).
+// Periodic axes: one shift brings a particle back (it moves far less than a period per step).
+// A wrapped particle takes the cell it lands in at once, so its offsets stay of cell size (a
+// period's shift stored in a float offset would cost the precision the offsets are for).
 struct WrapPeriodic {
-  double* q;
-  double lo, hi, len;
-  FROUDE_HD void operator()(Index i) const { q[i] += q[i] < lo ? len : (q[i] >= hi ? -len : 0.0); }
+  float *x, *y, *z;
+  std::uint32_t* cell;
+  Corners corners;
+  bool periodic[3];
+  double lo[3], hi[3];
+  FROUDE_HD void operator()(Index i) const {
+    double o[3];
+    corners.of(cell[i], o);
+    double p[3] = {o[0] + x[i], o[1] + y[i], o[2] + z[i]};
+    bool moved = false;
+    for (int a = 0; a < 3; ++a) {
+      if (!periodic[a]) continue;
+      const double len = hi[a] - lo[a];
+      const double shift = p[a] < lo[a] ? len : (p[a] >= hi[a] ? -len : 0.0);
+      moved = moved || shift != 0.0;
+      p[a] += shift;
+    }
+    if (!moved) return;
+    const std::uint32_t c = corners.g.cell_of(p[0], p[1], p[2]);
+    corners.of(c, o);
+    cell[i] = c;
+    x[i] = float(p[0] - o[0]); y[i] = float(p[1] - o[1]); z[i] = float(p[2] - o[2]);
+  }
 };
 
 // A mirror face: fluid that crossed it comes back as its own image (Verlet's previous velocity too).
 struct ReflectAtMirror {
-  double* q;
+  float* q;
   float *v, *v0;
+  const std::uint32_t* cell;
+  Corners corners;
+  int axis;
   bool mlo, mhi;
   double lo, hi;
   FROUDE_HD void operator()(Index i) const {
-    const bool below = mlo && q[i] < lo, above = mhi && q[i] > hi;
+    double o[3];
+    corners.of(cell[i], o);
+    const double x = o[axis] + q[i];
+    const bool below = mlo && x < lo, above = mhi && x > hi;
     if (!below && !above) return;
-    q[i] = below ? 2 * lo - q[i] : 2 * hi - q[i];
+    q[i] = float((below ? 2 * lo - x : 2 * hi - x) - o[axis]);
     v[i] = -v[i];
     if (v0) v0[i] = -v0[i];
   }
@@ -270,7 +325,9 @@ struct ReflectAtMirror {
 
 // The guard: a flag per fluid particle; returns 1 where it must stop the run.
 struct FlagParticle {
-  const double *x, *y, *z;
+  const float *x, *y, *z;
+  const std::uint32_t* cell;
+  Corners corners;
   const float *vx, *vy, *vz, *rho;
   std::uint8_t* flag; // indexed from nb
   Index nb;
@@ -279,11 +336,14 @@ struct FlagParticle {
   float rmin, rmax;
   FROUDE_HD int operator()(Index i) const {
     if (i < nb) return std::isfinite(rho[i]) ? 0 : 1;
+    double o[3];
+    corners.of(cell[i], o);
+    const double px = o[0] + x[i], py = o[1] + y[i], pz = o[2] + z[i];
     const bool finite = std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(z[i]) && std::isfinite(vx[i]) &&
                         std::isfinite(vy[i]) && std::isfinite(vz[i]) && std::isfinite(rho[i]);
-    const bool inside = (periodic[0] || (x[i] >= lo[0] && x[i] <= hi[0])) &&
-                        (periodic[2] || (z[i] >= lo[2] && z[i] <= hi[2])) &&
-                        (!three || periodic[1] || (y[i] >= lo[1] && y[i] <= hi[1]));
+    const bool inside = (periodic[0] || (px >= lo[0] && px <= hi[0])) &&
+                        (periodic[2] || (pz >= lo[2] && pz <= hi[2])) &&
+                        (!three || periodic[1] || (py >= lo[1] && py <= hi[1]));
     const bool rho_ok = rho[i] >= rmin && rho[i] <= rmax;
     const std::uint8_t f = !finite ? non_finite : !rho_ok ? density_limits : !inside ? outside_domain : keep;
     flag[i - nb] = f;
@@ -291,24 +351,73 @@ struct FlagParticle {
   }
 };
 
-// The sort key of a fluid particle: its cell, or one past the last cell when flagged (so the
-// sorted range ends with the particles to drop).
+// The sort key of a fluid particle: the cell its position lies in now, or one past the last cell
+// when flagged (so the sorted range ends with the particles to drop).
 struct CellKey {
-  CellGrid g;
-  const double *x, *y, *z;
+  Corners corners;
+  const float *x, *y, *z;
+  const std::uint32_t* cell;
   const std::uint8_t* flag; // null: none flagged
   Index nb;
   std::uint32_t past_end;
   FROUDE_HD std::uint32_t operator()(Index k) const {
     const Index i = nb + k;
     if (flag && flag[k] != keep) return past_end;
-    return g.cell_of(x[i], y[i], z[i]);
+    double o[3];
+    corners.of(cell[i], o);
+    return corners.g.cell_of(o[0] + x[i], o[1] + y[i], o[2] + z[i]);
   }
 };
 struct WriteKey {
   CellKey key;
   std::uint32_t* out;
   FROUDE_HD void operator()(Index k) const { out[k] = key(k); }
+};
+
+// After the sort: offsets moved from the old cell's corner (cell[i], gathered with the particle)
+// to the new cell's (key[k]), and the start-of-step offsets too when they were carried.
+struct Rebase {
+  Corners corners;
+  float *x, *y, *z, *x0, *y0, *z0; // x0 null: not carried
+  std::uint32_t* cell;
+  const std::uint32_t* key;
+  Index nb;
+  FROUDE_HD void operator()(Index k) const {
+    const Index i = nb + k;
+    double a[3], b[3];
+    corners.of(cell[i], a);
+    corners.of(key[k], b);
+    const double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+    x[i] = float(x[i] + d[0]); y[i] = float(y[i] + d[1]); z[i] = float(z[i] + d[2]);
+    if (x0) { x0[i] = float(x0[i] + d[0]); y0[i] = float(y0[i] + d[1]); z0[i] = float(z0[i] + d[2]); }
+    cell[i] = key[k];
+  }
+};
+
+// Host positions (double) to cell and offset, and back.
+struct ToOffsets {
+  Corners corners;
+  const double *x, *y, *z;
+  float *ox, *oy, *oz;
+  std::uint32_t* cell;
+  FROUDE_HD void operator()(Index i) const {
+    const std::uint32_t c = corners.g.cell_of(x[i], y[i], z[i]);
+    double o[3];
+    corners.of(c, o);
+    cell[i] = c;
+    ox[i] = float(x[i] - o[0]); oy[i] = float(y[i] - o[1]); oz[i] = float(z[i] - o[2]);
+  }
+};
+struct ToPositions {
+  Corners corners;
+  const float *ox, *oy, *oz;
+  const std::uint32_t* cell;
+  double *x, *y, *z;
+  FROUDE_HD void operator()(Index i) const {
+    double o[3];
+    corners.of(cell[i], o);
+    x[i] = o[0] + ox[i]; y[i] = o[1] + oy[i]; z[i] = o[2] + oz[i];
+  }
 };
 
 class DeviceEngine final : public Engine {
@@ -318,7 +427,7 @@ public:
     const ParticleStore& s = *st.store;
     nb_ = s.boundary_count();
     n_ = s.size();
-    upload(x_, s.x); upload(y_, s.y); upload(z_, s.z);
+    upload_positions(s);
     upload(vx_, s.vx); upload(vy_, s.vy); upload(vz_, s.vz); upload(rho_, s.rho);
     upload(id_, s.id); upload(kind_, s.kind);
     surfaces_ = !s.wall_nx.empty() && nb_ > 0 &&
@@ -329,10 +438,7 @@ public:
       have_history_ = true;
     }
     const std::uint32_t ncell = std::uint32_t(grid_.cell_count());
-    cell_.resize(n_);
-    // Walls are fixed (no floating bodies here): their cells and ranges once.
-    const CellKey wkey{grid_, raw(x_), raw(y_), raw(z_), nullptr, 0, ncell};
-    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), nb_, WriteKey{wkey, raw(cell_)});
+    // Walls are fixed (no floating bodies here): their ranges once (the host sorted them by cell).
     wall_begin_.resize(ncell + 1);
     thrust::lower_bound(thrust::device, cell_.begin(), cell_.begin() + long(nb_), thrust::counting_iterator<std::uint32_t>(0),
                         thrust::counting_iterator<std::uint32_t>(ncell + 1), wall_begin_.begin());
@@ -359,13 +465,13 @@ public:
   void download(const HostState& h) override {
     ParticleStore& s = *h.store;
     const std::size_t nb_host = s.boundary_count();
-    down(s.x, x_); down(s.y, y_); down(s.z, z_);
+    positions(x_, y_, z_, s.x, s.y, s.z);
     down(s.vx, vx_); down(s.vy, vy_); down(s.vz, vz_); down(s.rho, rho_);
     down(s.id, id_); down(s.kind, kind_);
     if (nb_host != nb_) s.set_boundary_count(nb_);
     if (h.fluid_cells) down(h.fluid_cells->begin, fluid_begin_);
     if (h.exclude) down(*h.exclude, flag_);
-    if (h.x0 && x0_.size() == n_) { down(*h.x0, x0_); down(*h.y0, y0_); down(*h.z0, z0_); }
+    if (h.x0 && x0_.size() == n_) positions(x0_, y0_, z0_, *h.x0, *h.y0, *h.z0);
     if (h.vx0 && vx0_.size() == n_) { down(*h.vx0, vx0_); down(*h.vy0, vy0_); down(*h.vz0, vz0_); down(*h.rho0, rho0_); }
     if (h.ax && ax_.size() == n_) { down(*h.ax, ax_); down(*h.ay, ay_); down(*h.az, az_); down(*h.drho, drho_); }
   }
@@ -383,6 +489,21 @@ public:
 private:
   template <class T>
   static void upload(dvec<T>& d, const std::vector<T>& h) { d.assign(h.begin(), h.end()); }
+  // Positions cross to the device as double and live there as cell + float offset.
+  void upload_positions(const ParticleStore& s) {
+    dvec<double> x(s.x.begin(), s.x.end()), y(s.y.begin(), s.y.end()), z(s.z.begin(), s.z.end());
+    for (auto* v : {&x_, &y_, &z_}) v->resize(n_);
+    cell_.resize(n_);
+    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), n_,
+                       ToOffsets{Corners{grid_}, raw(x), raw(y), raw(z), raw(x_), raw(y_), raw(z_), raw(cell_)});
+  }
+  void positions(const dvec<float>& ox, const dvec<float>& oy, const dvec<float>& oz, std::vector<double>& hx,
+                 std::vector<double>& hy, std::vector<double>& hz) const {
+    dvec<double> x(n_), y(n_), z(n_);
+    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), n_,
+                       ToPositions{Corners{grid_}, raw(ox), raw(oy), raw(oz), raw(cell_), raw(x), raw(y), raw(z)});
+    down(hx, x); down(hy, y); down(hz, z);
+  }
   template <class T>
   static void down(std::vector<T>& h, const dvec<T>& d) {
     h.resize(d.size());
@@ -502,26 +623,34 @@ private:
   }
 
   void wrap_and_reflect() {
-    dvec<double>* pos[3] = {&x_, &y_, &z_};
+    dvec<float>* pos[3] = {&x_, &y_, &z_};
     dvec<float>* vel[3] = {&vx_, &vy_, &vz_};
     dvec<float>* vel0[3] = {&vx0_, &vy0_, &vz0_};
     const bool history = prm_.integrator == IntegratorType::verlet && vx0_.size() == n_;
     const auto first = thrust::counting_iterator<Index>(nb_);
+    if (grid_.periodic[0] || grid_.periodic[1] || grid_.periodic[2]) {
+      WrapPeriodic w{raw(x_), raw(y_), raw(z_), raw(cell_), Corners{grid_}, {}, {}, {}};
+      for (int a = 0; a < 3; ++a) {
+        w.periodic[a] = grid_.periodic[a];
+        w.lo[a] = grid_.plane_lo[a];
+        w.hi[a] = grid_.plane_hi[a];
+      }
+      thrust::for_each_n(thrust::device, first, n_ - nb_, w);
+    }
     for (int a = 0; a < 3; ++a) {
       const double lo = grid_.plane_lo[a], hi = grid_.plane_hi[a];
-      if (grid_.periodic[a])
-        thrust::for_each_n(thrust::device, first, n_ - nb_, WrapPeriodic{raw(*pos[a]), lo, hi, hi - lo});
       if (grid_.mirror_lo[a] || grid_.mirror_hi[a])
         thrust::for_each_n(thrust::device, first, n_ - nb_,
-                           ReflectAtMirror{raw(*pos[a]), raw(*vel[a]), history ? raw(*vel0[a]) : nullptr,
-                                           grid_.mirror_lo[a], grid_.mirror_hi[a], lo, hi});
+                           ReflectAtMirror{raw(*pos[a]), raw(*vel[a]), history ? raw(*vel0[a]) : nullptr, raw(cell_),
+                                           Corners{grid_}, a, grid_.mirror_lo[a], grid_.mirror_hi[a], lo, hi});
     }
   }
 
   // Flags every fluid particle; true when the run must stop.
   bool flag() {
     flag_.resize(n_ - nb_);
-    FlagParticle f{raw(x_), raw(y_), raw(z_), raw(vx_), raw(vy_), raw(vz_), raw(rho_), raw(flag_), nb_,
+    FlagParticle f{raw(x_), raw(y_), raw(z_), raw(cell_), Corners{grid_}, raw(vx_), raw(vy_), raw(vz_), raw(rho_),
+                   raw(flag_), nb_,
                    {}, {}, {}, prm_.dim == 3, prm_.stop_on_density_limits, prm_.rho_min, prm_.rho_max};
     for (int a = 0; a < 3; ++a) {
       f.lo[a] = grid_.plane_lo[a];
@@ -551,7 +680,7 @@ private:
     const std::uint32_t ncell = std::uint32_t(grid_.cell_count());
     key_.resize(m);
     perm_.resize(m);
-    const CellKey ck{grid_, raw(x_), raw(y_), raw(z_), raw(flag_), nb_, ncell};
+    const CellKey ck{Corners{grid_}, raw(x_), raw(y_), raw(z_), raw(cell_), raw(flag_), nb_, ncell};
     thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), m, WriteKey{ck, raw(key_)});
     thrust::sequence(thrust::device, perm_.begin(), perm_.end());
     thrust::stable_sort_by_key(thrust::device, key_.begin(), key_.end(), perm_.begin());
@@ -559,7 +688,9 @@ private:
     for (auto* v : {&vx_, &vy_, &vz_, &rho_}) permute(*v);
     permute(id_);
     permute(kind_);
-    if (carry_start && x0_.size() == n_)
+    permute(cell_); // the old cells: the offsets are rebased from them below
+    const bool carry_x0 = carry_start && x0_.size() == n_;
+    if (carry_x0)
       for (auto* v : {&x0_, &y0_, &z0_}) permute(*v);
     if ((carry_start || prm_.integrator == IntegratorType::verlet) && vx0_.size() == n_)
       for (auto* v : {&vx0_, &vy0_, &vz0_, &rho0_}) permute(*v);
@@ -567,11 +698,12 @@ private:
     thrust::lower_bound(thrust::device, key_.begin(), key_.end(), thrust::counting_iterator<std::uint32_t>(0),
                         thrust::counting_iterator<std::uint32_t>(ncell + 1), fluid_begin_.begin());
     const Index kept = fluid_begin_[ncell];
-    thrust::copy(thrust::device, key_.begin(), key_.begin() + long(kept), cell_.begin() + long(nb_));
+    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), kept,
+                       Rebase{Corners{grid_}, raw(x_), raw(y_), raw(z_), carry_x0 ? raw(x0_) : nullptr,
+                              carry_x0 ? raw(y0_) : nullptr, carry_x0 ? raw(z0_) : nullptr, raw(cell_), raw(key_), nb_});
     if (kept == m) return 0;
     n_ = nb_ + kept;
-    for (auto* v : {&x_, &y_, &z_}) v->resize(n_);
-    for (auto* v : {&vx_, &vy_, &vz_, &rho_}) v->resize(n_);
+    for (auto* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &rho_}) v->resize(n_);
     id_.resize(n_); kind_.resize(n_); cell_.resize(n_);
     for (auto* v : {&x0_, &y0_, &z0_}) if (v->size() > n_) v->resize(n_);
     for (auto* v : {&vx0_, &vy0_, &vz0_, &rho0_}) if (v->size() > n_) v->resize(n_);
@@ -587,11 +719,12 @@ private:
   bool surfaces_ = false, have_history_ = false;
   std::uint64_t pairs_ = 0;
   float visc_max_ = 0.f; // max over particles of the last pass's viscous dt term
-  dvec<double> x_, y_, z_, x0_, y0_, z0_;
+  dvec<float> x_, y_, z_, x0_, y0_, z0_; // offsets from the corner of cell_ (see Corners)
   dvec<double> scratch_; // the sort's gather buffer and the pair pass's per-particle reductions
   dvec<float> vx_, vy_, vz_, rho_, vx0_, vy0_, vz0_, rho0_, nx_, ny_, nz_, d_;
   dvec<float> ax_, ay_, az_, drho_;
-  dvec<std::uint32_t> id_, cell_, perm_, key_, fluid_begin_, wall_begin_;
+  dvec<std::uint32_t> id_, perm_, key_, fluid_begin_, wall_begin_;
+  dvec<std::uint32_t> cell_; // per particle: the cell it was last sorted into (its offsets' origin)
   dvec<std::uint8_t> kind_, flag_;
 };
 
