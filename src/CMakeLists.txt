@@ -86,6 +86,12 @@ set_source_files_properties(froude/backends/cpu/interactions_avx512.cpp PROPERTI
 set_source_files_properties(froude/backends/device/device_engine_omp.cpp PROPERTIES
   COMPILE_DEFINITIONS "THRUST_DEVICE_SYSTEM=THRUST_DEVICE_SYSTEM_OMP"
   COMPILE_OPTIONS "-isystem;${FROUDE_THRUST_INCLUDE_DIR}") # a system directory: its warnings are not ours
+if(FROUDE_SANITIZE)
+  # Thrust reads a device_reference through a null execution-policy pointer it never dereferences
+  # (thrust/detail/reference.h): UBSan's null check flags that idiom in Thrust's own headers, so
+  # this one check is off for this file (AddressSanitizer and the other UB checks stay on).
+  set_property(SOURCE froude/backends/device/device_engine_omp.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-sanitize=null")
+endif()
 if(FROUDE_HAVE_CUDA)
   add_library(froude_device_cuda OBJECT froude/backends/device/device_engine_cuda.cu)
   target_include_directories(froude_device_cuda PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

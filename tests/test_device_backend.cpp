@@ -19,96 +19,15 @@
 #include "froude/setup/case_reader.hpp"
 #include "froude/setup/input_error.hpp"
 #include "froude/solver/simulation.hpp"
+#include "device_test_support.hpp"
 
 using namespace froude;
+using namespace froude::test;
 
-namespace {
-
-Simulation make(const BuiltCase& b, BackendKind backend) {
-  PhysicsParams prm = b.physics;
-  prm.backend = backend;
-  return Simulation(prm, b.particles, b.domain, b.open_boundaries, nullptr);
-}
-
-struct Difference {
-  double position = 0, velocity = 0, density = 0; // largest difference over scale
-  double time = 0;                                 // relative
-  std::size_t cpu_n = 0, device_n = 0;
-  std::uint64_t cpu_pairs = 0, device_pairs = 0;
-};
-
-Difference compare(const BuiltCase& b, int steps) {
-  Simulation cpu = make(b, BackendKind::cpu), dev = make(b, BackendKind::device);
-  EXPECT_STREQ(dev.backend_name(), "device");
-  for (int s = 0; s < steps; ++s) {
-    cpu.step();
-    dev.step();
-    if (cpu.instability() || dev.instability()) {
-      ADD_FAILURE() << "went unstable at step " << s;
-      return {};
-    }
-  }
-  const ParticleStore& a = cpu.particles();
-  const ParticleStore& d = dev.particles();
-  Difference r;
-  r.cpu_n = a.size();
-  r.device_n = d.size();
-  r.cpu_pairs = cpu.interactions();
-  r.device_pairs = dev.interactions();
-  r.time = std::fabs(dev.time() - cpu.time()) / cpu.time();
-  std::unordered_map<std::uint32_t, std::size_t> at;
-  for (std::size_t i = 0; i < d.size(); ++i) at[d.id[i]] = i;
-  double vmax = 0, drho = 0;
-  const double rho0 = b.physics.eos.rho0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    vmax = std::max(vmax, std::sqrt(double(a.vx[i]) * a.vx[i] + double(a.vy[i]) * a.vy[i] + double(a.vz[i]) * a.vz[i]));
-    drho = std::max(drho, std::fabs(double(a.rho[i]) - rho0));
-  }
-  drho = std::max(drho, 1e-3 * rho0);
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const auto it = at.find(a.id[i]);
-    if (it == at.end()) {
-      ADD_FAILURE() << "particle " << a.id[i] << " missing on the device";
-      continue;
-    }
-    const std::size_t j = it->second;
-    const double dx = std::hypot(a.x[i] - d.x[j], a.y[i] - d.y[j], a.z[i] - d.z[j]);
-    const double dv = std::hypot(double(a.vx[i] - d.vx[j]), double(a.vy[i] - d.vy[j]), double(a.vz[i] - d.vz[j]));
-    r.position = std::max(r.position, dx / b.physics.dp);
-    r.velocity = std::max(r.velocity, dv / vmax);
-    r.density = std::max(r.density, std::fabs(double(a.rho[i]) - double(d.rho[j])) / drho);
-  }
-  return r;
-}
-
-void expect_equivalent(const std::string& what, const BuiltCase& b, int steps = 100) {
-  SCOPED_TRACE(what);
-  const Difference r = compare(b, steps);
-  std::printf("%-40s n %zu: position %.2e dp, velocity %.2e, density %.2e, time %.1e, pairs %+.4f %%\n",
-              what.c_str(), r.cpu_n, r.position, r.velocity, r.density, r.time,
-              100.0 * (double(r.device_pairs) / double(r.cpu_pairs) - 1.0));
-  EXPECT_EQ(r.cpu_n, r.device_n);
-  EXPECT_LT(r.position, 5e-4);
-  EXPECT_LT(r.velocity, 5e-4);
-  EXPECT_LT(r.density, 5e-4);
-  EXPECT_LT(r.time, 5e-4);
-  // Lattice pairs at exactly the support radius go in or out by one rounding (see
-  // test_interaction_paths.cpp): the counts agree within 1 %.
-  EXPECT_NEAR(double(r.device_pairs) / double(r.cpu_pairs), 1.0, 0.01);
-}
-
-BuiltCase from_file(const std::string& rel, const std::vector<std::string>& overrides = {}) {
-  return build_case(read_case(std::string(FROUDE_SOURCE_DIR) + "/" + rel, overrides));
-}
-
-BuiltCase from_text(const std::string& yaml) { return build_case(parse_case(yaml, "inline.yaml", {})); }
-
-} // namespace
-
-// DBC walls, artificial viscosity, Fourtakas diffusion, Symplectic: the 2-D and 3-D dam breaks.
-TEST(DeviceBackend, DamBreaksMatchTheCpuBackend) {
+// DBC walls, artificial viscosity, Fourtakas diffusion, Symplectic: the 2-D dam break (3-D in
+// test_device_backend_3d.cpp).
+TEST(DeviceBackend, DamBreakMatchesTheCpuBackend) {
   expect_equivalent("dam break 2-D", from_file("cases/dambreak-2d.yaml", {"dp=0.02"}));
-  expect_equivalent("dam break 3-D", from_file("cases/dambreak-3d.yaml", {"dp=0.05"}));
 }
 
 // Verlet with its Euler step, the cubic spline, Molteni-Colagrossi diffusion with walls.
@@ -125,8 +44,8 @@ TEST(DeviceBackend, LaminarMorrisPeriodicMatchesTheCpuBackend) {
   expect_equivalent("poiseuille 2-D (laminar, morris, periodic)", from_file("cases/poiseuille-2d.yaml"));
 }
 
-// A mirror plane (symmetry) and the normal-only wall viscosity, 2-D and 3-D.
-TEST(DeviceBackend, MirrorPlanesMatchTheCpuBackend) {
+// A mirror plane (symmetry) and the normal-only wall viscosity (3-D: test_device_backend_3d.cpp).
+TEST(DeviceBackend, MirrorPlaneMatchesTheCpuBackend) {
   expect_equivalent("mirror xmin 2-D, normal wall viscosity", from_text(R"(dimensions: 2
 dp: 0.02
 domain: {min: [0, -0.1], max: [0.5, 0.5]}
@@ -135,14 +54,6 @@ physics: {wall_viscosity: normal}
 geometry:
   - wall: {min: [-0.3, 0], max: [0.4, 0.5], faces: [bottom, right], layers: 3}
   - fluid: {min: [-0.3, 0], max: [0.4, 0.24]}
-)"));
-  expect_equivalent("mirror ymin 3-D", from_text(R"(dimensions: 3
-dp: 0.025
-domain: {min: [0, 0, -0.1], max: [0.4, 0.2, 0.4]}
-symmetry: [ymin]
-geometry:
-  - wall: {min: [0, -0.2, 0], max: [0.4, 0.2, 0.4], faces: [bottom, left, front], layers: 3}
-  - fluid: {min: [0, -0.2, 0], max: [0.4, 0.2, 0.2]}
 )"));
 }
 
