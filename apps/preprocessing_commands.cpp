@@ -11,7 +11,7 @@
 #include "froude/geometry/mesh_validation.hpp"
 #include "froude/io/summary_json.hpp"
 #include "froude/io/vtp_writer.hpp"
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 #include "froude/towtank/hydrostatics.hpp"
 #include "froude/towtank/planing_hulls.hpp"
 

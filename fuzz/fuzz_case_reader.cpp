@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 #include "fuzz_inputs.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -19,9 +19,9 @@ add_library(froude_core
   froude/solver/floating_bodies.cpp
   froude/solver/body_output.cpp
   froude/solver/body_loads.cpp
-  froude/solver/run_loop.cpp
-  froude/solver/run_output.cpp
-  froude/solver/checkpoint.cpp
+  froude/run/run_loop.cpp
+  froude/run/run_output.cpp
+  froude/run/checkpoint.cpp
   froude/setup/yaml_fields.cpp
   froude/setup/case_reader.cpp
   froude/setup/mesh_item_reader.cpp

@@ -17,7 +17,7 @@
 
 #include "froude/setup/case_builder.hpp"
 #include "froude/setup/case_reader.hpp"
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 #include "froude/solver/simulation.hpp"
 #include "device_test_support.hpp"
 

@@ -16,7 +16,7 @@
 
 #include "froude/gauges/free_surface.hpp"
 #include "froude/io/vtp_reader.hpp"
-#include "froude/solver/run_loop.hpp"
+#include "froude/run/run_loop.hpp"
 #include "test_support.hpp"
 
 using namespace froude;

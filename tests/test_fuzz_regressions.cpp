@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "../fuzz/fuzz_inputs.hpp"
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 #include "process.hpp"
 #include "test_support.hpp"
 

@@ -12,7 +12,7 @@
 #include "froude/geometry/mesh_clip.hpp"
 #include "froude/geometry/mesh_transform.hpp"
 #include "froude/geometry/mesh_validation.hpp"
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 #include "froude/towtank/hydrostatics.hpp"
 #include "froude/towtank/planing_hulls.hpp"
 #include "mesh_shapes.hpp"

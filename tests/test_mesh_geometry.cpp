@@ -16,7 +16,7 @@
 #include "froude/geometry/mesh_validation.hpp"
 #include "froude/setup/case_builder.hpp"
 #include "froude/setup/case_reader.hpp"
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 #include "mesh_shapes.hpp"
 #include "test_support.hpp"
 

@@ -11,7 +11,7 @@
 #include "froude/boundaries/corrected_interpolation.hpp"
 #include "froude/boundaries/open_boundary.hpp"
 #include "froude/gauges/gauges.hpp"
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 #include "test_support.hpp"
 
 using namespace froude;

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 #include "test_support.hpp"
 
 using namespace froude;

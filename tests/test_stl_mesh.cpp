@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "froude/geometry/stl_mesh.hpp"
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 #include "process.hpp"
 #include "test_support.hpp"
 

@@ -19,7 +19,7 @@
 
 #include "froude/gauges/gauges.hpp"
 #include "froude/setup/body_builder.hpp"
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 #include "froude/solver/body_loads.hpp"
 #include "test_support.hpp"
 

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <limits>
 
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 #include "froude/towtank/planing_hulls.hpp"
 #include "froude/towtank/tank_case.hpp"
 #include "froude/towtank/tow_analysis.hpp"

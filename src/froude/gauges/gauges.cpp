@@ -158,23 +158,23 @@ double surge_front(const Simulation& sim, double z_floor, double band, double ma
   return front;
 }
 
-std::vector<std::unique_ptr<Gauge>> make_gauges(const CaseConfig& c, const BuiltCase& b) {
+std::vector<std::unique_ptr<Gauge>> make_gauges(const std::vector<GaugeSpec>& specs, const GaugeFrame& f) {
   std::vector<std::unique_ptr<Gauge>> out;
-  for (const auto& g : c.gauges) {
+  for (const auto& g : specs) {
     switch (g.kind) {
     case GaugeKind::pressure:
-      out.push_back(std::make_unique<PressureGauge>(g, c.dp));
+      out.push_back(std::make_unique<PressureGauge>(g, f.dp));
       break;
     case GaugeKind::level: {
-      const double z0 = g.z_min_set ? g.z_min : b.fluid.z_floor;
-      const double z1 = g.z_max_set ? g.z_max : b.domain.hi[2];
-      const double sp = g.spacing > 0 ? g.spacing : 0.5 * c.dp;
+      const double z0 = g.z_min_set ? g.z_min : f.fluid_z_floor;
+      const double z1 = g.z_max_set ? g.z_max : f.domain_top;
+      const double sp = g.spacing > 0 ? g.spacing : 0.5 * f.dp;
       out.push_back(std::make_unique<LevelGauge>(g, z0, z1, sp));
       break;
     }
     case GaugeKind::front:
-      out.push_back(std::make_unique<FrontGauge>(g, g.x_origin_set ? g.x_origin : b.fluid.x_min,
-                                                 b.fluid.z_floor, 0.5 * b.fluid.height(), 3.0 * c.dp));
+      out.push_back(std::make_unique<FrontGauge>(g, g.x_origin_set ? g.x_origin : f.fluid_x_min, f.fluid_z_floor,
+                                                 0.5 * f.fluid_height, 3.0 * f.dp));
       break;
     case GaugeKind::max_velocity:
       out.push_back(std::make_unique<MaxVelocityGauge>(g));

@@ -5,8 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "froude/setup/case_builder.hpp"
-#include "froude/setup/case_config.hpp"
+#include "froude/gauges/gauge_spec.hpp"
 #include "froude/solver/simulation.hpp"
 
 namespace froude {
@@ -26,7 +25,7 @@ private:
   double interval_;
 };
 
-std::vector<std::unique_ptr<Gauge>> make_gauges(const CaseConfig& c, const BuiltCase& b);
+std::vector<std::unique_ptr<Gauge>> make_gauges(const std::vector<GaugeSpec>& specs, const GaugeFrame& f);
 
 // The fluid particles and the neighbour structure they are sorted into: what point sampling
 // needs (a Simulation, or the open boundaries in the middle of a step).

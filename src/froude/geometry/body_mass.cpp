@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 
 namespace froude {
 

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 
 namespace froude {
 namespace {

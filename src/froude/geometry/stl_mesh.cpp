@@ -9,7 +9,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 
 namespace froude {
 namespace {

@@ -1,7 +1,7 @@
 #pragma once
 // Flat HDF5 files of named one-dimensional arrays and texts ("group/name" creates the groups),
 // with a running checksum over every field in the order written. The checkpoint uses one field
-// list for writing and reading (see solver/checkpoint.cpp), so both see the same order.
+// list for writing and reading (see run/checkpoint.cpp), so both see the same order.
 #include <cstdint>
 #include <stdexcept>
 #include <string>

@@ -8,7 +8,7 @@
 #include "froude/geometry/body_mass.hpp"
 #include "froude/geometry/mesh_clip.hpp"
 #include "froude/geometry/surface_samples.hpp"
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 
 namespace froude {
 namespace {

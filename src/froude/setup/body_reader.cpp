@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "froude/bodies/multibody.hpp"
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 #include "froude/setup/mesh_item_reader.hpp"
 
 namespace froude {

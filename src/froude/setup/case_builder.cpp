@@ -8,7 +8,7 @@
 
 #include "froude/setup/body_builder.hpp"
 #include "froude/setup/particle_generator.hpp"
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 #include "froude/setup/symmetry_check.hpp"
 
 namespace froude {

@@ -10,6 +10,7 @@
 #include "froude/geometry/stl_mesh.hpp"
 
 #include "froude/sph/physics_params.hpp"
+#include "froude/gauges/gauge_spec.hpp"
 #include "froude/solver/simulation.hpp"
 
 namespace froude {
@@ -36,23 +37,6 @@ struct GeometryItem {
   MeshFill fill = MeshFill::surface; // obstacle mesh: surface layers or the whole solid
   int body = -1;            // obstacle: the floating body it makes (index in CaseConfig::bodies)
   double velocity[3] = {0, 0, 0}; // fluid: initial velocity; wall / obstacle: surface velocity
-};
-
-enum class GaugeKind { pressure, level, front, max_velocity, velocity };
-
-struct GaugeSpec {
-  std::string name;
-  GaugeKind kind = GaugeKind::pressure;
-  double point[3] = {0, 0, 0};  // pressure, velocity: sample point; level: x (and y) of the vertical line
-  double normal[3] = {0, 0, 0}; // pressure: unit normal into the fluid when the point is on a wall
-  double offset = -1;           // pressure: distance along normal (m); < 0 means dp
-  double z_min = 0, z_max = 0;  // level: extent of the line (derived when not given)
-  bool z_min_set = false, z_max_set = false;
-  double spacing = -1;          // level: sample spacing (m); < 0 means dp / 2
-  double x_origin = 0;          // front: reported x is measured from here
-  bool x_origin_set = false;
-  int component = 0;            // velocity: 0, 1, 2 for x, y, z
-  double interval = 0;          // sampling interval (s); 0 = every step
 };
 
 enum class Lattice { centred, nodes };

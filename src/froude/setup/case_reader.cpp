@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 #include "froude/setup/body_reader.hpp"
 #include "froude/setup/mesh_item_reader.hpp"
 #include "froude/setup/yaml_fields.hpp"

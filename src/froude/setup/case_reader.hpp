@@ -7,7 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "froude/setup/case_config.hpp"
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 
 namespace froude {
 

@@ -12,7 +12,7 @@
 
 #include "froude/geometry/box_mesh.hpp"
 #include "froude/geometry/mesh_solid.hpp"
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 
 namespace froude {
 namespace {

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 
 namespace froude {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 
 namespace froude {
 

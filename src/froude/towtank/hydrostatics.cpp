@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "froude/geometry/mesh_clip.hpp"
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 
 namespace froude {
 namespace {

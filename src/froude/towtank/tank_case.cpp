@@ -7,7 +7,7 @@
 #include <limits>
 #include <utility>
 
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 
 namespace froude {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "froude/geometry/mesh_transform.hpp"
 #include "froude/geometry/mesh_validation.hpp"
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 
 namespace froude {
 namespace {

@@ -18,8 +18,8 @@
 #include "froude/io/progress.hpp"
 #include "froude/setup/case_builder.hpp"
 #include "froude/setup/case_reader.hpp"
-#include "froude/setup/input_error.hpp"
-#include "froude/solver/run_loop.hpp"
+#include "froude/io/input_error.hpp"
+#include "froude/run/run_loop.hpp"
 #include "froude/towtank/plot_script.hpp"
 #include "froude/towtank/tow_report.hpp"
 

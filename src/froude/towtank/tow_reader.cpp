@@ -6,7 +6,7 @@
 
 #include "froude/io/atomic_file.hpp"
 #include "froude/setup/case_reader.hpp"
-#include "froude/setup/input_error.hpp"
+#include "froude/io/input_error.hpp"
 #include "froude/setup/yaml_fields.hpp"
 #include "froude/towtank/tow_config.hpp"
 

@@ -1,4 +1,4 @@
-#include "froude/solver/run_output.hpp"
+#include "froude/run/run_output.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/sinks/basic_file_sink.h>

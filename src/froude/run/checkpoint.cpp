@@ -1,4 +1,4 @@
-#include "froude/solver/checkpoint.hpp"
+#include "froude/run/checkpoint.hpp"
 
 #include <fmt/format.h>
 

@@ -12,7 +12,7 @@
 #include "froude/gauges/gauges.hpp"
 #include "froude/io/csv_series.hpp"
 #include "froude/io/vtp_writer.hpp"
-#include "froude/solver/checkpoint.hpp"
+#include "froude/run/checkpoint.hpp"
 #include "froude/solver/simulation.hpp"
 
 namespace froude {

@@ -1,4 +1,4 @@
-#include "froude/solver/run_loop.hpp"
+#include "froude/run/run_loop.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -14,8 +14,8 @@
 #include "froude/solver/body_loads.hpp"
 #include "froude/solver/body_output.hpp"
 #include "froude/setup/case_builder.hpp"
-#include "froude/setup/input_error.hpp"
-#include "froude/solver/run_output.hpp"
+#include "froude/io/input_error.hpp"
+#include "froude/run/run_output.hpp"
 #include "froude/solver/simulation.hpp"
 
 namespace froude {
@@ -104,7 +104,7 @@ void Runner::start() {
   if (o_.threads > 0) omp_set_num_threads(o_.threads);
   BuiltCase built = build_case(c_); // may throw InputError: nothing is written yet
   physics_ = built.physics;
-  gauges_ = make_gauges(c_, built);
+  gauges_ = make_gauges(c_.gauges, {c_.dp, built.fluid.x_min, built.fluid.z_floor, built.fluid.height(), built.domain.hi[2]});
   checkpoint_every_ = o_.checkpoint_every >= 0 ? o_.checkpoint_every : c_.checkpoints.every;
   std::vector<std::string> warnings;
   std::optional<CheckpointData> ck;

@@ -10,7 +10,7 @@
 
 #include "froude/io/summary_json.hpp"
 #include "froude/setup/case_config.hpp"
-#include "froude/solver/checkpoint.hpp"
+#include "froude/run/checkpoint.hpp"
 
 namespace froude {
 
