@@ -139,6 +139,26 @@ struct PairPass {
     return d2 < k.r2max;
   }
 
+  // Calls add(q) for every particle of the range set (`begin`, offset `base`) within the support
+  // of target t (in the cell ic with corner o), as the target's cell sees it.
+  template <class Add>
+  FROUDE_HD void for_each_pair(const int ic[3], const double o[3], const sph::PairParticle& t,
+                               const std::uint32_t* begin, Index base, Add&& add) const {
+    for_each_neighbour_cell(g, ic[0], ic[1], ic[2], begin, base,
+                            [&](Index b0, Index b1, const CellImage& im, const int cell[3]) {
+      float corner[3];
+      double cb[3];
+      cell_base(cell, im, o, corner, cb);
+      if (!in_reach(t, corner, im)) return;
+      for (Index b = b0; b < b1; ++b) {
+        sph::PairParticle q;
+        if (!place(b, im, corner, cb, q) || !within(t, q, k.r2max)) continue;
+        complete(b, im, q);
+        add(q);
+      }
+    });
+  }
+
   FROUDE_HD void operator()(Index a) const {
     const std::uint32_t c = p.cell[a];
     const int rest = int(c / std::uint32_t(g.n[0]));
@@ -159,35 +179,13 @@ struct PairPass {
     const bool fluid_target = a >= nb;
     // Fluid neighbours: the full momentum and continuity for a fluid target, DBC continuity for
     // a wall target.
-    for_each_neighbour_cell(g, ic[0], ic[1], ic[2], fluid_begin, nb,
-                            [&](Index b0, Index b1, const CellImage& im, const int cell[3]) {
-      float base[3];
-      double cb[3];
-      cell_base(cell, im, o, base, cb);
-      if (!in_reach(t, base, im)) return;
-      for (Index b = b0; b < b1; ++b) {
-        sph::PairParticle q;
-        if (!place(b, im, base, cb, q) || !within(t, q, k.r2max)) continue;
-        complete(b, im, q);
-        if (fluid_target) sph::add_fluid_pair<Dim>(k, kern, t, q, sph::NeighbourModel::fluid, s);
-        else sph::add_wall_pair<Dim>(k, kern, t, q, s);
-      }
+    for_each_pair(ic, o, t, fluid_begin, nb, [&](const sph::PairParticle& q) {
+      if (fluid_target) sph::add_fluid_pair<Dim>(k, kern, t, q, sph::NeighbourModel::fluid, s);
+      else sph::add_wall_pair<Dim>(k, kern, t, q, s);
     });
-    if (fluid_target && nb > 0) {
-      for_each_neighbour_cell(g, ic[0], ic[1], ic[2], wall_begin, 0,
-                              [&](Index b0, Index b1, const CellImage& im, const int cell[3]) {
-        float base[3];
-        double cb[3];
-        cell_base(cell, im, o, base, cb);
-        if (!in_reach(t, base, im)) return;
-        for (Index b = b0; b < b1; ++b) {
-          sph::PairParticle q;
-          if (!place(b, im, base, cb, q) || !within(t, q, k.r2max)) continue;
-          complete(b, im, q);
-          sph::add_fluid_pair<Dim>(k, kern, t, q, wall_model, s);
-        }
-      });
-    }
+    if (fluid_target && nb > 0)
+      for_each_pair(ic, o, t, wall_begin, 0,
+                    [&](const sph::PairParticle& q) { sph::add_fluid_pair<Dim>(k, kern, t, q, wall_model, s); });
     ax[a] = fluid_target ? s.ax : 0.f;
     ay[a] = fluid_target ? s.ay : 0.f;
     az[a] = fluid_target ? s.az : 0.f;
