@@ -33,6 +33,17 @@ find_package(DART 6 REQUIRED CONFIG)
 # The device backend (src/froude/backends/device/) is one Thrust source compiled twice: with g++ on
 # Thrust's OpenMP device system (always, when Thrust's headers are found: CUDA's CCCL or Debian's
 # libthrust-dev) and with nvcc for CUDA GPUs (when nvcc is found and FROUDE_CUDA is on).
+# MPI: partitioned runs over many ranks (mpirun -np N froude run ...), on when MPI is found.
+option(FROUDE_MPI "Build with MPI for partitioned runs when MPI is found" ON)
+set(FROUDE_HAVE_MPI OFF)
+if(FROUDE_MPI)
+  find_package(MPI QUIET COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(FROUDE_HAVE_MPI ON)
+  endif()
+endif()
+message(STATUS "froude: MPI ${FROUDE_HAVE_MPI}")
+
 option(FROUDE_CUDA "Build the device backend for CUDA GPUs when nvcc is found" ON)
 find_package(CUDAToolkit QUIET)
 set(_froude_cccl "")

@@ -19,6 +19,11 @@ add_library(froude_core
   froude/solver/floating_bodies.cpp
   froude/solver/body_output.cpp
   froude/solver/body_loads.cpp
+  froude/parallel/slabs.cpp
+  froude/parallel/particle_records.cpp
+  froude/parallel/slab_link.cpp
+  froude/parallel/partition.cpp
+  froude/parallel/partitioned_simulation.cpp
   froude/run/run_loop.cpp
   froude/run/run_output.cpp
   froude/run/checkpoint.cpp
@@ -91,6 +96,12 @@ if(FROUDE_SANITIZE)
   # (thrust/detail/reference.h): UBSan's null check flags that idiom in Thrust's own headers, so
   # this one check is off for this file (AddressSanitizer and the other UB checks stay on).
   set_property(SOURCE froude/backends/device/device_engine_omp.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-sanitize=null")
+endif()
+if(FROUDE_HAVE_MPI)
+  target_sources(froude_core PRIVATE froude/parallel/mpi_comm.cpp)
+  target_link_libraries(froude_core PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(froude_core PRIVATE froude/parallel/no_mpi_comm.cpp)
 endif()
 if(FROUDE_HAVE_CUDA)
   add_library(froude_device_cuda OBJECT froude/backends/device/device_engine_cuda.cu)

@@ -56,6 +56,20 @@ add_dependencies(test_floating_bodies froude)
 add_test(NAME bench_smoke COMMAND froude bench ${PROJECT_SOURCE_DIR}/cases/bench/dambreak-2d-dsph.yaml --steps 5)
 set_tests_properties(bench_smoke PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "particle-steps/s")
 
+# Partitioned runs (issue 17): one executable run under mpirun on 1, 2 and 3 ranks (more ranks
+# than cores: --oversubscribe; as root: --allow-run-as-root). One OpenMP thread per rank.
+if(FROUDE_HAVE_MPI)
+  add_executable(test_partitioned test_partitioned.cpp)
+  target_link_libraries(test_partitioned PRIVATE froude_test_support froude_warnings)
+  find_program(FROUDE_MPIEXEC NAMES mpiexec mpirun REQUIRED)
+  foreach(np 1 2 3)
+    add_test(NAME partitioned_np${np}
+             COMMAND ${FROUDE_MPIEXEC} -np ${np} --oversubscribe --allow-run-as-root --bind-to none
+                     -x OMP_NUM_THREADS=1 $<TARGET_FILE:test_partitioned>)
+    set_tests_properties(partitioned_np${np} PROPERTIES LABELS "unit;mpi" PROCESSORS 2)
+  endforeach()
+endif()
+
 froude_test(test_tow unit test_tow.cpp)
 # The tow chain on a tiny tow (issue 13): runs the CLI.
 froude_test(test_tow_chain integration test_tow_chain.cpp)

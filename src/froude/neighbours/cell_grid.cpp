@@ -40,8 +40,26 @@ CellGrid CellGrid::make(int dim, const double lo[3], const double hi[3], double 
   return g;
 }
 
+// Insertion sort of each cell's slice of the permutation by id: the slices are short and, from one
+// step to the next, nearly in order already (only the particles that changed cell move), so this
+// costs about one pass.
+void CellSorter::order_cells_by_id(const CellRanges& ranges, std::size_t ncell, const std::uint32_t* ids) {
+  std::uint32_t* perm = perm_.data();
+#pragma omp parallel for schedule(static, 256)
+  for (std::size_t c = 0; c < ncell; ++c) {
+    const std::uint32_t b = ranges.begin[c], e = ranges.begin[c + 1];
+    for (std::uint32_t k = b + 1; k < e; ++k) {
+      const std::uint32_t v = perm[k], key = ids[v];
+      std::uint32_t j = k;
+      for (; j > b && ids[perm[j - 1]] > key; --j) perm[j] = perm[j - 1];
+      perm[j] = v;
+    }
+  }
+}
+
 std::size_t CellSorter::sort(const CellGrid& grid, const double* x, const double* y, const double* z,
-                             std::size_t n, const std::uint8_t* excluded, CellRanges& ranges) {
+                             std::size_t n, const std::uint8_t* excluded, CellRanges& ranges,
+                             const std::uint32_t* ids) {
   const std::size_t ncell = grid.cell_count();
   cell_.resize(n);
   perm_.resize(n);
@@ -56,6 +74,7 @@ std::size_t CellSorter::sort(const CellGrid& grid, const double* x, const double
   for (std::size_t c = 0; c <= ncell; ++c) ranges.begin[c + 1] += ranges.begin[c];
   next_.assign(ranges.begin.begin(), ranges.begin.end() - 1);
   for (std::size_t i = 0; i < n; ++i) perm_[next_[cell_[i]]++] = std::uint32_t(i);
+  if (ids) order_cells_by_id(ranges, ncell, ids);
   return ranges.begin[ncell];
 }
 

@@ -182,13 +182,18 @@ public:
   // Computes the cell of each of the n particles, the permutation that sorts them (stable, so the
   // result does not depend on the thread count) and the cell ranges. Particles flagged in
   // `excluded` (may be null) go after all cells, so truncating the range drops them.
-  // Returns the number of particles kept.
+  // Returns the number of particles kept. With `ids`, the particles of each cell are in id order
+  // rather than in their previous order: the order then depends only on where the particles are,
+  // never on their history, so a sub-domain of a partitioned run holds each cell exactly as the
+  // whole domain does (and its sums over neighbours come out bit for bit the same).
   std::size_t sort(const CellGrid& grid, const double* x, const double* y, const double* z,
-                   std::size_t n, const std::uint8_t* excluded, CellRanges& ranges);
+                   std::size_t n, const std::uint8_t* excluded, CellRanges& ranges,
+                   const std::uint32_t* ids = nullptr);
 
   std::span<const std::uint32_t> permutation() const { return perm_; }
 
 private:
+  void order_cells_by_id(const CellRanges& ranges, std::size_t ncell, const std::uint32_t* ids);
   std::vector<std::uint32_t> cell_;
   std::vector<std::uint32_t> perm_;
   std::vector<std::uint32_t> next_;

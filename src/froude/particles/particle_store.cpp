@@ -45,6 +45,7 @@ void ParticleStore::permute(std::size_t begin, std::span<const std::uint32_t> pe
   gather_range(vy, begin, perm, scratch); gather_range(vz, begin, perm, scratch);
   gather_range(rho, begin, perm, scratch); gather_range(id, begin, perm, scratch);
   gather_range(kind, begin, perm, scratch);
+  if (!ghost.empty()) gather_range(ghost, begin, perm, scratch);
   if (!wall_nx.empty() && begin + perm.size() <= n_boundary_)
     for (auto* v : {&wall_nx, &wall_ny, &wall_nz, &wall_dist}) gather_range(*v, begin, perm, scratch);
   if (!body.empty() && begin + perm.size() <= n_boundary_) {
@@ -59,16 +60,19 @@ void ParticleStore::truncate_fluid(std::size_t count) {
   for (auto* v : {&vx, &vy, &vz, &rho}) v->resize(w);
   id.resize(w);
   kind.resize(w);
+  if (!ghost.empty()) ghost.resize(w);
 }
 
 std::size_t ParticleStore::bytes_per_particle() const {
-  return 3 * sizeof(double) + 4 * sizeof(float) + sizeof(std::uint32_t) + sizeof(std::uint8_t);
+  return 3 * sizeof(double) + 4 * sizeof(float) + sizeof(std::uint32_t) + sizeof(std::uint8_t) +
+         (ghost.empty() ? 0 : sizeof(std::uint8_t));
 }
 
 void ParticleStore::set_boundary_count(std::size_t nb) {
   const std::size_t n = x.size();
   for (std::size_t len : {y.size(), z.size(), vx.size(), vy.size(), vz.size(), rho.size(), id.size(), kind.size()})
     if (len != n) throw std::invalid_argument("particle arrays differ in length");
+  if (!ghost.empty() && ghost.size() != n) throw std::invalid_argument("particle arrays differ in length");
   if (nb > n) throw std::invalid_argument("boundary count exceeds the particle count");
   for (std::size_t len : {wall_nx.size(), wall_ny.size(), wall_nz.size(), wall_dist.size()})
     if (len != 0 && len != nb) throw std::invalid_argument("wall surface arrays differ from the boundary count");

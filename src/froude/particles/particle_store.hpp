@@ -82,6 +82,10 @@ public:
   std::vector<std::uint16_t> body;
   std::vector<double> body_lx, body_ly, body_lz;
   bool has_bodies() const { return !body.empty(); }
+  // Per particle when the store is one sub-domain of a partitioned run (else empty): 1 for a copy
+  // of a particle another sub-domain owns (a ghost: a neighbour here, integrated by its owner).
+  std::vector<std::uint8_t> ghost;
+  bool is_ghost(std::size_t i) const { return !ghost.empty() && ghost[i] != 0; }
 
 private:
   std::size_t n_boundary_ = 0;

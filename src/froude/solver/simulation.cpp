@@ -21,7 +21,10 @@ double seconds_since(Clock::time_point t0) {
 
 // Why a fluid particle is flagged after a step (exclude_); any non-zero value takes it out of the
 // neighbour structure, and the two last ones stop the run when the guard says so.
-enum Flag : std::uint8_t { keep = 0, outside_domain = 1, density_limits = 2, non_finite = 3, open_boundary = 4 };
+// handed_off: a ghost, or a particle now owned by another sub-domain (not counted as excluded).
+enum Flag : std::uint8_t {
+  keep = 0, outside_domain = 1, density_limits = 2, non_finite = 3, open_boundary = 4, handed_off = 5
+};
 
 } // namespace
 
@@ -39,8 +42,13 @@ Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Doma
 
 Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Domain& domain,
                        const SimulationClock& clock_in, VerletHistory history, std::vector<OpenBoundarySpec> zones,
-                       const BodySystemSpec* bodies, const std::vector<double>& body_state)
-    : prm_(prm), store_(std::move(store)), domain_(domain), isa_(cpu::detect_isa()) {
+                       const BodySystemSpec* bodies, const std::vector<double>& body_state, SubdomainLink* link)
+    : prm_(prm), store_(std::move(store)), domain_(domain), isa_(cpu::detect_isa()), link_(link) {
+  if (link_ && ((bodies && !bodies->bodies.empty()) || !zones.empty() || prm_.backend == BackendKind::device))
+    throw std::invalid_argument("a partitioned run does not take floating bodies, open boundaries or the device "
+                                "backend yet");
+  if (link_ && store_.ghost.size() != store_.size())
+    throw std::invalid_argument("a sub-domain's store must mark its ghosts");
   const bool fresh = clock_in.steps == 0 && clock_in.open_boundaries.next_id == 0;
   const SimulationClock clock = fresh ? fresh_clock(store_) : clock_in;
   if (store_.has_bodies() != (bodies != nullptr && !bodies->bodies.empty()))
@@ -76,6 +84,7 @@ Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Doma
   sort_walls();
   flag_excluded();
   sort_fluid();
+  if (link_) link_->sorted(store_);
   // Buffer values consistent with the fluid from the start (recomputing them on resume gives the
   // values they had: the same fluid state).
   if (!zones_.empty()) zones_.assign_buffers(store_, grid_, fluid_cells_, time_);
@@ -165,10 +174,10 @@ void Simulation::flag_excluded() {
                    : !inside                          ? outside_domain
                                                       : keep;
     exclude_[i - nb] = f;
-    bad |= int(f == non_finite || (f == density_limits && stop_density));
+    bad |= int((f == non_finite || (f == density_limits && stop_density)) && !store_.is_ghost(i));
   }
 #pragma omp parallel for schedule(static) reduction(| : bad)
-  for (std::size_t i = 0; i < nb; ++i) bad |= int(!std::isfinite(p.rho[i]));
+  for (std::size_t i = 0; i < nb; ++i) bad |= int(!std::isfinite(p.rho[i]) && !store_.is_ghost(i));
   if (bad) report_first_flagged();
 }
 
@@ -215,10 +224,12 @@ void Simulation::reflect_at_mirrors() {
 void Simulation::report_first_flagged() {
   const std::size_t nb = store_.boundary_count(), n = store_.size();
   std::size_t i = 0;
-  while (i < nb && std::isfinite(store_.rho[i])) ++i;
+  while (i < nb && (std::isfinite(store_.rho[i]) || store_.is_ghost(i))) ++i;
   if (i == nb) {
     i = nb;
-    while (i < n && !(exclude_[i - nb] == non_finite || (exclude_[i - nb] == density_limits && prm_.stop_on_density_limits))) ++i;
+    while (i < n && (store_.is_ghost(i) || !(exclude_[i - nb] == non_finite ||
+                                              (exclude_[i - nb] == density_limits && prm_.stop_on_density_limits))))
+      ++i;
   }
   if (i == n) return;
   const ParticleStore& s = store_;
@@ -238,6 +249,24 @@ void Simulation::report_first_flagged() {
   r.position[1] = pos_finite || !have_start ? s.y[i] : y0_[i];
   r.position[2] = pos_finite || !have_start ? s.z[i] : z0_[i];
   instability_ = r;
+}
+
+// Every sub-domain stops at the same step: one that found nothing reports where the others did.
+void Simulation::agree_on_instability() {
+  if (!link_) return;
+  const bool any = max_over_all(instability_ ? 1.0 : 0.0) > 0;
+  if (!any || instability_) return;
+  Instability r;
+  r.what = "instability in another sub-domain";
+  r.detail = "see the log of the rank that found it";
+  r.step = steps_;
+  r.time = time_;
+  instability_ = r;
+}
+
+void Simulation::hand_over(const CarriedState& carried) {
+  if (!link_) return;
+  link_->exchange(store_, exclude_, handed_off, carried);
 }
 
 void Simulation::report_dt_below_min(double dt) {
@@ -268,15 +297,19 @@ void Simulation::sort_fluid() {
   const std::size_t nb = store_.boundary_count();
   const std::size_t nf = store_.fluid_count();
   const std::size_t kept = fluid_sorter_.sort(grid_, store_.x.data() + nb, store_.y.data() + nb,
-                                              store_.z.data() + nb, nf, exclude_.data(), fluid_cells_);
+                                              store_.z.data() + nb, nf, exclude_.data(), fluid_cells_,
+                                              store_.id.data() + nb);
   const auto perm = fluid_sorter_.permutation();
   store_.permute(nb, perm, scratch_);
   if (prm_.integrator == IntegratorType::verlet && !vx0_.empty()) {
     for (auto* v : {&vx0_, &vy0_, &vz0_, &rho0_}) gather_range(*v, nb, perm, scratch_);
   }
   if (kept < nf) {
-    const std::size_t by_zones = std::size_t(std::count(exclude_.begin(), exclude_.end(), std::uint8_t(open_boundary)));
-    excluded_ += nf - kept - std::min(by_zones, nf - kept); // open-boundary removals are counted there
+    // Open-boundary removals are counted there; particles handed to another sub-domain are not lost.
+    const std::size_t not_lost = std::size_t(std::count_if(exclude_.begin(), exclude_.end(), [](std::uint8_t f) {
+      return f == open_boundary || f == handed_off;
+    }));
+    excluded_ += nf - kept - std::min(not_lost, nf - kept);
     store_.truncate_fluid(nf - kept);
     if (prm_.integrator == IntegratorType::verlet && !vx0_.empty())
       for (auto* v : {&vx0_, &vy0_, &vz0_, &rho0_}) v->resize(store_.size());
@@ -286,7 +319,8 @@ void Simulation::sort_fluid() {
 
 void Simulation::sort_walls() {
   const std::size_t nb = store_.boundary_count(), n = store_.size();
-  wall_sorter_.sort(grid_, store_.x.data(), store_.y.data(), store_.z.data(), nb, nullptr, wall_cells_);
+  wall_sorter_.sort(grid_, store_.x.data(), store_.y.data(), store_.z.data(), nb, nullptr, wall_cells_,
+                    store_.id.data());
   const auto perm = wall_sorter_.permutation();
   store_.permute(0, perm, scratch_);
   // Integrator state kept for the boundary range follows the particles.
@@ -331,16 +365,22 @@ double Simulation::compute_dt() const {
   if (prm_.fixed_dt > 0) return prm_.fixed_dt;
   const std::size_t nb = store_.boundary_count(), n = store_.size();
   const float gx = prm_.gravity[0], gy = prm_.gravity[1], gz = prm_.gravity[2];
+  const std::uint8_t* ghost = store_.ghost.empty() ? nullptr : store_.ghost.data();
   float f2max = 0.f;
 #pragma omp parallel for schedule(static) reduction(max : f2max)
   for (std::size_t i = nb; i < n; ++i) {
     const float fx = ax_[i] + gx, fy = ay_[i] + gy, fz = az_[i] + gz;
-    f2max = std::max(f2max, fx * fx + fy * fy + fz * fz);
+    // A ghost's forces here are partial (its owner computes them whole).
+    if (!ghost || !ghost[i]) f2max = std::max(f2max, fx * fx + fy * fy + fz * fz);
   }
+  // The largest of both terms over every sub-domain: the same dt everywhere. The viscous term is a
+  // maximum over pairs, and every pair a sub-domain evaluates is one the whole domain has.
+  f2max = float(max_over_all(double(f2max)));
+  const float visc_max = float(max_over_all(double(stats_.max_visc_dt)));
   const double h = prm_.h;
   const double fmax = std::sqrt(double(f2max));
   const double dt_f = fmax > 0 ? std::sqrt(h / fmax) : std::numeric_limits<double>::infinity();
-  const double dt_cv = h / (double(prm_.eos.c0) + double(stats_.max_visc_dt));
+  const double dt_cv = h / (double(prm_.eos.c0) + double(visc_max));
   double dt = prm_.cfl * std::min(dt_f, dt_cv);
   if (prm_.viscosity == ViscosityType::laminar && prm_.nu > 0)
     dt = std::min(dt, 0.125 * h * h / double(prm_.nu));
@@ -349,11 +389,13 @@ double Simulation::compute_dt() const {
 
 float Simulation::max_fluid_speed() const {
   const std::size_t nb = store_.boundary_count(), n = store_.size();
+  const std::uint8_t* ghost = store_.ghost.empty() ? nullptr : store_.ghost.data();
   float v2 = 0.f;
 #pragma omp parallel for schedule(static) reduction(max : v2)
   for (std::size_t i = nb; i < n; ++i)
-    v2 = std::max(v2, store_.vx[i] * store_.vx[i] + store_.vy[i] * store_.vy[i] + store_.vz[i] * store_.vz[i]);
-  return std::sqrt(v2);
+    if (!ghost || !ghost[i])
+      v2 = std::max(v2, store_.vx[i] * store_.vx[i] + store_.vy[i] * store_.vy[i] + store_.vz[i] * store_.vz[i]);
+  return float(max_over_all(double(std::sqrt(v2))));
 }
 
 void Simulation::save_state() {
@@ -379,7 +421,8 @@ void Simulation::symplectic_step() {
   dt_ = dt;
   save_state();
   if (bodies_) bodies_->predictor(time_, dt, store_, ax_.data(), ay_.data(), az_.data());
-  const std::size_t nb = store_.boundary_count(), n = store_.size();
+  const std::size_t nb = store_.boundary_count();
+  std::size_t n = store_.size();
   const float hdt = float(0.5 * dt);
   const float gx = prm_.gravity[0], gy = prm_.gravity[1], gz = prm_.gravity[2];
   const float rho_ref = prm_.eos.rho0;
@@ -396,6 +439,7 @@ void Simulation::symplectic_step() {
     p.vy[i] = sph::symplectic_predict_value(vy0_[i], ay_[i] + gy, hdt);
     p.vz[i] = sph::symplectic_predict_value(vz0_[i], az_[i] + gz, hdt);
   }
+  if (link_) link_->refresh_ghosts(store_); // the corrector's force pass reads the ghosts
   // The cell skin must cover the relative motion of two particles over the half step.
   const float vmax = std::max(max_fluid_speed(), bodies_ ? bodies_->max_particle_speed(store_) : 0.f);
   const bool resort = 2.0 * 0.5 * dt * double(vmax) > skin_;
@@ -404,13 +448,18 @@ void Simulation::symplectic_step() {
     // Rare: a particle outran the skin; rebin and carry the start-of-step state along.
     if (bodies_) sort_walls();
     exclude_.assign(store_.fluid_count(), 0);
+    // Sub-domains trade the particles that left them, with their start-of-step state.
+    hand_over({{&x0_, &y0_, &z0_}, {&vx0_, &vy0_, &vz0_, &rho0_}});
     sort_fluid();
     const auto perm = fluid_sorter_.permutation();
-    for (auto* v : {&x0_, &y0_, &z0_}) gather_range(*v, nb, perm, scratch_);
-    for (auto* v : {&vx0_, &vy0_, &vz0_, &rho0_}) gather_range(*v, nb, perm, scratch_);
+    for (auto* v : {&x0_, &y0_, &z0_}) { gather_range(*v, nb, perm, scratch_); v->resize(store_.size()); }
+    for (auto* v : {&vx0_, &vy0_, &vz0_, &rho0_}) { gather_range(*v, nb, perm, scratch_); v->resize(store_.size()); }
+    if (link_) link_->sorted(store_);
   }
 
   // Corrector: forces at t^(n+1/2), full step from the start-of-step state.
+  n = store_.size(); // a re-sort may have traded particles with other sub-domains
+  p = store_.view();
   compute_forces();
   t0 = Clock::now();
   if (bodies_) bodies_->corrector(time_, dt, store_, ax_.data(), ay_.data(), az_.data());
@@ -493,9 +542,14 @@ void Simulation::step() {
   reflect_at_mirrors();
   update_open_boundaries();
   flag_excluded();
+  agree_on_instability();
   if (instability_) return; // keep the offending particles for the report
   if (bodies_) sort_walls();
+  // Verlet's previous step travels with a particle handed to another sub-domain.
+  if (prm_.integrator == IntegratorType::verlet) hand_over({{}, {&vx0_, &vy0_, &vz0_, &rho0_}});
+  else hand_over({});
   sort_fluid();
+  if (link_) link_->sorted(store_);
   zone_remove_.clear();
   if (!zones_.empty()) zones_.assign_buffers(store_, grid_, fluid_cells_, time_);
 }

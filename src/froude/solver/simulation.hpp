@@ -13,6 +13,7 @@
 #include "froude/neighbours/cell_grid.hpp"
 #include "froude/particles/particle_store.hpp"
 #include "froude/solver/floating_bodies.hpp"
+#include "froude/solver/subdomain_link.hpp"
 #include "froude/sph/physics_params.hpp"
 
 namespace froude {
@@ -78,9 +79,12 @@ public:
              std::vector<OpenBoundarySpec> zones = {}, const BodySystemSpec* bodies = nullptr);
   // Continues from a checkpoint: the store in the order it was saved (body particles with their
   // body coordinates), its counters and the bodies' state (FloatingBodies::saved_state).
+  // With a link (not owned; it must outlive the simulation) the simulation is one sub-domain of a
+  // partitioned run: the store holds the particles it owns and its ghosts (ParticleStore::ghost);
+  // no floating bodies, open boundaries or device backend (std::invalid_argument).
   Simulation(const PhysicsParams& prm, ParticleStore store, const Domain& domain, const SimulationClock& clock,
              VerletHistory history, std::vector<OpenBoundarySpec> zones = {}, const BodySystemSpec* bodies = nullptr,
-             const std::vector<double>& body_state = {});
+             const std::vector<double>& body_state = {}, SubdomainLink* link = nullptr);
   ~Simulation();
   Simulation(Simulation&&) noexcept;
   Simulation& operator=(Simulation&&) noexcept;
@@ -143,6 +147,9 @@ private:
   void report_dt_below_min(double dt);
   void save_state();
   float max_fluid_speed() const;
+  double max_over_all(double v) const { return link_ ? link_->max_over_all(v) : v; }
+  void agree_on_instability();
+  void hand_over(const CarriedState& carried);
 
   PhysicsParams prm_;
   ParticleStore store_;
@@ -180,6 +187,7 @@ private:
   // The device backend (null: the CPU loops) and whether the host copy is behind it.
   std::unique_ptr<device::Engine> device_;
   mutable bool host_stale_ = false;
+  SubdomainLink* link_ = nullptr; // one sub-domain of a partitioned run (null: the whole domain)
 };
 
 } // namespace froude

@@ -1,0 +1,139 @@
+#include "froude/parallel/partitioned_simulation.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace froude::parallel {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+CellGrid grid_of(const PhysicsParams& prm, const Domain& d) {
+  return CellGrid::make(prm.dim, d.lo, d.hi, prm.min_cell_side(), d.periodic, d.mirror_lo, d.mirror_hi);
+}
+
+// What every rank starts from: the whole run's counters on rank 0 only, so that sums over ranks
+// stay the whole run's.
+SimulationClock share_of(const SimulationClock& c, int rank) {
+  SimulationClock s = c;
+  if (rank != 0) { s.excluded = 0; s.interactions = 0; }
+  return s;
+}
+
+} // namespace
+
+PartitionedSimulation::PartitionedSimulation(Comm& comm, const PhysicsParams& prm, const ParticleStore& whole,
+                                             const Domain& domain, const SimulationClock& clock,
+                                             const VerletHistory& history, const Slabs* slabs, BalancePolicy policy)
+    : comm_(&comm), policy_(policy) {
+  grid_ = grid_of(prm, domain);
+  const Slabs s = slabs ? *slabs : balance_slabs(column_loads(whole, grid_), comm.size(), grid_.periodic[0]);
+  SimulationClock c = clock;
+  if (c.steps == 0 && c.open_boundaries.next_id == 0) c.open_boundaries.next_id = whole.size();
+  build(prm, cut_store(whole, history, s, grid_, comm.rank()), domain, c, s);
+}
+
+PartitionedSimulation PartitionedSimulation::from_parts(Comm& comm, const PhysicsParams& prm,
+                                                        const ParticleStore& mine, const VerletHistory& history,
+                                                        const Domain& domain, const SimulationClock& clock,
+                                                        BalancePolicy policy) {
+  PartitionedSimulation p(comm, policy);
+  p.grid_ = grid_of(prm, domain);
+  std::vector<double> load = column_loads(mine, p.grid_);
+  comm.sum(load);
+  const Slabs s = balance_slabs(load, comm.size(), p.grid_.periodic[0]);
+  p.build(prm, distribute(comm, mine, history, s, p.grid_), domain, clock, s);
+  return p;
+}
+
+void PartitionedSimulation::build(const PhysicsParams& prm, ParticleSet part, const Domain& domain,
+                                  const SimulationClock& clock, const Slabs& slabs) {
+  sim_.reset(); // the old simulation refers to the old link
+  link_ = std::make_unique<SlabLink>(*comm_, slabs, grid_);
+  sim_ = std::make_unique<Simulation>(prm, std::move(part.store), domain, share_of(clock, comm_->rank()),
+                                      std::move(part.history), std::vector<OpenBoundarySpec>{}, nullptr,
+                                      std::vector<double>{}, link_.get());
+}
+
+void PartitionedSimulation::step() {
+  const double c0 = comm_->stats().seconds;
+  const auto t0 = Clock::now();
+  sim_->step();
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double waited = comm_->stats().seconds - c0;
+  comm_s_ += waited;
+  compute_s_ += wall - waited;
+  window_compute_s_ += wall - waited;
+  ++window_steps_;
+  if (!sim_->instability()) balance_if_due();
+}
+
+void PartitionedSimulation::balance_if_due() {
+  if (comm_->size() == 1 || policy_.check_every <= 0 || window_steps_ < policy_.check_every) return;
+  std::vector<double> cost(std::size_t(comm_->size()), 0.0);
+  cost[std::size_t(comm_->rank())] = window_compute_s_;
+  comm_->sum(cost);
+  window_compute_s_ = 0;
+  window_steps_ = 0;
+  if (imbalance(cost) <= policy_.threshold) return;
+  // Each rank's measured cost per unit of load, spread over its columns: the new cuts even out
+  // the cost as measured, not the particle count.
+  const ParticleStore& s = sim_->particles();
+  std::vector<double> load = column_loads(s, grid_);
+  double mine = 0;
+  for (double v : load) mine += v;
+  const double per_unit = mine > 0 ? cost[std::size_t(comm_->rank())] / mine : 0.0;
+  for (double& v : load) v *= per_unit;
+  comm_->sum(load);
+  repartition(balance_slabs(load, comm_->size(), grid_.periodic[0]));
+}
+
+void PartitionedSimulation::repartition(const Slabs& slabs) {
+  const SimulationClock clock = global_clock();
+  const ParticleSet mine = owned();
+  const PhysicsParams prm = sim_->params();
+  const Domain domain = sim_->domain();
+  build(prm, distribute(*comm_, mine.store, mine.history, slabs, grid_), domain, clock, slabs);
+  ++rebalances_;
+}
+
+SimulationClock PartitionedSimulation::global_clock() const {
+  SimulationClock c = sim_->clock();
+  double v[2] = {double(c.excluded), double(c.interactions)};
+  comm_->sum(v);
+  c.excluded = std::uint64_t(v[0]);
+  c.interactions = std::uint64_t(v[1]);
+  c.open_boundaries.next_id = global_count();
+  return c;
+}
+
+std::uint64_t PartitionedSimulation::global_count() const {
+  const ParticleStore& s = sim_->particles();
+  std::uint64_t n = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) n += s.is_ghost(i) ? 0 : 1;
+  return comm_->sum(n);
+}
+
+ParticleSet PartitionedSimulation::owned() const { return owned_part(sim_->particles(), sim_->verlet_history()); }
+
+std::vector<RankLoad> PartitionedSimulation::loads() const {
+  const ParticleStore& s = sim_->particles();
+  const std::size_t P = std::size_t(comm_->size()), me = std::size_t(comm_->rank());
+  constexpr std::size_t k = 6;
+  std::vector<double> v(P * k, 0.0);
+  double ghosts = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) ghosts += s.is_ghost(i) ? 1 : 0;
+  v[me * k + 0] = double(s.size()) - ghosts;
+  v[me * k + 1] = ghosts;
+  v[me * k + 2] = compute_s_;
+  v[me * k + 3] = comm_s_;
+  v[me * k + 4] = double(comm_->stats().bytes);
+  v[me * k + 5] = double(comm_->stats().messages);
+  comm_->sum(v);
+  std::vector<RankLoad> out(P);
+  for (std::size_t r = 0; r < P; ++r)
+    out[r] = {v[r * k], v[r * k + 1], v[r * k + 2], v[r * k + 3], v[r * k + 4], v[r * k + 5]};
+  return out;
+}
+
+} // namespace froude::parallel

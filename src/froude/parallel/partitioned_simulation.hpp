@@ -1,0 +1,80 @@
+#pragma once
+// One rank's part of a run cut into slabs: its sub-domain's Simulation, the link to the other
+// ranks, and what the run control asks of the whole (the global counters, the owned particles
+// for output and checkpoints, load balance). With one rank it is a plain simulation of the whole
+// domain with a link that never sends anything.
+#include <memory>
+#include <vector>
+
+#include "froude/parallel/comm.hpp"
+#include "froude/parallel/partition.hpp"
+#include "froude/parallel/slab_link.hpp"
+#include "froude/parallel/slabs.hpp"
+#include "froude/solver/simulation.hpp"
+
+namespace froude::parallel {
+
+// When to move the cuts: every `check_every` steps the ranks compare the time they spent
+// computing (not waiting) since the last check; above `threshold` (largest over mean) the cuts
+// move so that each rank's share of the measured cost is even.
+struct BalancePolicy {
+  std::int64_t check_every = 200;
+  double threshold = 1.15;
+};
+
+// One rank's load, for summary.json.
+struct RankLoad {
+  double owned = 0, ghosts = 0;     // particles
+  double compute_s = 0, comm_s = 0; // wall time in the step loop, and its part inside communication
+  double halo_bytes = 0, messages = 0;
+};
+
+class PartitionedSimulation {
+public:
+  // Every rank passes the whole store (a fresh case, or a checkpoint merged); each keeps its slab.
+  // Slabs: balanced by particle count when null. Throws std::invalid_argument for what a
+  // partitioned run cannot take (bodies, open boundaries, the device backend; fewer cell columns
+  // than ranks).
+  PartitionedSimulation(Comm& comm, const PhysicsParams& prm, const ParticleStore& whole, const Domain& domain,
+                        const SimulationClock& clock = {}, const VerletHistory& history = {},
+                        const Slabs* slabs = nullptr, BalancePolicy policy = {});
+  // From each rank's own particles (a checkpoint's part per rank): moved to the new slabs.
+  static PartitionedSimulation from_parts(Comm& comm, const PhysicsParams& prm, const ParticleStore& mine,
+                                          const VerletHistory& history, const Domain& domain,
+                                          const SimulationClock& clock, BalancePolicy policy = {});
+
+  void step();
+  Simulation& sim() { return *sim_; }
+  const Simulation& sim() const { return *sim_; }
+  Comm& comm() const { return *comm_; }
+  const Slabs& slabs() const { return link_->slabs(); }
+  const SlabLink& link() const { return *link_; }
+
+  // The clock of the whole run: excluded particles and pair counts summed over ranks (collective).
+  SimulationClock global_clock() const;
+  std::uint64_t global_count() const; // owned particles over all ranks (collective)
+  // This rank's particles without its ghosts, and their Verlet history.
+  ParticleSet owned() const;
+  // Moves the cuts (collective): the particles go to their new owners and each rank's simulation
+  // is rebuilt from them, as a resume would; the results are unchanged.
+  void repartition(const Slabs& slabs);
+  int rebalances() const { return rebalances_; }
+  std::vector<RankLoad> loads() const; // every rank's (collective)
+
+private:
+  PartitionedSimulation(Comm& comm, BalancePolicy policy) : comm_(&comm), policy_(policy) {}
+  void build(const PhysicsParams& prm, ParticleSet part, const Domain& domain, const SimulationClock& clock,
+             const Slabs& slabs);
+  void balance_if_due();
+
+  Comm* comm_;
+  BalancePolicy policy_;
+  CellGrid grid_;
+  std::unique_ptr<SlabLink> link_;
+  std::unique_ptr<Simulation> sim_;
+  double compute_s_ = 0, window_compute_s_ = 0, comm_s_ = 0;
+  std::int64_t window_steps_ = 0;
+  int rebalances_ = 0;
+};
+
+} // namespace froude::parallel

@@ -1,0 +1,34 @@
+#pragma once
+// The decomposition: the domain cut into slabs of whole cell columns along x (a towing tank is
+// long in x, and slabs keep every halo a plane of cells on two faces; see docs/architecture.md
+// "Partitioned runs" for why not recursive bisection). Rank r owns the columns
+// [cut[r], cut[r+1]); its halo is the column on each side of its slab (across the periodic seam
+// when x is periodic), which holds every neighbour of every particle it owns because a cell is at
+// least the kernel support plus the skin.
+#include <span>
+#include <vector>
+
+namespace froude::parallel {
+
+struct Slabs {
+  std::vector<int> cut; // size ranks + 1: cut[0] = 0, cut[ranks] = columns
+  bool periodic = false;
+
+  int ranks() const { return int(cut.size()) - 1; }
+  int columns() const { return cut.back(); }
+  int owner(int column) const;
+  // The ranks (other than the owner) for which `column` is a halo column, without repeats.
+  std::vector<int> ghost_ranks(int column) const;
+  // Per column, ghost_ranks(column): the table the exchanges look up.
+  std::vector<std::vector<int>> ghost_table() const;
+};
+
+// Contiguous slabs with loads as even as whole columns allow: each cut at the column where the
+// running load passes k / ranks of the total (every slab at least one column). Throws
+// std::invalid_argument when there are fewer columns than ranks.
+Slabs balance_slabs(std::span<const double> column_load, int ranks, bool periodic);
+
+// Largest load over the mean (1 = perfect balance).
+double imbalance(std::span<const double> rank_load);
+
+} // namespace froude::parallel

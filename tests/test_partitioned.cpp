@@ -1,0 +1,143 @@
+// Partitioned runs (issue 17): the same case on 1, 2 and 3 ranks (ctest runs this file under
+// mpirun -np 1, 2 and 3) gives bit for bit the particles of the plain whole-domain simulation.
+// Every rank also steps the whole domain itself and compares the gathered sub-domains with it:
+// positions, velocities and densities must be equal as numbers (tolerance 0), as must the time,
+// the time step and the particle count. Reference: the whole-domain Simulation, whose cells hold
+// their particles in id order (CellSorter), as every sub-domain's do.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <memory>
+#include <unordered_map>
+
+#include "froude/parallel/comm.hpp"
+#include "froude/parallel/partitioned_simulation.hpp"
+#include "froude/setup/case_builder.hpp"
+#include "test_support.hpp"
+
+namespace froude {
+namespace {
+
+parallel::Comm* g_comm = nullptr; // the world of this test process, made in main
+
+struct Mismatch {
+  std::size_t count = 0, missing = 0;
+  double worst_position = 0;
+};
+
+// Compares every particle of the gathered run with the whole-domain simulation by id.
+Mismatch compare(const ParticleStore& whole, const ParticleStore& gathered) {
+  Mismatch m;
+  std::unordered_map<std::uint32_t, std::size_t> at;
+  for (std::size_t i = 0; i < gathered.size(); ++i) at[gathered.id[i]] = i;
+  for (std::size_t i = 0; i < whole.size(); ++i) {
+    const auto it = at.find(whole.id[i]);
+    if (it == at.end()) { ++m.missing; continue; }
+    const std::size_t j = it->second;
+    const bool same = whole.x[i] == gathered.x[j] && whole.y[i] == gathered.y[j] && whole.z[i] == gathered.z[j] &&
+                      whole.vx[i] == gathered.vx[j] && whole.vy[i] == gathered.vy[j] &&
+                      whole.vz[i] == gathered.vz[j] && whole.rho[i] == gathered.rho[j];
+    if (!same) {
+      ++m.count;
+      m.worst_position = std::max(m.worst_position, std::fabs(whole.x[i] - gathered.x[j]) +
+                                                        std::fabs(whole.z[i] - gathered.z[j]));
+    }
+  }
+  return m;
+}
+
+// Steps the case `steps` times both ways (moving the cuts to `moved` half way when given) and
+// expects the same particles.
+// Returns the particles that changed rank on the way (summed over ranks).
+std::uint64_t expect_same_as_whole(const std::string& file, const std::vector<std::string>& overrides, int steps,
+                                   bool move_cuts = false) {
+  parallel::Comm& comm = *g_comm;
+  const BuiltCase b = build_case(test::load_case(file, overrides));
+  Simulation whole(b.physics, b.particles, b.domain);
+  parallel::PartitionedSimulation part(comm, b.physics, b.particles, b.domain);
+  const int columns = part.slabs().columns();
+  for (int s = 0; s < steps; ++s) {
+    whole.step();
+    part.step();
+    if (whole.instability() || part.sim().instability()) {
+      ADD_FAILURE() << "unstable at step " << s;
+      return 0;
+    }
+    if (move_cuts && s == steps / 2 && comm.size() > 1) {
+      // Uneven cuts: the first slab a quarter of its even share.
+      parallel::Slabs moved = part.slabs();
+      moved.cut[1] = std::max(1, moved.cut[1] / 4);
+      part.repartition(moved);
+    }
+  }
+  const parallel::ParticleSet all = parallel::gather_all(comm, part.sim().particles(), part.sim().verlet_history());
+  const Mismatch m = compare(whole.particles(), all.store);
+  EXPECT_EQ(all.store.size(), whole.particles().size());
+  EXPECT_EQ(all.store.boundary_count(), whole.particles().boundary_count());
+  EXPECT_EQ(m.missing, 0u);
+  EXPECT_EQ(m.count, 0u) << "particles that differ; worst |dx| + |dz| = " << m.worst_position;
+  EXPECT_EQ(part.sim().time(), whole.time());
+  EXPECT_EQ(part.sim().last_dt(), whole.last_dt());
+  EXPECT_EQ(part.global_clock().excluded, whole.excluded());
+  const auto loads = part.loads();
+  const std::uint64_t migrants = comm.sum(part.link().stats().migrants_sent);
+  if (comm.rank() == 0) {
+    std::printf("%s on %d ranks (%d columns): %zu particles, %d steps, %llu migrations, owned/ghosts per rank:",
+                file.c_str(), comm.size(), columns, all.store.size(), steps, (unsigned long long)migrants);
+    for (const auto& l : loads) std::printf(" %.0f/%.0f", l.owned, l.ghosts);
+    std::printf("\n");
+  }
+  return migrants;
+}
+
+TEST(Partitioned, DamBreak3dSameAsWholeDomain) {
+  expect_same_as_whole("cases/dambreak-3d.yaml", {"dp=0.05"}, 100);
+}
+
+TEST(Partitioned, DamBreakSurgeAcrossTheCuts) {
+  // 0.36 s of the 2-D collapse: the surge crosses the cuts, so particles change owner every step.
+  const std::uint64_t migrants = expect_same_as_whole("cases/dambreak-2d.yaml", {"dp=0.04"}, 1500);
+  if (g_comm->size() > 1) {
+    EXPECT_GT(migrants, 20u);
+  }
+}
+
+TEST(Partitioned, PeriodicPoiseuilleAcrossTheSeam) {
+  // Periodic in x: the first and last slabs are neighbours across the seam.
+  expect_same_as_whole("cases/poiseuille-2d.yaml",
+                       {"domain={min: [0, -0.0003], max: [0.002, 0.0013]}",
+                        "geometry=[{wall: {min: [0, 0], max: [0.002, 0.001], faces: [bottom, top], layers: 4}}, "
+                        "{fluid: {min: [0, 0], max: [0.002, 0.001]}}]"},
+                       100);
+}
+
+TEST(Partitioned, VerletDamBreakWithCutsMovedHalfWay) {
+  // Verlet's history travels with the particles; the cuts move half way (as a rebalance does).
+  expect_same_as_whole("cases/dambreak-2d.yaml", {"dp=0.04", "physics.integrator=verlet"}, 120, true);
+}
+
+TEST(Partitioned, MirrorPlaneOnTheFirstSlab) {
+  // The left wall replaced by a mirror plane at x = 0: the first slab holds the images' sources.
+  expect_same_as_whole("cases/dambreak-2d.yaml",
+                       {"dp=0.04", "lattice=centred", "domain={min: [0, -0.2], max: [4.2, 3.2]}", "symmetry=[xmin]",
+                        "geometry=[{wall: {min: [0, 0], max: [4.0, 3.0], faces: [right, bottom], layers: 1}}, "
+                        "{fluid: {min: [0, 0], max: [1.0, 2.0]}}]"},
+                       100, true);
+}
+
+} // namespace
+} // namespace froude
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  std::unique_ptr<froude::parallel::Comm> comm = froude::parallel::make_world_comm();
+  froude::g_comm = comm.get();
+  // Only rank 0 prints gtest's report; every rank runs every test (they are collective).
+  if (comm->rank() != 0) {
+    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  const int rc = RUN_ALL_TESTS();
+  // One failing rank fails the run.
+  return comm->max(double(rc)) > 0 ? 1 : 0;
+}
