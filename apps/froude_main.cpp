@@ -8,7 +8,9 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,7 @@
 #include "froude/setup/case_builder.hpp"
 #include "froude/setup/case_reader.hpp"
 #include "froude/io/input_error.hpp"
+#include "froude/parallel/comm.hpp"
 #include "froude/run/run_loop.hpp"
 #include "froude/towtank/savitsky.hpp"
 #include "froude/towtank/tow_pipeline.hpp"
@@ -83,20 +86,31 @@ struct CheckpointArgs {
   double wall_minutes = -1; // < 0: the case's
 };
 
-int run_command(const CaseArgs& a, const std::string& out_dir, const CheckpointArgs& ck) {
+// OpenMP threads of one rank: as asked, else (under mpirun, without OMP_NUM_THREADS) the cores
+// shared among the ranks on this node, so that ranks do not oversubscribe it.
+int threads_per_rank(int asked, froude::parallel::Comm& comm) {
+  if (asked > 0 || comm.size() == 1 || std::getenv("OMP_NUM_THREADS")) return asked;
+  const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+  const int on_node = local ? std::max(1, std::atoi(local)) : comm.size();
+  return std::max(1, int(std::thread::hardware_concurrency()) / on_node);
+}
+
+int run_command(const CaseArgs& a, const std::string& out_dir, const CheckpointArgs& ck, froude::parallel::Comm& comm) {
   froude::RunOptions o;
+  o.comm = &comm;
   o.source = a.source();
   froude::CaseConfig c = froude::parse_case(o.source.text, o.source.file, o.source.overrides);
   if (ck.wall_minutes >= 0) c.checkpoints.every_wall_minutes = ck.wall_minutes;
   o.output_dir = out_dir.empty() ? (std::filesystem::path("out") / c.name).string() : out_dir;
-  o.threads = a.threads;
+  o.threads = threads_per_rank(a.threads, comm);
   o.resume = ck.resume;
   o.checkpoint_every = ck.every;
   o.stop_requested = [] { return int(g_stop_signal); };
   install_signal_handlers();
   const froude::RunReport r = froude::run_case(c, o);
-  std::printf("results: %s (summary.json, gauges/, snapshots/particles.pvd, checkpoints/, run.log)\n",
-              o.output_dir.c_str());
+  if (comm.rank() == 0)
+    std::printf("results: %s (summary.json, gauges/, snapshots/particles.pvd, checkpoints/, run.log)\n",
+                o.output_dir.c_str());
   return exit_code(r.status);
 }
 
@@ -169,18 +183,35 @@ int savitsky_command(SavitskyArgs a) {
   return 0;
 }
 
-int bench_command(const CaseArgs& a, long steps, const std::string& json_out) {
+int bench_command(const CaseArgs& a, long steps, const std::string& json_out, froude::parallel::Comm& comm) {
   froude::CaseConfig c = froude::parse_case(froude::read_case_text(a.case_file), a.case_file, a.overrides());
   froude::RunOptions o;
   o.write_output = false;
   o.max_steps = steps;
-  o.threads = a.threads;
+  o.threads = threads_per_rank(a.threads, comm);
+  o.comm = &comm;
   c.end_time = 1e30; // run a fixed number of steps
   const froude::RunReport r = froude::run_case(c, o);
+  if (comm.rank() != 0) return r.status == froude::RunStatus::finished ? 0 : exit_code(r.status);
   const double loop = r.step_loop_s > 0 ? r.step_loop_s : 1;
   std::printf("case                  %s\n", c.file.c_str());
   std::printf("particles             %zu (%zu fluid, %zu boundary)\n", r.particles, r.fluid_particles, r.boundary_particles);
-  std::printf("threads               %d\n", r.threads);
+  std::printf("threads               %d%s\n", r.threads,
+              r.ranks > 1 ? fmt::format(" per rank, {} ranks", r.ranks).c_str() : "");
+  if (r.ranks > 1) {
+    double comm_s = 0, bytes = 0, msgs = 0, ghosts = 0, owned = 0;
+    for (int k = 0; k < r.ranks; ++k) {
+      comm_s = std::max(comm_s, r.rank_comm_s[std::size_t(k)]);
+      bytes += r.rank_bytes[std::size_t(k)];
+      msgs += r.rank_messages[std::size_t(k)];
+      ghosts += r.rank_ghosts[std::size_t(k)];
+      owned += r.rank_owned[std::size_t(k)];
+    }
+    const double n = double(std::max<long long>(1, r.steps));
+    std::printf("halo                  %.0f ghosts (%.1f %% of the owned), %.3g MB and %.1f messages sent per step "
+                "(all ranks), communication %.1f %% of the step loop (slowest rank)\n",
+                ghosts, 100 * ghosts / std::max(1.0, owned), bytes / n / 1e6, msgs / n, 100 * comm_s / loop);
+  }
   std::printf("backend               %s%s%s\n", r.backend.c_str(), r.device.empty() ? "" : " on ", r.device.c_str());
   std::printf("instruction set       %s\n", r.instruction_set.c_str());
   std::printf("steps                 %lld (to t = %.6g s)\n", static_cast<long long>(r.steps), r.sim_time_s);
@@ -198,6 +229,8 @@ int bench_command(const CaseArgs& a, long steps, const std::string& json_out) {
 } // namespace
 
 int main(int argc, char** argv) {
+  // MPI starts here when mpirun started this process (every rank runs the same command).
+  const std::unique_ptr<froude::parallel::Comm> comm = froude::parallel::make_world_comm();
   CLI::App app{"froude: weakly compressible SPH for free-surface flows and the numerical towing tank"};
   app.require_subcommand(1);
   CaseArgs run_args, check_args, bench_args;
@@ -259,7 +292,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    if (*run) return run_command(run_args, out_dir, ck);
+    if (*run) return run_command(run_args, out_dir, ck, *comm);
     if (*check) return check_command(check_args);
     if (const int rc = pre.run(); rc >= 0) return rc;
     if (*savitsky) return savitsky_command(sav);
@@ -271,9 +304,10 @@ int main(int argc, char** argv) {
       install_signal_handlers();
       return froude::run_tow(tow);
     }
-    return bench_command(bench_args, steps, json_out);
+    return bench_command(bench_args, steps, json_out, *comm);
   } catch (const froude::InputError& e) {
-    std::fprintf(stderr, "froude: error: %s\n", e.what());
+    // Every rank read the same input: one of them says so.
+    if (comm->rank() == 0) std::fprintf(stderr, "froude: error: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "froude: error: %s\n", e.what());

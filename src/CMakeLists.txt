@@ -27,6 +27,8 @@ add_library(froude_core
   froude/run/run_loop.cpp
   froude/run/run_output.cpp
   froude/run/checkpoint.cpp
+  froude/run/partitioned_checkpoint.cpp
+  froude/run/across_ranks.cpp
   froude/setup/yaml_fields.cpp
   froude/setup/case_reader.cpp
   froude/setup/mesh_item_reader.cpp

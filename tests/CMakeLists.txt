@@ -7,7 +7,7 @@ target_compile_definitions(froude_test_support PUBLIC FROUDE_SOURCE_DIR="${PROJE
 
 # Tests that run the solver on two threads: ctest -j2 must not run another beside them (OpenMP's
 # spinning threads made an oversubscribed tow 30 times slower).
-set(FROUDE_TWO_CORE_TESTS test_tow_chain test_device_backend)
+set(FROUDE_TWO_CORE_TESTS test_tow_chain test_device_backend test_partitioned_cli)
 
 # Fast unit tests (label "unit") and physical validations (label "validation"); CI runs both.
 function(froude_test name label)
@@ -68,6 +68,10 @@ if(FROUDE_HAVE_MPI)
                      -x OMP_NUM_THREADS=1 $<TARGET_FILE:test_partitioned>)
     set_tests_properties(partitioned_np${np} PROPERTIES LABELS "unit;mpi" PROCESSORS 2)
   endforeach()
+  # The CLI under mpirun: gauges, snapshots, checkpoints and resume across rank counts.
+  froude_test(test_partitioned_cli integration test_partitioned_cli.cpp)
+  target_compile_definitions(test_partitioned_cli PRIVATE FROUDE_MPIEXEC="${FROUDE_MPIEXEC}")
+  add_dependencies(test_partitioned_cli froude)
 endif()
 
 froude_test(test_tow unit test_tow.cpp)

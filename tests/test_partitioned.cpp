@@ -49,12 +49,13 @@ Mismatch compare(const ParticleStore& whole, const ParticleStore& gathered) {
 // Steps the case `steps` times both ways (moving the cuts to `moved` half way when given) and
 // expects the same particles.
 // Returns the particles that changed rank on the way (summed over ranks).
+// `balance`: the measured-time rebalancing (off by default, so the migrations are the flow's).
 std::uint64_t expect_same_as_whole(const std::string& file, const std::vector<std::string>& overrides, int steps,
-                                   bool move_cuts = false) {
+                                   bool move_cuts = false, parallel::BalancePolicy balance = {0, 0}) {
   parallel::Comm& comm = *g_comm;
   const BuiltCase b = build_case(test::load_case(file, overrides));
   Simulation whole(b.physics, b.particles, b.domain);
-  parallel::PartitionedSimulation part(comm, b.physics, b.particles, b.domain);
+  parallel::PartitionedSimulation part(comm, b.physics, b.particles, b.domain, {}, {}, nullptr, balance);
   const int columns = part.slabs().columns();
   for (int s = 0; s < steps; ++s) {
     whole.step();
@@ -81,6 +82,9 @@ std::uint64_t expect_same_as_whole(const std::string& file, const std::vector<st
   EXPECT_EQ(part.global_clock().excluded, whole.excluded());
   const auto loads = part.loads();
   const std::uint64_t migrants = comm.sum(part.link().stats().migrants_sent);
+  if (balance.check_every > 0 && comm.size() > 1) {
+    EXPECT_GT(part.rebalances(), 0) << "the balance policy never moved the cuts";
+  }
   if (comm.rank() == 0) {
     std::printf("%s on %d ranks (%d columns): %zu particles, %d steps, %llu migrations, owned/ghosts per rank:",
                 file.c_str(), comm.size(), columns, all.store.size(), steps, (unsigned long long)migrants);
@@ -112,8 +116,9 @@ TEST(Partitioned, PeriodicPoiseuilleAcrossTheSeam) {
 }
 
 TEST(Partitioned, VerletDamBreakWithCutsMovedHalfWay) {
-  // Verlet's history travels with the particles; the cuts move half way (as a rebalance does).
-  expect_same_as_whole("cases/dambreak-2d.yaml", {"dp=0.04", "physics.integrator=verlet"}, 120, true);
+  // Verlet's history travels with the particles; the cuts move half way, and the balance policy
+  // (threshold 1: any imbalance) moves them again every 40 steps from the measured times.
+  expect_same_as_whole("cases/dambreak-2d.yaml", {"dp=0.04", "physics.integrator=verlet"}, 120, true, {40, 1.0});
 }
 
 TEST(Partitioned, MirrorPlaneOnTheFirstSlab) {

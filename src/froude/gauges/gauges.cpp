@@ -43,6 +43,7 @@ public:
     for (int a = 0; a < 3; ++a) at_[a] = g.point[a] + off * g.normal[a];
   }
   double sample(const Simulation& sim) const override { return sample_point(sim, at_).pressure; }
+  double anchor_x() const override { return at_[0]; }
 
 private:
   double at_[3];
@@ -59,6 +60,7 @@ public:
     const PointSample s = sample_point(sim, at_);
     return s.fraction > 0.1 ? s.velocity[component_] : 0.0;
   }
+  double anchor_x() const override { return at_[0]; }
 
 private:
   double at_[3];
@@ -73,6 +75,7 @@ public:
   double sample(const Simulation& sim) const override {
     return water_level(sim, x_, y_, z_min_, z_max_, spacing_);
   }
+  double anchor_x() const override { return x_; }
 
 private:
   double x_, y_, z_min_, z_max_, spacing_;
@@ -85,6 +88,11 @@ public:
   double sample(const Simulation& sim) const override {
     return surge_front(sim, z_floor_, band_, gap_) - x_origin_;
   }
+  GaugeScope scope() const override { return GaugeScope::gathered; }
+  std::vector<double> contribution(const Simulation& sim) const override {
+    return floor_particles_x(sim, z_floor_, band_);
+  }
+  double combine(std::vector<double> xs) const override { return surge_front(std::move(xs), gap_) - x_origin_; }
 
 private:
   double x_origin_, z_floor_, band_, gap_;
@@ -100,6 +108,7 @@ public:
       v2 = std::max(v2, double(s.vx[i]) * s.vx[i] + double(s.vy[i]) * s.vy[i] + double(s.vz[i]) * s.vz[i]);
     return std::sqrt(v2);
   }
+  GaugeScope scope() const override { return GaugeScope::maximum; }
 };
 
 } // namespace
@@ -143,11 +152,19 @@ double water_level(const FluidField& field, double x, double y, double z_min, do
   return wet_seen ? z_max : z_min;
 }
 
-double surge_front(const Simulation& sim, double z_floor, double band, double max_gap) {
+std::vector<double> floor_particles_x(const Simulation& sim, double z_floor, double band) {
   const ParticleStore& s = sim.particles();
   std::vector<double> xs;
   for (std::size_t i = s.fluid_begin(); i < s.size(); ++i)
-    if (s.z[i] < z_floor + band) xs.push_back(s.x[i]);
+    if (s.z[i] < z_floor + band && !s.is_ghost(i)) xs.push_back(s.x[i]);
+  return xs;
+}
+
+double surge_front(const Simulation& sim, double z_floor, double band, double max_gap) {
+  return surge_front(floor_particles_x(sim, z_floor, band), max_gap);
+}
+
+double surge_front(std::vector<double> xs, double max_gap) {
   if (xs.empty()) return 0;
   std::sort(xs.begin(), xs.end());
   double front = xs.front();

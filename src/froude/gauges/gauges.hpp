@@ -10,12 +10,21 @@
 
 namespace froude {
 
+// How a partitioned run makes one sample of a gauge from its ranks' parts: `point`, the rank whose
+// slab holds anchor_x() samples (its ghosts give it every neighbour); `maximum`, the largest of
+// every rank's sample; `gathered`, every rank's contribution() combined by combine().
+enum class GaugeScope { point, maximum, gathered };
+
 class Gauge {
 public:
   Gauge(std::string name, std::string column, double interval)
       : name_(std::move(name)), column_(std::move(column)), interval_(interval) {}
   virtual ~Gauge() = default;
   virtual double sample(const Simulation& sim) const = 0;
+  virtual GaugeScope scope() const { return GaugeScope::point; }
+  virtual double anchor_x() const { return 0; }
+  virtual std::vector<double> contribution(const Simulation&) const { return {}; }
+  virtual double combine(std::vector<double>) const { return 0; }
   const std::string& name() const { return name_; }
   const std::string& column() const { return column_; }
   double interval() const { return interval_; }
@@ -59,5 +68,8 @@ inline double water_level(const Simulation& sim, double x, double y, double z_mi
 // Largest x of fluid particles connected to the water body along the floor (z below z_floor +
 // band, gaps of at most max_gap), starting from the lowest x.
 double surge_front(const Simulation& sim, double z_floor, double band, double max_gap);
+// The same from the x of the particles near the floor (any order; repeats change nothing).
+double surge_front(std::vector<double> xs, double max_gap);
+std::vector<double> floor_particles_x(const Simulation& sim, double z_floor, double band);
 
 } // namespace froude

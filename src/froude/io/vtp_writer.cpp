@@ -97,6 +97,28 @@ void write_vtp(const std::string& path, const ParticleStore& s, const std::vecto
   write_poly_points(path, n, xyz, {&vel, &rho, &p, &type, &id}, extra, " Scalars=\"density\" Vectors=\"velocity\"");
 }
 
+void write_pvtp(const std::string& path, const std::vector<std::string>& pieces, const std::vector<VtpField>& extra) {
+  // The arrays of write_vtp, in its order, then the extra ones (their type from the filled vector).
+  std::string arrays = "<PDataArray type=\"Float32\" Name=\"velocity\" NumberOfComponents=\"3\"/>\n"
+                       "<PDataArray type=\"Float32\" Name=\"density\"/>\n"
+                       "<PDataArray type=\"Float32\" Name=\"pressure\"/>\n"
+                       "<PDataArray type=\"UInt8\" Name=\"type\"/>\n"
+                       "<PDataArray type=\"UInt32\" Name=\"id\"/>\n";
+  for (const VtpField& f : extra)
+    arrays += fmt::format("<PDataArray type=\"{}\" Name=\"{}\"/>\n",
+                          !f.f32.empty() ? "Float32" : !f.u32.empty() ? "UInt32" : "UInt8", f.name);
+  std::string xml = fmt::format("<?xml version=\"1.0\"?>\n"
+                                "<VTKFile type=\"PPolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+                                "header_type=\"UInt32\">\n<PPolyData GhostLevel=\"0\">\n"
+                                "<PPointData Scalars=\"density\" Vectors=\"velocity\">\n{}</PPointData>\n"
+                                "<PPoints>\n<PDataArray type=\"Float64\" Name=\"position\" NumberOfComponents=\"3\"/>\n"
+                                "</PPoints>\n",
+                                arrays);
+  for (const std::string& p : pieces) xml += fmt::format("<Piece Source=\"{}\"/>\n", p);
+  xml += "</PPolyData>\n</VTKFile>\n";
+  write_file_atomic(path, xml);
+}
+
 void write_points_vtp(const std::string& path, const std::vector<double>& xyz, const std::vector<VtpField>& fields) {
   write_poly_points(path, xyz.size() / 3, xyz, {}, fields, "");
 }

@@ -20,6 +20,9 @@ struct VtpField {
 // Writes position, velocity, density, pressure, type and id of every particle, and `extra`.
 void write_vtp(const std::string& path, const ParticleStore& s, const std::vector<float>& pressure,
                const std::vector<VtpField>& extra = {});
+// The parallel file (.pvtp) of a snapshot written in pieces (one write_vtp per rank, each with
+// the same `extra` fields, given here by name and type), relative to the .pvtp's folder.
+void write_pvtp(const std::string& path, const std::vector<std::string>& pieces, const std::vector<VtpField>& extra);
 // Writes points (x, y, z per point) with the given per-point arrays only.
 void write_points_vtp(const std::string& path, const std::vector<double>& xyz, const std::vector<VtpField>& fields);
 

@@ -43,7 +43,8 @@ ParticleSet distribute(Comm& comm, const ParticleStore& mine, const VerletHistor
   // Every rank must agree on whether the history travels (it does once Verlet has stepped; a rank
   // without particles has none to say so).
   const bool hist = comm.max(history.vx.empty() ? 0.0 : 1.0) > 0;
-  StoreAssembler a(!mine.wall_nx.empty(), hist);
+  const bool surfaces = comm.max(mine.wall_nx.empty() ? 0.0 : 1.0) > 0; // a rank may hold no walls
+  StoreAssembler a(surfaces, hist);
   for (const Bytes& b : in) a.take(b);
   return a.assemble();
 }

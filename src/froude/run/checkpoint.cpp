@@ -16,7 +16,8 @@ namespace froude {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr std::uint32_t kFormatVersion = 3; // 2: wall surfaces, open-boundary state; 3: floating bodies
+// 2: wall surfaces, open-boundary state; 3: floating bodies; 4: partitioned runs' parts
+constexpr std::uint32_t kFormatVersion = 4;
 constexpr const char* kFormatName = "froude-checkpoint";
 
 std::string join_lines(const std::vector<std::string>& v) {
@@ -79,24 +80,37 @@ void visit_state(Ar& ar, Store& s, Clock& c, History& h, Schedule& sc, Bodies& b
 
 } // namespace
 
-void write_checkpoint(const std::string& path, const CaseSource& source, const Simulation& sim,
-                      const RunSchedule& schedule) {
+namespace {
+
+// One writer for both entry points; the particles are written from where they are (no copy).
+void write_fields(const std::string& path, const CaseSource& source, const ParticleStore& store,
+                  const SimulationClock& clock, const VerletHistory& history, const RunSchedule& schedule,
+                  const std::vector<double>& bodies, std::uint32_t parts) {
   io::Hdf5Writer w(path);
   w.text("format", kFormatName);
   w.scalar("format_version", kFormatVersion);
+  w.scalar("parts", parts);
   w.text("froude_version", FROUDE_VERSION);
   w.text("case/file", source.file);
   w.text("case/text", source.text);
-  const ParticleStore& store = sim.particles();
   const std::uint64_t nb = store.boundary_count();
   w.scalar("particles/boundary_count", nb);
-  const SimulationClock clock = sim.clock();
-  const VerletHistory history = sim.verlet_history();
   std::string overrides = join_lines(source.overrides), files = join_lines(schedule.snapshot_files);
-  const std::vector<double> bodies = sim.bodies() ? sim.bodies()->saved_state() : std::vector<double>{};
   visit_state(w, store, clock, history, schedule, bodies, overrides, files);
   w.scalar("checksum", w.checksum().value());
   w.close();
+}
+
+} // namespace
+
+void write_checkpoint(const std::string& path, const CheckpointData& d) {
+  write_fields(path, d.source, d.particles, d.clock, d.history, d.schedule, d.body_state, d.parts);
+}
+
+void write_checkpoint(const std::string& path, const CaseSource& source, const Simulation& sim,
+                      const RunSchedule& schedule) {
+  const std::vector<double> bodies = sim.bodies() ? sim.bodies()->saved_state() : std::vector<double>{};
+  write_fields(path, source, sim.particles(), sim.clock(), sim.verlet_history(), schedule, bodies, 0);
 }
 
 CheckpointData read_checkpoint(const std::string& path) {
@@ -107,10 +121,12 @@ CheckpointData read_checkpoint(const std::string& path) {
   std::uint32_t version = 0;
   r.text("format", format);
   r.scalar("format_version", version);
-  r.text("froude_version", d.froude_version);
-  if (format != kFormatName || version != kFormatVersion)
+  // Format 3 is format 4 without partitioned runs: read on.
+  if (format != kFormatName || (version != kFormatVersion && version != 3))
     throw io::ArchiveError(fmt::format("{}: not a froude checkpoint of format {} (found '{}' version {})", path,
                                        kFormatVersion, format, version));
+  if (version >= 4) r.scalar("parts", d.parts);
+  r.text("froude_version", d.froude_version);
   r.text("case/file", d.source.file);
   r.text("case/text", d.source.text);
   std::uint64_t nb = 0;
@@ -149,27 +165,17 @@ std::string CheckpointFolder::write(const CaseSource& source, const Simulation& 
   fs::create_directories(dir_);
   const std::string path = (fs::path(dir_) / fmt::format("checkpoint_{:012d}.h5", sim.steps())).string();
   write_checkpoint(path, source, sim, schedule);
+  prune();
+  return path;
+}
+
+void CheckpointFolder::prune() const {
   const auto all = list();
   for (std::size_t i = 0; i + std::size_t(keep_) < all.size(); ++i) {
     std::error_code ec;
     fs::remove(all[i], ec);
+    fs::remove_all(fs::path(all[i]).replace_extension(".parts"), ec);
   }
-  return path;
-}
-
-std::optional<CheckpointData> CheckpointFolder::load_newest(std::vector<std::string>& warnings) const {
-  const auto all = list();
-  for (auto it = all.rbegin(); it != all.rend(); ++it) {
-    try {
-      return read_checkpoint(*it);
-    } catch (const io::ArchiveError& e) {
-      // Renamed, not deleted: kept for inspection, no longer counted among the newest.
-      std::error_code ec;
-      fs::rename(*it, *it + ".corrupt", ec);
-      warnings.push_back(fmt::format("skipping checkpoint {} (renamed to {}.corrupt)", e.what(), fs::path(*it).filename().string()));
-    }
-  }
-  return std::nullopt;
 }
 
 } // namespace froude

@@ -39,9 +39,13 @@ struct CheckpointData {
   VerletHistory history;
   RunSchedule schedule;
   std::vector<double> body_state; // FloatingBodies::saved_state, empty without bodies
+  // A partitioned run's checkpoint: this file is the index and holds no particles; they are in
+  // `parts` files, one per rank that wrote it (partitioned_checkpoint.hpp). 0: all are here.
+  std::uint32_t parts = 0;
 };
 
-// The checkpoints of one run, DIR/checkpoints/checkpoint_<step>.h5, newest last.
+// The checkpoints of one run, DIR/checkpoints/checkpoint_<step>.h5, newest last (the newest that
+// reads back: load_newest_checkpoint in partitioned_checkpoint.hpp).
 class CheckpointFolder {
 public:
   CheckpointFolder(std::string dir, int keep) : dir_(std::move(dir)), keep_(keep) {}
@@ -49,11 +53,10 @@ public:
   // Writes a checkpoint atomically and removes all but the newest `keep`. Returns its path;
   // throws io::OutputError.
   std::string write(const CaseSource& source, const Simulation& sim, const RunSchedule& schedule) const;
-  // The newest checkpoint that reads back with a matching checksum; every one skipped on the
-  // way is renamed to NAME.h5.corrupt and adds a line to `warnings`. Empty if there is none.
-  std::optional<CheckpointData> load_newest(std::vector<std::string>& warnings) const;
   std::vector<std::string> list() const; // oldest first
   const std::string& dir() const { return dir_; }
+  // Removes all but the newest `keep` (with a partitioned checkpoint's folder of parts).
+  void prune() const;
 
 private:
   std::string dir_;
@@ -63,6 +66,8 @@ private:
 // One file; read_checkpoint throws io::ArchiveError for anything that does not check out.
 void write_checkpoint(const std::string& path, const CaseSource& source, const Simulation& sim,
                       const RunSchedule& schedule);
+// The same from its parts: `d.path` and `d.froude_version` are not used.
+void write_checkpoint(const std::string& path, const CheckpointData& d);
 CheckpointData read_checkpoint(const std::string& path);
 
 } // namespace froude

@@ -11,6 +11,10 @@
 #include "froude/gauges/gauges.hpp"
 #include "froude/io/output_error.hpp"
 #include "froude/io/progress.hpp"
+#include "froude/parallel/partitioned_simulation.hpp"
+#include "froude/parallel/serial_comm.hpp"
+#include "froude/run/across_ranks.hpp"
+#include "froude/run/partitioned_checkpoint.hpp"
 #include "froude/solver/body_loads.hpp"
 #include "froude/solver/body_output.hpp"
 #include "froude/setup/case_builder.hpp"
@@ -68,6 +72,13 @@ private:
   void finish_report();
   void info(const std::string& s) { if (out_) out_->log().info(s); }
   void warn(const std::string& s) { if (out_) out_->log().warn(s); }
+  // The simulation of this rank (its sub-domain in a partitioned run; rebuilt when the cuts move).
+  Simulation& sim() { return part_ ? part_->sim() : *sim_; }
+  bool partitioned() const { return comm_->size() > 1; }
+  void start_partitioned(const BuiltCase& built, std::optional<LoadedCheckpoint>& ck);
+  void write_snapshot();
+  void gather_instability();
+  void report_ranks();
 
   const CaseConfig& c_;
   const RunOptions& o_;
@@ -76,6 +87,10 @@ private:
   std::vector<std::unique_ptr<Gauge>> gauges_;
   BodySystemSpec bodies_;
   std::unique_ptr<Simulation> sim_;
+  parallel::SerialComm serial_;
+  parallel::Comm* comm_ = &serial_;
+  std::unique_ptr<parallel::PartitionedSimulation> part_;
+  std::int64_t snapshots_ = 0; // snapshots written (their files' index)
   std::unique_ptr<RunOutput> out_;
   std::unique_ptr<CheckpointFolder> checkpoints_;
   RunSchedule schedule_;
@@ -102,24 +117,34 @@ std::vector<CsvFile> Runner::csv_files() const {
 
 void Runner::start() {
   if (o_.threads > 0) omp_set_num_threads(o_.threads);
+  if (o_.comm) comm_ = o_.comm;
   BuiltCase built = build_case(c_); // may throw InputError: nothing is written yet
   physics_ = built.physics;
   gauges_ = make_gauges(c_.gauges, {c_.dp, built.fluid.x_min, built.fluid.z_floor, built.fluid.height(), built.domain.hi[2]});
   checkpoint_every_ = o_.checkpoint_every >= 0 ? o_.checkpoint_every : c_.checkpoints.every;
   std::vector<std::string> warnings;
-  std::optional<CheckpointData> ck;
+  if (partitioned() && (!built.bodies.bodies.empty() || !built.open_boundaries.empty() ||
+                        built.physics.backend == BackendKind::device))
+    throw InputError(fmt::format("{}: a run on {} ranks does not take {} yet; run it on one rank", c_.file,
+                                 comm_->size(), !built.bodies.bodies.empty() ? "floating bodies (key 'bodies')"
+                                               : !built.open_boundaries.empty() ? "open boundaries (key 'open_boundaries')"
+                                                                                : "the device backend (key 'backend')"));
+  std::optional<LoadedCheckpoint> loaded;
   if (o_.write_output) {
     checkpoints_ = std::make_unique<CheckpointFolder>((fs::path(o_.output_dir) / "checkpoints").string(),
                                                       c_.checkpoints.keep);
     if (o_.resume) {
-      ck = checkpoints_->load_newest(warnings);
-      if (ck) check_same_case(o_.source, *ck); // may throw InputError: nothing is changed yet
+      loaded = load_newest_checkpoint(*checkpoints_, *comm_, warnings);
+      if (loaded) check_same_case(o_.source, loaded->data); // may throw InputError: nothing is changed yet
       else warnings.push_back(fmt::format("no valid checkpoint in {}: starting from t = 0", checkpoints_->dir()));
     }
   }
   bodies_ = built.bodies;
   const BodySystemSpec* bodies = bodies_.bodies.empty() ? nullptr : &bodies_;
-  if (ck) {
+  if (partitioned()) {
+    start_partitioned(built, loaded);
+  } else if (loaded) {
+    CheckpointData* ck = &loaded->data;
     sim_ = std::make_unique<Simulation>(physics_, std::move(ck->particles), built.domain, ck->clock,
                                         std::move(ck->history), built.open_boundaries, bodies, ck->body_state);
     schedule_ = ck->schedule;
@@ -131,25 +156,59 @@ void Runner::start() {
                                         bodies);
     schedule_.next_sample.assign(csv_files().size(), 0.0);
   }
+  snapshots_ = std::int64_t(schedule_.snapshot_files.size());
   warnings_ = std::move(warnings);
   for (const auto& m : built.mesh_reports) notes_.push_back(describe(m));
 }
 
+// Every rank builds the case (or reads its share of a checkpoint) and keeps its slab.
+void Runner::start_partitioned(const BuiltCase& built, std::optional<LoadedCheckpoint>& ck) {
+  using parallel::PartitionedSimulation;
+  try {
+    if (ck && ck->share)
+      part_ = std::make_unique<PartitionedSimulation>(PartitionedSimulation::from_parts(
+          *comm_, physics_, ck->data.particles, ck->data.history, built.domain, ck->data.clock));
+    else if (ck)
+      part_ = std::make_unique<PartitionedSimulation>(*comm_, physics_, ck->data.particles, built.domain,
+                                                      ck->data.clock, ck->data.history);
+    else
+      part_ = std::make_unique<PartitionedSimulation>(*comm_, physics_, built.particles, built.domain);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("{}: cannot run on {} ranks: {}", c_.file, comm_->size(), e.what()));
+  }
+  if (ck) {
+    schedule_ = ck->data.schedule;
+    checkpoint_step_ = ck->data.clock.steps;
+    r_.resumed_from_s = ck->data.clock.time;
+    r_.last_checkpoint = ck->data.path;
+  } else {
+    schedule_.next_sample.assign(csv_files().size(), 0.0);
+  }
+}
+
 void Runner::open_output() {
   const bool resumed = r_.resumed_from_s >= 0;
-  if (o_.write_output)
+  if (o_.write_output && comm_->rank() == 0)
     out_ = resumed ? std::make_unique<RunOutput>(o_.output_dir, csv_files(), schedule_)
                    : std::make_unique<RunOutput>(o_.output_dir, csv_files());
+  // The other ranks write into the folder only once rank 0 has made (or cut back) it.
+  if (partitioned()) agree_on_output(*comm_, [] {});
   for (const auto& w : warnings_) warn("warning: " + w);
   info(fmt::format("froude: case '{}' ({}), {}-D, dp = {} m, h = {:.6g} m, c0 = {:.4g} m/s", c_.name, c_.file, c_.dim,
                    c_.dp, physics_.h, physics_.eos.c0));
-  info(fmt::format("particles: {} ({} fluid, {} boundary); end time {} s; threads {}", sim_->particles().size(),
-                   sim_->particles().fluid_count(), sim_->particles().boundary_count(), c_.end_time,
-                   omp_get_max_threads()));
+  const ParticleStore& ps = sim().particles();
+  double counts[2] = {0, 0}; // fluid, walls owned here
+  for (std::size_t i = 0; i < ps.size(); ++i) counts[i < ps.boundary_count() ? 1 : 0] += ps.is_ghost(i) ? 0 : 1;
+  comm_->sum(counts);
+  info(fmt::format("particles: {} ({} fluid, {} boundary); end time {} s; threads {}", counts[0] + counts[1],
+                   counts[0], counts[1], c_.end_time, omp_get_max_threads()));
+  if (partitioned())
+    info(fmt::format("ranks: {}, slabs of cell columns along x cut at {}", comm_->size(),
+                     fmt::join(part_->slabs().cut, ", ")));
   for (const auto& n : notes_) info(n);
   if (resumed)
-    info(fmt::format("resumed from {} (t = {:.6g} s, step {})", r_.last_checkpoint, sim_->time(), sim_->steps()));
-  if (checkpoint_every_ > 0) next_checkpoint_ = next_multiple(sim_->time(), checkpoint_every_);
+    info(fmt::format("resumed from {} (t = {:.6g} s, step {})", r_.last_checkpoint, sim().time(), sim().steps()));
+  if (checkpoint_every_ > 0) next_checkpoint_ = next_multiple(sim().time(), checkpoint_every_);
   if (!resumed) {
     sample_gauges(true);
     snapshot_if_due(true);
@@ -158,12 +217,13 @@ void Runner::open_output() {
 }
 
 void Runner::sample_gauges(bool force) {
-  if (!out_) return;
+  if (!out_ && !(partitioned() && o_.write_output)) return; // every rank takes part in a partitioned sample
   const auto t0 = Clock::now();
-  const Simulation& sim = *sim_;
+  const Simulation& sim = this->sim();
   for (std::size_t i = 0; i < gauges_.size(); ++i) {
     if (!force && sim.time() < schedule_.next_sample[i]) continue;
-    out_->csv(i).row({sim.time(), gauges_[i]->sample(sim)});
+    const double v = part_ ? sample_across_ranks(*gauges_[i], *part_) : gauges_[i]->sample(sim);
+    if (out_) out_->csv(i).row({sim.time(), v});
     const double iv = gauges_[i]->interval();
     if (iv > 0) schedule_.next_sample[i] = next_multiple(sim.time(), iv);
   }
@@ -186,9 +246,16 @@ void Runner::sample_gauges(bool force) {
 }
 
 void Runner::snapshot_if_due(bool force) {
-  if (!out_ || c_.output_interval <= 0) return;
-  if (!force && sim_->time() < double(schedule_.next_snapshot) * c_.output_interval) return;
+  if (!o_.write_output || c_.output_interval <= 0) return;
+  if (!force && sim().time() < double(schedule_.next_snapshot) * c_.output_interval) return;
   const auto t0 = Clock::now();
+  write_snapshot();
+  schedule_.next_snapshot = std::int64_t(std::floor(sim().time() / c_.output_interval + 1e-9)) + 1;
+  output_s_ += since(t0);
+}
+
+// One snapshot: a .vtp, or in a partitioned run one piece per rank and the .pvtp that joins them.
+void Runner::write_snapshot() {
   SnapshotOptions so;
   so.mirror = c_.output_mirror;
   so.free_surface_only = c_.output_free_surface_only;
@@ -196,67 +263,99 @@ void Runner::snapshot_if_due(bool force) {
     so.region = true;
     for (int a = 0; a < 3; ++a) { so.lo[a] = c_.output_region->min[a]; so.hi[a] = c_.output_region->max[a]; }
   }
-  out_->snapshot(*sim_, so);
-  out_->flush();
-  schedule_.next_snapshot = std::int64_t(std::floor(sim_->time() / c_.output_interval + 1e-9)) + 1;
-  output_s_ += since(t0);
+  if (!part_) {
+    out_->snapshot(*sim_, so);
+    out_->flush();
+  } else {
+    so.owned_only = true;
+    agree_on_output(*comm_, [&] {
+      write_snapshot_file(snapshot_path(o_.output_dir, snapshot_piece_name(snapshots_, comm_->rank())), sim(), so);
+    });
+    agree_on_output(*comm_, [&] {
+      if (!out_) return;
+      out_->add_pieces(sim().time(), snapshots_, comm_->size());
+      out_->flush();
+    });
+  }
+  ++snapshots_;
 }
 
 void Runner::write_checkpoint(const char* why) {
-  if (!out_ || checkpoint_step_ == sim_->steps()) return;
+  if (!checkpoints_ || checkpoint_step_ == sim().steps()) return;
   const auto t0 = Clock::now();
-  out_->record(schedule_);
-  r_.last_checkpoint = checkpoints_->write(o_.source, *sim_, schedule_);
-  checkpoint_step_ = sim_->steps();
+  if (out_) out_->record(schedule_); // rank 0's schedule is the run's (the CSVs are its files)
+  r_.last_checkpoint = part_ ? write_partitioned_checkpoint(*checkpoints_, *part_, o_.source, schedule_)
+                             : checkpoints_->write(o_.source, *sim_, schedule_);
+  checkpoint_step_ = sim().steps();
   checkpoint_wall_ = Clock::now();
   output_s_ += since(t0);
-  info(fmt::format("checkpoint ({}): {} at t = {:.6g} s, step {}", why, r_.last_checkpoint, sim_->time(), sim_->steps()));
+  info(fmt::format("checkpoint ({}): {} at t = {:.6g} s, step {}", why, r_.last_checkpoint, sim().time(), sim().steps()));
 }
 
 void Runner::checkpoint_if_due() {
-  if (checkpoint_every_ > 0 && sim_->time() >= next_checkpoint_) {
+  if (checkpoint_every_ > 0 && sim().time() >= next_checkpoint_) {
     write_checkpoint("interval");
-    next_checkpoint_ = next_multiple(sim_->time(), checkpoint_every_);
+    next_checkpoint_ = next_multiple(sim().time(), checkpoint_every_);
   }
   const double wall_min = c_.checkpoints.every_wall_minutes;
-  if (wall_min > 0 && since(checkpoint_wall_) >= 60.0 * wall_min) write_checkpoint("wall clock");
+  bool due = wall_min > 0 && since(checkpoint_wall_) >= 60.0 * wall_min;
+  if (partitioned() && wall_min > 0) due = comm_->max(due ? 1.0 : 0.0) > 0; // clocks differ: rank decisions must not
+  if (due) write_checkpoint("wall clock");
 }
 
 void Runner::step_loop() {
-  Simulation& sim = *sim_;
-  io::Progress progress(c_.end_time, [this](const std::string& s) { info(s); }, 10.0, sim.time(), long(sim.steps()),
-                        !o_.on_step);
-  while (sim.time() < c_.end_time && (o_.max_steps < 0 || sim.steps() < o_.max_steps) && !sim.instability()) {
-    const double n = double(sim.particles().size());
+  io::Progress progress(c_.end_time, [this](const std::string& s) { info(s); }, 10.0, sim().time(),
+                        long(sim().steps()), !o_.on_step && comm_->rank() == 0);
+  while (sim().time() < c_.end_time && (o_.max_steps < 0 || sim().steps() < o_.max_steps) && !sim().instability()) {
+    const ParticleStore& ps = sim().particles();
+    const double n = double(ps.size() - (ps.ghost.empty() ? 0 : std::size_t(std::count(ps.ghost.begin(), ps.ghost.end(), 1))));
     const auto t0 = Clock::now();
-    sim.step();
+    if (part_) part_->step();
+    else sim_->step();
     step_loop_s_ += since(t0);
-    if (sim.instability()) break;
+    if (sim().instability()) break;
     particle_steps_ += n;
     ++loop_steps_;
     sample_gauges(false);
     snapshot_if_due(false);
     checkpoint_if_due();
-    if (out_) progress.update(sim.time(), long(sim.steps()));
-    if (o_.on_step) o_.on_step(sim.time());
-    if (const int sig = o_.stop_requested ? o_.stop_requested() : 0) {
+    if (out_) progress.update(sim().time(), long(sim().steps()));
+    if (o_.on_step) o_.on_step(sim().time());
+    int sig = o_.stop_requested ? o_.stop_requested() : 0;
+    if (partitioned()) sig = int(comm_->max(double(sig))); // every rank stops at the same step
+    if (sig) {
       r_.status = RunStatus::interrupted;
-      r_.message = fmt::format("interrupted by signal {} at t = {:.6g} s (step {})", sig, sim.time(), sim.steps());
+      r_.message = fmt::format("interrupted by signal {} at t = {:.6g} s (step {})", sig, sim().time(), sim().steps());
       break;
     }
   }
   progress.finish();
 }
 
+// Which rank found the instability: its message is the run's (collective).
+void Runner::gather_instability() {
+  const bool found_here = sim().instability()->what != Instability::elsewhere;
+  parallel::Bytes b;
+  parallel::put(b, std::uint8_t(found_here));
+  for (char ch : r_.message) parallel::put(b, ch);
+  for (const parallel::Bytes& m : comm_->all_gather(b)) {
+    if (m.empty() || m[0] == std::byte{0}) continue;
+    r_.message.assign(reinterpret_cast<const char*>(m.data()) + 1, m.size() - 1);
+    break;
+  }
+}
+
 void Runner::on_instability() {
-  const Instability& u = *sim_->instability();
+  const Instability& u = *sim().instability();
   r_.status = RunStatus::unstable;
   r_.message = fmt::format("unstable at step {} (t = {:.6g} s): {} at particle id {}, position ({:.6g}, {:.6g}, {:.6g}) m: {}",
                            u.step, u.time, u.what, u.id, u.position[0], u.position[1], u.position[2], u.detail);
+  if (partitioned()) gather_instability();
   if (!out_) return;
   out_->log().error(r_.message);
+  if (u.what == Instability::elsewhere) return; // the particle is on another rank: no neighbourhood snapshot here
   try {
-    const std::string path = out_->write_neighbourhood(*sim_, u, 3.0 * physics_.support());
+    const std::string path = out_->write_neighbourhood(sim(), u, 3.0 * physics_.support());
     info(fmt::format("the particles within {:.4g} m are in {}; the last checkpoint is {}", 3.0 * physics_.support(),
                      path, r_.last_checkpoint.empty() ? "none" : r_.last_checkpoint));
   } catch (const io::OutputError& e) {
@@ -266,20 +365,45 @@ void Runner::on_instability() {
 
 void Runner::on_output_error(const io::OutputError& e) {
   r_.status = RunStatus::output_failed;
-  r_.message = fmt::format("output failed at t = {:.6g} s (step {}): {}", sim_->time(), sim_->steps(), e.what());
-  if (!out_) return;
-  out_->log().error(r_.message);
-  if (!e.no_space()) return;
+  r_.message = fmt::format("output failed at t = {:.6g} s (step {}): {}", sim().time(), sim().steps(), e.what());
+  if (out_) out_->log().error(r_.message);
+  if (!e.no_space() || !checkpoints_) return; // (a partitioned run's ranks all get here: the error was agreed)
   try {
     write_checkpoint("disk full");
   } catch (const io::OutputError& e2) {
-    out_->log().error(fmt::format("no checkpoint could be written either: {}; the last one is {}", e2.what(),
+    if (out_) out_->log().error(fmt::format("no checkpoint could be written either: {}; the last one is {}", e2.what(),
                                   r_.last_checkpoint.empty() ? "none" : r_.last_checkpoint));
   }
 }
 
+// The whole run's counts and every rank's load (collective).
+void Runner::report_ranks() {
+  const ParticleStore& ps = sim().particles();
+  double n[4] = {0, 0, particle_steps_, 0}; // fluid, walls, particle-steps, excluded
+  for (std::size_t i = 0; i < ps.size(); ++i) n[i < ps.boundary_count() ? 1 : 0] += ps.is_ghost(i) ? 0 : 1;
+  n[3] = double(sim().excluded());
+  comm_->sum(n);
+  r_.fluid_particles = std::size_t(n[0]);
+  r_.boundary_particles = std::size_t(n[1]);
+  r_.particles = r_.fluid_particles + r_.boundary_particles;
+  r_.excluded = std::size_t(n[3]);
+  const double loop = comm_->max(step_loop_s_); // the slowest rank's time is the run's
+  r_.particle_steps_per_s = loop > 0 ? n[2] / loop : 0;
+  r_.interactions_per_s = loop > 0 ? double(part_->global_clock().interactions) / loop : 0;
+  r_.ranks = comm_->size();
+  r_.rebalances = part_->rebalances();
+  for (const parallel::RankLoad& l : part_->loads()) {
+    r_.rank_owned.push_back(l.owned);
+    r_.rank_ghosts.push_back(l.ghosts);
+    r_.rank_compute_s.push_back(l.compute_s);
+    r_.rank_comm_s.push_back(l.comm_s);
+    r_.rank_bytes.push_back(l.halo_bytes);
+    r_.rank_messages.push_back(l.messages);
+  }
+}
+
 void Runner::finish_report() {
-  const Simulation& sim = *sim_;
+  const Simulation& sim = this->sim();
   r_.particles = sim.particles().size();
   r_.fluid_particles = sim.particles().fluid_count();
   r_.boundary_particles = sim.particles().boundary_count();
@@ -312,17 +436,18 @@ void Runner::finish_report() {
   r_.backend = sim.backend_name();
   r_.device = sim.device_name();
   r_.wall_time_s = since(t_start_);
+  if (partitioned()) report_ranks();
 }
 
 RunReport Runner::run() {
   start();
   try {
     open_output();
-    if (sim_->instability()) {
+    if (sim().instability()) {
       on_instability();
     } else {
       step_loop();
-      if (sim_->instability()) on_instability();
+      if (sim().instability()) on_instability();
       else write_checkpoint(r_.status == RunStatus::interrupted ? "interrupted" : "end of run");
     }
     if (out_) out_->flush();
@@ -396,6 +521,16 @@ io::JsonSummary RunReport::summary() const {
   j.set("backend", backend);
   if (backend == "device") j.set("device", device);
   if (resumed_from_s >= 0) j.set("resumed_from_s", resumed_from_s);
+  if (ranks > 1) {
+    j.set("ranks", double(ranks));
+    j.set("rank_owned_particles", rank_owned);
+    j.set("rank_ghost_particles", rank_ghosts);
+    j.set("rank_compute_s", rank_compute_s);
+    j.set("rank_communication_s", rank_comm_s);
+    j.set("rank_bytes_sent", rank_bytes);
+    j.set("rank_messages_sent", rank_messages);
+    j.set("rebalances", double(rebalances));
+  }
   if (!last_checkpoint.empty()) j.set("last_checkpoint", last_checkpoint);
   return j;
 }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "froude/io/summary_json.hpp"
+#include "froude/parallel/comm.hpp"
 #include "froude/setup/case_config.hpp"
 #include "froude/run/checkpoint.hpp"
 
@@ -27,6 +28,10 @@ struct RunOptions {
   // Called after every step with the simulated time; when set, the run draws no progress line of
   // its own on a terminal (its caller does), and still logs periodic lines to run.log.
   std::function<void(double)> on_step;
+  // The ranks of a partitioned run (not owned; null or one rank: the whole domain here). Every
+  // rank calls run_case with the same case and options; rank 0 writes the log, the series, the
+  // summary and the snapshots' .pvtp, every rank its own snapshot pieces and checkpoint part.
+  parallel::Comm* comm = nullptr;
 };
 
 // How a run ended; the CLI's exit code follows it (docs/running-long-jobs.md).
@@ -56,6 +61,11 @@ struct RunReport {
   std::string device;           // the device backend's device: the GPU's name, or openmp (empty for cpu)
   double resumed_from_s = -1; // simulated time of the checkpoint it resumed from; < 0: fresh start
   std::string last_checkpoint;
+  // Partitioned runs: per rank, owned and ghost particles, compute and communication time (s),
+  // bytes and messages sent; how often the cuts moved.
+  int ranks = 1;
+  std::vector<double> rank_owned, rank_ghosts, rank_compute_s, rank_comm_s, rank_bytes, rank_messages;
+  int rebalances = 0;
   io::JsonSummary summary() const;
 };
 

@@ -41,11 +41,15 @@ RunOutput::RunOutput(const std::string& dir, const std::vector<CsvFile>& files, 
   std::set<std::string> keep{"particles.pvd"};
   for (std::size_t i = 0; i < at.snapshot_files.size(); ++i) {
     entries.emplace_back(at.snapshot_times[i], at.snapshot_files[i]);
-    keep.insert(at.snapshot_files[i]);
+    keep.insert(fs::path(at.snapshot_files[i]).stem().string()); // a .pvtp's pieces share its stem
   }
   // Snapshots written after the checkpoint are written again, identically, by this run.
+  auto kept = [&](const fs::path& f) {
+    const std::string name = f.filename().string(), stem = f.stem().string();
+    return keep.count(name) || keep.count(stem) || keep.count(stem.substr(0, stem.rfind("_r")));
+  };
   for (const auto& e : fs::directory_iterator(snaps))
-    if (!keep.count(e.path().filename().string())) fs::remove_all(e.path());
+    if (!kept(e.path())) fs::remove_all(e.path());
   pvd_ = std::make_unique<io::PvdSeries>((snaps / "particles.pvd").string(), std::move(entries));
   pvd_->write();
   fs::remove_all(fs::path(dir) / "instability");
@@ -115,9 +119,27 @@ std::vector<T> gathered(const std::vector<T>& v, const std::vector<std::size_t>&
 
 } // namespace
 
+std::string snapshot_piece_name(std::int64_t k, int rank) { return fmt::format("particles_{:05d}_r{:04d}.vtp", k, rank); }
+
+std::string snapshot_path(const std::string& run_dir, const std::string& name) {
+  return (fs::path(run_dir) / "snapshots" / name).string();
+}
+
 void RunOutput::snapshot(const Simulation& sim, const SnapshotOptions& o) {
   const std::string name = fmt::format("particles_{:05d}.vtp", pvd_->entries().size());
-  const std::string path = (fs::path(dir_) / "snapshots" / name).string();
+  write_snapshot_file(snapshot_path(dir_, name), sim, o);
+  pvd_->add(sim.time(), name);
+}
+
+void RunOutput::add_pieces(double time, std::int64_t k, int ranks) {
+  const std::string name = fmt::format("particles_{:05d}.pvtp", k);
+  std::vector<std::string> pieces;
+  for (int r = 0; r < ranks; ++r) pieces.push_back(snapshot_piece_name(k, r));
+  io::write_pvtp(snapshot_path(dir_, name), pieces, {{"free_surface", {}, {1}, {}}});
+  pvd_->add(time, name);
+}
+
+void write_snapshot_file(const std::string& path, const Simulation& sim, const SnapshotOptions& o) {
   // The free-surface flag of every particle (gauges/free_surface.hpp), for ParaView and the
   // spray analysis.
   const FreeSurface fsf = detect_free_surface(sim);
@@ -126,12 +148,12 @@ void RunOutput::snapshot(const Simulation& sim, const SnapshotOptions& o) {
   ParticleStore all;
   if (o.mirror && sim.domain().any_mirror()) {
     all = with_mirror_images(s, sim.domain(), source);
-  } else if (o.region || o.free_surface_only) {
+  } else if (o.region || o.free_surface_only || o.owned_only) {
     source.resize(s.size());
     for (std::size_t i = 0; i < s.size(); ++i) source[i] = i;
     all = s;
   }
-  if (o.region || o.free_surface_only) {
+  if (o.region || o.free_surface_only || o.owned_only) {
     // Keep the particles inside the region and, with free_surface_only, the free surface and the bodies.
     const bool bodies = !s.body.empty();
     std::vector<std::size_t> kept;
@@ -142,6 +164,7 @@ void RunOutput::snapshot(const Simulation& sim, const SnapshotOptions& o) {
       bool in = true;
       for (int a = 0; a < 3 && o.region; ++a) in = in && x[a] >= o.lo[a] && x[a] <= o.hi[a];
       if (o.free_surface_only) in = in && (i < s.boundary_count() ? bodies && s.body[i] != 0 : fsf.flag[i] != 0);
+      if (o.owned_only) in = in && !s.is_ghost(i);
       if (!in) continue;
       kept.push_back(k);
       walls += k < all.boundary_count() ? 1 : 0;
@@ -158,11 +181,10 @@ void RunOutput::snapshot(const Simulation& sim, const SnapshotOptions& o) {
     all = std::move(cut);
     source = std::move(cut_source);
   }
-  if (source.empty() && !(o.region || o.free_surface_only || (o.mirror && sim.domain().any_mirror())))
+  if (source.empty() && !(o.region || o.free_surface_only || o.owned_only || (o.mirror && sim.domain().any_mirror())))
     io::write_vtp(path, s, sim.pressures(), {{"free_surface", {}, fsf.flag, {}}});
   else
     io::write_vtp(path, all, gathered(sim.pressures(), source), {{"free_surface", {}, gathered(fsf.flag, source), {}}});
-  pvd_->add(sim.time(), name);
 }
 
 void RunOutput::flush() {

@@ -34,7 +34,16 @@ struct SnapshotOptions {
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   // Only the fluid at the free surface, and the floating bodies' particles.
   bool free_surface_only = false;
+  // Without the ghosts (a partitioned run's piece: each particle is written by its owner).
+  bool owned_only = false;
 };
+
+// Writes one snapshot of the simulation's particles (with their pressure and free-surface flag)
+// as `o` says. Throws io::OutputError.
+void write_snapshot_file(const std::string& path, const Simulation& sim, const SnapshotOptions& o);
+// Snapshot k's piece from `rank`, and where snapshots go in a run folder.
+std::string snapshot_piece_name(std::int64_t k, int rank);
+std::string snapshot_path(const std::string& run_dir, const std::string& name);
 
 class RunOutput {
 public:
@@ -47,6 +56,8 @@ public:
   spdlog::logger& log() { return *log_; }
   io::CsvSeries& csv(std::size_t i) { return *csv_[i]; }
   void snapshot(const Simulation& sim, const SnapshotOptions& o = {});
+  // A partitioned run's snapshot k, written by `ranks` ranks in pieces: its .pvtp and .pvd entry.
+  void add_pieces(double time, std::int64_t k, int ranks);
   void flush();
   // Records the files' state (CSV lengths, snapshot list) into a schedule for a checkpoint;
   // flushes the CSVs first so what is recorded is on disk.

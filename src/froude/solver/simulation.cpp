@@ -257,7 +257,7 @@ void Simulation::agree_on_instability() {
   const bool any = max_over_all(instability_ ? 1.0 : 0.0) > 0;
   if (!any || instability_) return;
   Instability r;
-  r.what = "instability in another sub-domain";
+  r.what = Instability::elsewhere;
   r.detail = "see the log of the rank that found it";
   r.step = steps_;
   r.time = time_;

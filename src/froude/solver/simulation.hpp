@@ -63,6 +63,8 @@ struct VerletHistory {
 // What stopped a run that went unstable: the first offending particle (lowest index) or, for a
 // time step below dtmin, the particle with the largest acceleration.
 struct Instability {
+  // `what` on the sub-domains of a partitioned run that did not find it themselves.
+  static constexpr const char* elsewhere = "instability in another sub-domain";
   std::string what;              // "non-finite value", "density outside limits", "time step below dtmin"
   std::string detail;            // the value(s) involved
   std::int64_t step = 0;         // the step that produced it (1-based)
