@@ -25,6 +25,7 @@ add_library(froude_core
   froude/parallel/partition.cpp
   froude/parallel/partitioned_simulation.cpp
   froude/run/run_loop.cpp
+  froude/run/run_report.cpp
   froude/run/run_output.cpp
   froude/run/checkpoint.cpp
   froude/run/partitioned_checkpoint.cpp

@@ -57,10 +57,16 @@ add_test(NAME bench_smoke COMMAND froude bench ${PROJECT_SOURCE_DIR}/cases/bench
 set_tests_properties(bench_smoke PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "particle-steps/s")
 
 # Partitioned runs (issue 17): one executable run under mpirun on 1, 2 and 3 ranks (more ranks
-# than cores: --oversubscribe; as root: --allow-run-as-root). One OpenMP thread per rank.
+# than cores: --oversubscribe; as root: --allow-run-as-root). One OpenMP thread per rank. Without
+# MPI (the sanitizer build) it runs as one rank.
+froude_test(test_slabs unit test_slabs.cpp)
+add_executable(test_partitioned test_partitioned.cpp)
+target_link_libraries(test_partitioned PRIVATE froude_test_support froude_warnings)
+if(NOT FROUDE_HAVE_MPI)
+  add_test(NAME partitioned_one_rank COMMAND test_partitioned)
+  set_tests_properties(partitioned_one_rank PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
+endif()
 if(FROUDE_HAVE_MPI)
-  add_executable(test_partitioned test_partitioned.cpp)
-  target_link_libraries(test_partitioned PRIVATE froude_test_support froude_warnings)
   find_program(FROUDE_MPIEXEC NAMES mpiexec mpirun REQUIRED)
   foreach(np 1 2 3)
     add_test(NAME partitioned_np${np}

@@ -51,7 +51,7 @@ Mismatch compare(const ParticleStore& whole, const ParticleStore& gathered) {
 // Returns the particles that changed rank on the way (summed over ranks).
 // `balance`: the measured-time rebalancing (off by default, so the migrations are the flow's).
 std::uint64_t expect_same_as_whole(const std::string& file, const std::vector<std::string>& overrides, int steps,
-                                   bool move_cuts = false, parallel::BalancePolicy balance = {0, 0}) {
+                                   bool move_cuts = false, parallel::BalancePolicy balance = {0, 0, 0}) {
   parallel::Comm& comm = *g_comm;
   const BuiltCase b = build_case(test::load_case(file, overrides));
   Simulation whole(b.physics, b.particles, b.domain);
@@ -118,7 +118,7 @@ TEST(Partitioned, PeriodicPoiseuilleAcrossTheSeam) {
 TEST(Partitioned, VerletDamBreakWithCutsMovedHalfWay) {
   // Verlet's history travels with the particles; the cuts move half way, and the balance policy
   // (threshold 1: any imbalance) moves them again every 40 steps from the measured times.
-  expect_same_as_whole("cases/dambreak-2d.yaml", {"dp=0.04", "physics.integrator=verlet"}, 120, true, {40, 1.0});
+  expect_same_as_whole("cases/dambreak-2d.yaml", {"dp=0.04", "physics.integrator=verlet"}, 120, true, {40, 1.0, 40});
 }
 
 TEST(Partitioned, MirrorPlaneOnTheFirstSlab) {

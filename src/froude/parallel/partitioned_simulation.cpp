@@ -69,7 +69,9 @@ void PartitionedSimulation::step() {
 }
 
 void PartitionedSimulation::balance_if_due() {
-  if (comm_->size() == 1 || policy_.check_every <= 0 || window_steps_ < policy_.check_every) return;
+  const std::int64_t due = rebalance_checks_ == 0 ? std::max<std::int64_t>(1, policy_.first_check) : policy_.check_every;
+  if (comm_->size() == 1 || policy_.check_every <= 0 || window_steps_ < due) return;
+  ++rebalance_checks_;
   std::vector<double> cost(std::size_t(comm_->size()), 0.0);
   cost[std::size_t(comm_->rank())] = window_compute_s_;
   comm_->sum(cost);

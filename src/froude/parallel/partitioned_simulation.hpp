@@ -14,12 +14,14 @@
 
 namespace froude::parallel {
 
-// When to move the cuts: every `check_every` steps the ranks compare the time they spent
-// computing (not waiting) since the last check; above `threshold` (largest over mean) the cuts
-// move so that each rank's share of the measured cost is even.
+// When to move the cuts: after the first `first_check` steps (the initial cut balances particle
+// counts, which is only a guess of the cost), then every `check_every` steps, the ranks compare
+// the time they spent computing (not waiting) since the last check; above `threshold` (largest
+// over mean) the cuts move so that each rank's share of the measured cost is even.
 struct BalancePolicy {
-  std::int64_t check_every = 200;
-  double threshold = 1.15;
+  std::int64_t check_every = 200; // <= 0: never
+  double threshold = 1.05;
+  std::int64_t first_check = 20;
 };
 
 // One rank's load, for summary.json.
@@ -75,6 +77,7 @@ private:
   double compute_s_ = 0, window_compute_s_ = 0, comm_s_ = 0;
   std::int64_t window_steps_ = 0;
   int rebalances_ = 0;
+  int rebalance_checks_ = 0;
 };
 
 } // namespace froude::parallel

@@ -20,6 +20,8 @@ SlabLink::SlabLink(Comm& comm, Slabs slabs, const CellGrid& grid)
   if (slabs_.columns() != grid_.n[0] || slabs_.ranks() != comm_.size())
     throw std::invalid_argument("slabs do not match the grid or the rank count");
   ghost_ranks_ = slabs_.ghost_table();
+  ghost_columns_.resize(std::size_t(slabs_.columns()));
+  for (int c = 0; c < slabs_.columns(); ++c) ghost_columns_[std::size_t(c)] = slabs_.owner(c) != me_ ? 1 : 0;
   send_.assign(std::size_t(comm_.size()), {});
   wall_send_.assign(std::size_t(comm_.size()), {});
 }

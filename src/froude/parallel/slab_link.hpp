@@ -31,6 +31,7 @@ public:
   void exchange(ParticleStore& s, std::vector<std::uint8_t>& flags, std::uint8_t handed_off,
                 const CarriedState& carried) override;
   void sorted(const ParticleStore& s) override;
+  const std::vector<std::uint8_t>& ghost_columns() const override { return ghost_columns_; }
 
   const Slabs& slabs() const { return slabs_; }
   const HaloStats& stats() const { return stats_; }
@@ -47,6 +48,7 @@ private:
   CellGrid grid_;
   int me_;
   std::vector<std::vector<int>> ghost_ranks_; // per column: the ranks it is a halo column of
+  std::vector<std::uint8_t> ghost_columns_;   // per column: 1 if another rank owns it
   std::vector<std::vector<std::uint32_t>> send_; // per rank: slots of the owned fluid it keeps ghosts of
   std::unordered_map<std::uint32_t, std::uint32_t> ghost_slot_; // fluid ghost id -> slot
   bool walls_indexed_ = false; // fixed walls never move: indexed once

@@ -336,6 +336,7 @@ cpu::InteractionStats Simulation::pair_pass(cpu::Isa isa, const cpu::Interaction
                            &fluid_cells_, &wall_cells_, &grid_,
                            {store_.wall_nx.data(), store_.wall_ny.data(), store_.wall_nz.data(), store_.wall_dist.data()}};
   if (bodies_) in.body = store_.body.data();
+  if (link_) in.skip_column = link_->ghost_columns().data(); // ghosts' sums are their owners' work
   return cpu::compute_interactions(isa, prm_, in, out);
 }
 

@@ -35,6 +35,9 @@ public:
                         const CarriedState& carried) = 0;
   // After the re-sort: the link learns where the particles it exchanges now lie.
   virtual void sorted(const ParticleStore& s) = 0;
+  // Per cell column along x: 1 where the cells hold only ghosts (the pair pass skips them as
+  // targets).
+  virtual const std::vector<std::uint8_t>& ghost_columns() const = 0;
 };
 
 } // namespace froude

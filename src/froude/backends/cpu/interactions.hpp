@@ -30,6 +30,9 @@ struct InteractionInput {
   const CellGrid* grid;
   WallSurfaceView walls;           // set when PhysicsParams::morris_no_slip (laminar viscosity)
   const std::uint16_t* body = nullptr; // per wall particle: floating body + 1, 0 = fixed; null: none
+  // Per cell column along x (a partitioned run's sub-domain): 1 where the cells hold only ghosts,
+  // which need no sums here (their owner forms them). Null: every cell.
+  const std::uint8_t* skip_column = nullptr;
 };
 
 struct InteractionOutput {

@@ -401,6 +401,7 @@ InteractionStats run(const PhysicsParams& prm, const Kernel& kern, const Interac
       const std::size_t f0 = nb + fb[c], f1 = nb + fb[c + 1];
       const std::size_t w0 = nb > 0 ? wb[c] : 0, w1 = nb > 0 ? wb[c + 1] : 0;
       if (f0 == f1 && w0 == w1) continue;
+      if (in.skip_column && in.skip_column[c % std::uint32_t(grid.n[0])]) continue;
       const int rest = int(c / std::uint32_t(grid.n[0]));
       const int ic[3] = {int(c % std::uint32_t(grid.n[0])), rest % grid.n[1], rest / grid.n[1]};
       const double o[3] = {grid.origin[0] + ic[0] * grid.cell[0], grid.origin[1] + ic[1] * grid.cell[1],
