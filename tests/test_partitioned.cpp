@@ -54,8 +54,10 @@ std::uint64_t expect_same_as_whole(const std::string& file, const std::vector<st
                                    bool move_cuts = false, parallel::BalancePolicy balance = {0, 0, 0}) {
   parallel::Comm& comm = *g_comm;
   const BuiltCase b = build_case(test::load_case(file, overrides));
-  Simulation whole(b.physics, b.particles, b.domain);
-  parallel::PartitionedSimulation part(comm, b.physics, b.particles, b.domain, {}, {}, nullptr, balance);
+
+  const BodySystemSpec* bodies = b.bodies.bodies.empty() ? nullptr : &b.bodies;
+  Simulation whole(b.physics, b.particles, b.domain, {}, bodies);
+  parallel::PartitionedSimulation part(comm, b.physics, b.particles, b.domain, bodies, {}, nullptr, balance);
   const int columns = part.slabs().columns();
   for (int s = 0; s < steps; ++s) {
     whole.step();
@@ -80,6 +82,18 @@ std::uint64_t expect_same_as_whole(const std::string& file, const std::vector<st
   EXPECT_EQ(part.sim().time(), whole.time());
   EXPECT_EQ(part.sim().last_dt(), whole.last_dt());
   EXPECT_EQ(part.global_clock().excluded, whole.excluded());
+  if (const FloatingBodies* fb = whole.bodies()) { // the bodies' motion, on every rank
+    for (std::size_t k = 0; k < fb->size(); ++k) {
+      const bodies::BodyState w = fb->state(k), p = part.sim().bodies()->state(k);
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_EQ(w.x[a], p.x[a]) << "body " << k << " CoG axis " << a;
+        EXPECT_EQ(w.v[a], p.v[a]) << "body " << k << " velocity axis " << a;
+        EXPECT_EQ(w.w[a], p.w[a]) << "body " << k << " rotation rate axis " << a;
+        EXPECT_EQ(fb->fluid_wrench(k).f[a], part.sim().bodies()->fluid_wrench(k).f[a]) << "body " << k << " force";
+        EXPECT_EQ(fb->fluid_wrench(k).m[a], part.sim().bodies()->fluid_wrench(k).m[a]) << "body " << k << " moment";
+      }
+    }
+  }
   const auto loads = part.loads();
   const std::uint64_t migrants = comm.sum(part.link().stats().migrants_sent);
   if (balance.check_every > 0 && comm.size() > 1) {
@@ -104,6 +118,16 @@ TEST(Partitioned, DamBreakSurgeAcrossTheCuts) {
   if (g_comm->size() > 1) {
     EXPECT_GT(migrants, 20u);
   }
+}
+
+TEST(Partitioned, FloatingBoxAcrossTheCuts) {
+  // The body's particles are on every rank; its load is summed cell by cell over the ranks in cell
+  // order, as the whole domain sums it. The cuts move half way (the body state travels too).
+  expect_same_as_whole("cases/floating-box-2d.yaml", {"dp=0.02"}, 300, true);
+}
+
+TEST(Partitioned, FloatingBox3d) {
+  expect_same_as_whole("cases/floating-box-3d.yaml", {"dp=0.04"}, 60);
 }
 
 TEST(Partitioned, PeriodicPoiseuilleAcrossTheSeam) {

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cmath>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -103,15 +105,62 @@ TEST(PartitionedCli, CheckpointOnTwoRanksResumesOnThree) {
   fs::remove_all(dir);
 }
 
-TEST(PartitionedCli, BodiesOnSeveralRanksAreRefusedWithExitCode2) {
+// The numbers of a CSV file, row by row (the header skipped).
+std::vector<std::vector<double>> csv_numbers(const std::string& path) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(read_file(path));
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<double> r;
+    std::istringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) r.push_back(std::stod(c));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+TEST(PartitionedCli, FloatingBoxOnThreeRanksMovesAsOnOne) {
+  const std::string dir = work_dir();
+  auto box = [&](int ranks, const std::string& out) {
+    std::vector<std::string> a;
+    if (ranks > 0)
+      a = {FROUDE_MPIEXEC, "-np", std::to_string(ranks), "--oversubscribe", "--allow-run-as-root", "--bind-to", "none",
+           "-x", "OMP_NUM_THREADS=1"};
+    for (const std::string& x : {std::string(FROUDE_BINARY), std::string("run"),
+                                 froude::test::source_path("cases/floating-box-2d.yaml"), std::string("--dp"),
+                                 std::string("0.02"), std::string("--end-time"), std::string("0.1"), std::string("-o"), out})
+      a.push_back(x);
+    return run_process(a);
+  };
+  ASSERT_EQ(box(0, dir + "/one").exit_code, 0);
+  const auto r = box(3, dir + "/three");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The body's motion: byte for byte (its load is summed cell by cell in the whole domain's order).
+  const std::string b1 = read_file(dir + "/one/bodies/box.csv");
+  EXPECT_GT(b1.size(), 1000u);
+  EXPECT_EQ(b1, read_file(dir + "/three/bodies/box.csv"));
+  EXPECT_EQ(read_file(dir + "/one/gauges/level_left.csv"), read_file(dir + "/three/gauges/level_left.csv"));
+  // The pressure / viscous split is summed over the ranks: equal to round-off (1e-9 relative).
+  const auto l1 = csv_numbers(dir + "/one/loads/box.csv"), l3 = csv_numbers(dir + "/three/loads/box.csv");
+  ASSERT_EQ(l1.size(), l3.size());
+  for (std::size_t i = 0; i < l1.size(); ++i) {
+    ASSERT_EQ(l1[i].size(), l3[i].size());
+    for (std::size_t k = 0; k < l1[i].size(); ++k)
+      EXPECT_NEAR(l1[i][k], l3[i][k], 1e-9 * (1 + std::fabs(l1[i][k]))) << "row " << i << " column " << k;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(PartitionedCli, OpenBoundariesOnSeveralRanksAreRefusedWithExitCode2) {
   const std::string dir = work_dir();
   std::vector<std::string> a = {FROUDE_MPIEXEC, "-np", "2", "--oversubscribe", "--allow-run-as-root", "-x",
                                 "OMP_NUM_THREADS=1", FROUDE_BINARY, "run",
-                                froude::test::source_path("cases/floating-box-2d.yaml"), "-o", dir + "/box"};
+                                froude::test::source_path("cases/channel-2d.yaml"), "-o", dir + "/channel"};
   const auto r = run_process(a);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("floating bodies"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir + "/box")) << "bad input must not leave a folder";
+  EXPECT_NE(r.err.find("open boundaries"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/channel")) << "bad input must not leave a folder";
   fs::remove_all(dir);
 }
 

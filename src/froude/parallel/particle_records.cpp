@@ -52,6 +52,12 @@ void StoreAssembler::put(Bytes& b, const ParticleStore& s, const VerletHistory& 
     parallel::put(b, s.wall_nx[i]); parallel::put(b, s.wall_ny[i]); parallel::put(b, s.wall_nz[i]);
     parallel::put(b, s.wall_dist[i]);
   }
+  const bool on_body = wall && s.has_bodies();
+  parallel::put(b, std::uint8_t(on_body));
+  if (on_body) {
+    parallel::put(b, s.body[i]);
+    parallel::put(b, s.body_lx[i]); parallel::put(b, s.body_ly[i]); parallel::put(b, s.body_lz[i]);
+  }
   const bool hist = h.vx.size() == s.size();
   parallel::put(b, std::uint8_t(hist));
   if (hist) { parallel::put(b, h.vx[i]); parallel::put(b, h.vy[i]); parallel::put(b, h.vz[i]); parallel::put(b, h.rho[i]); }
@@ -70,6 +76,10 @@ void StoreAssembler::take(const Bytes& b) {
     if (get<std::uint8_t>(b, at)) {
       for (float& v : r.p.wall_normal) v = get<float>(b, at);
       r.p.wall_dist = get<float>(b, at);
+    }
+    if (get<std::uint8_t>(b, at)) {
+      r.body = get<std::uint16_t>(b, at);
+      for (double& v : r.body_l) v = get<double>(b, at);
     }
     if (get<std::uint8_t>(b, at))
       for (float& v : r.hist) v = get<float>(b, at);
@@ -99,6 +109,10 @@ ParticleSet StoreAssembler::assemble() {
     if (surfaces_) {
       s.wall_nx.push_back(r.p.wall_normal[0]); s.wall_ny.push_back(r.p.wall_normal[1]);
       s.wall_nz.push_back(r.p.wall_normal[2]); s.wall_dist.push_back(r.p.wall_dist);
+    }
+    if (bodies_) {
+      s.body.push_back(r.body);
+      s.body_lx.push_back(r.body_l[0]); s.body_ly.push_back(r.body_l[1]); s.body_lz.push_back(r.body_l[2]);
     }
   }
   for (const Record& r : fluid_) add(r);

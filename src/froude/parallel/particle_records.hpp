@@ -29,7 +29,9 @@ struct ParticleSet {
 // (so the result does not depend on which rank sent what first).
 class StoreAssembler {
 public:
-  StoreAssembler(bool wall_surfaces, bool history) : surfaces_(wall_surfaces), history_(history) {}
+  // With `bodies`, the walls carry their floating body and body coordinates (ParticleStore::body).
+  StoreAssembler(bool wall_surfaces, bool history, bool bodies = false)
+      : surfaces_(wall_surfaces), history_(history), bodies_(bodies) {}
   static void put(Bytes& b, const ParticleStore& s, const VerletHistory& h, std::size_t i, bool ghost);
   void take(const Bytes& b); // every record of one message
   ParticleSet assemble();
@@ -41,8 +43,10 @@ private:
     std::uint8_t kind = 0;
     bool ghost = false;
     float hist[4] = {0, 0, 0, 0};
+    std::uint16_t body = 0;
+    double body_l[3] = {0, 0, 0};
   };
-  bool surfaces_, history_;
+  bool surfaces_, history_, bodies_;
   std::vector<Record> walls_, fluid_;
 };
 

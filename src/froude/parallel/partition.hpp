@@ -16,7 +16,9 @@ std::vector<double> column_loads(const ParticleStore& s, const CellGrid& grid, d
 
 // This rank's sub-domain of a whole store (every rank holds the whole store: a fresh case or a
 // merged checkpoint): the particles of its slab, then ghosts of the edge columns of its
-// neighbours, in the store's order. Verlet's history (if any) follows.
+// neighbours, in the store's order. Verlet's history (if any) follows. Floating bodies' particles
+// are on every rank (each places them from the body's motion; the owner of their column computes
+// them, the others hold them as ghosts).
 ParticleSet cut_store(const ParticleStore& whole, const VerletHistory& history, const Slabs& slabs,
                       const CellGrid& grid, int rank);
 

@@ -23,39 +23,45 @@ SimulationClock share_of(const SimulationClock& c, int rank) {
 } // namespace
 
 PartitionedSimulation::PartitionedSimulation(Comm& comm, const PhysicsParams& prm, const ParticleStore& whole,
-                                             const Domain& domain, const SimulationClock& clock,
-                                             const VerletHistory& history, const Slabs* slabs, BalancePolicy policy)
+                                             const Domain& domain, const BodySystemSpec* bodies,
+                                             const RunState& state, const Slabs* slabs, BalancePolicy policy)
     : comm_(&comm), policy_(policy) {
   grid_ = grid_of(prm, domain);
+  if (bodies) bodies_ = *bodies;
   const Slabs s = slabs ? *slabs : balance_slabs(column_loads(whole, grid_), comm.size(), grid_.periodic[0]);
-  SimulationClock c = clock;
+  SimulationClock c = state.clock;
   if (c.steps == 0 && c.open_boundaries.next_id == 0) c.open_boundaries.next_id = whole.size();
-  build(prm, cut_store(whole, history, s, grid_, comm.rank()), domain, c, s);
+  build(prm, cut_store(whole, state.history, s, grid_, comm.rank()), domain, c, state.body_state, s);
 }
 
 PartitionedSimulation PartitionedSimulation::from_parts(Comm& comm, const PhysicsParams& prm,
-                                                        const ParticleStore& mine, const VerletHistory& history,
-                                                        const Domain& domain, const SimulationClock& clock,
+                                                        const ParticleStore& mine, const Domain& domain,
+                                                        const BodySystemSpec* bodies, const RunState& state,
                                                         BalancePolicy policy) {
   PartitionedSimulation p(comm, policy);
   p.grid_ = grid_of(prm, domain);
+  if (bodies) p.bodies_ = *bodies;
   std::vector<double> load = column_loads(mine, p.grid_);
   comm.sum(load);
   const Slabs s = balance_slabs(load, comm.size(), p.grid_.periodic[0]);
-  p.build(prm, distribute(comm, mine, history, s, p.grid_), domain, clock, s);
+  p.build(prm, distribute(comm, mine, state.history, s, p.grid_), domain, state.clock, state.body_state, s);
   return p;
 }
 
 void PartitionedSimulation::build(const PhysicsParams& prm, ParticleSet part, const Domain& domain,
-                                  const SimulationClock& clock, const Slabs& slabs) {
+                                  const SimulationClock& clock, const std::vector<double>& body_state,
+                                  const Slabs& slabs) {
   sim_.reset(); // the old simulation refers to the old link
   link_ = std::make_unique<SlabLink>(*comm_, slabs, grid_);
   sim_ = std::make_unique<Simulation>(prm, std::move(part.store), domain, share_of(clock, comm_->rank()),
-                                      std::move(part.history), std::vector<OpenBoundarySpec>{}, nullptr,
-                                      std::vector<double>{}, link_.get());
+                                      std::move(part.history), std::vector<OpenBoundarySpec>{},
+                                      bodies_.bodies.empty() ? nullptr : &bodies_, body_state, link_.get());
 }
 
 void PartitionedSimulation::step() {
+  // Before the step, not after: what is read between steps (a body's last load, the joints'
+  // reactions) then comes from a simulation that has run its force passes.
+  balance_if_due();
   const double c0 = comm_->stats().seconds;
   const auto t0 = Clock::now();
   sim_->step();
@@ -65,7 +71,6 @@ void PartitionedSimulation::step() {
   compute_s_ += wall - waited;
   window_compute_s_ += wall - waited;
   ++window_steps_;
-  if (!sim_->instability()) balance_if_due();
 }
 
 void PartitionedSimulation::balance_if_due() {
@@ -95,7 +100,8 @@ void PartitionedSimulation::repartition(const Slabs& slabs) {
   const ParticleSet mine = owned();
   const PhysicsParams prm = sim_->params();
   const Domain domain = sim_->domain();
-  build(prm, distribute(*comm_, mine.store, mine.history, slabs, grid_), domain, clock, slabs);
+  const std::vector<double> body_state = sim_->bodies() ? sim_->bodies()->saved_state() : std::vector<double>{};
+  build(prm, distribute(*comm_, mine.store, mine.history, slabs, grid_), domain, clock, body_state, slabs);
   ++rebalances_;
 }
 

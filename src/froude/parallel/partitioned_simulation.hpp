@@ -24,6 +24,14 @@ struct BalancePolicy {
   std::int64_t first_check = 20;
 };
 
+// Where a run continues from (a checkpoint's counters, Verlet's history, the bodies' state);
+// empty: a fresh start.
+struct RunState {
+  SimulationClock clock;
+  VerletHistory history;
+  std::vector<double> body_state;
+};
+
 // One rank's load, for summary.json.
 struct RankLoad {
   double owned = 0, ghosts = 0;     // particles
@@ -35,15 +43,15 @@ class PartitionedSimulation {
 public:
   // Every rank passes the whole store (a fresh case, or a checkpoint merged); each keeps its slab.
   // Slabs: balanced by particle count when null. Throws std::invalid_argument for what a
-  // partitioned run cannot take (bodies, open boundaries, the device backend; fewer cell columns
-  // than ranks).
+  // partitioned run cannot take (open boundaries, the device backend; fewer cell columns than
+  // ranks).
   PartitionedSimulation(Comm& comm, const PhysicsParams& prm, const ParticleStore& whole, const Domain& domain,
-                        const SimulationClock& clock = {}, const VerletHistory& history = {},
+                        const BodySystemSpec* bodies = nullptr, const RunState& state = {},
                         const Slabs* slabs = nullptr, BalancePolicy policy = {});
   // From each rank's own particles (a checkpoint's part per rank): moved to the new slabs.
   static PartitionedSimulation from_parts(Comm& comm, const PhysicsParams& prm, const ParticleStore& mine,
-                                          const VerletHistory& history, const Domain& domain,
-                                          const SimulationClock& clock, BalancePolicy policy = {});
+                                          const Domain& domain, const BodySystemSpec* bodies,
+                                          const RunState& state, BalancePolicy policy = {});
 
   void step();
   Simulation& sim() { return *sim_; }
@@ -66,12 +74,13 @@ public:
 private:
   PartitionedSimulation(Comm& comm, BalancePolicy policy) : comm_(&comm), policy_(policy) {}
   void build(const PhysicsParams& prm, ParticleSet part, const Domain& domain, const SimulationClock& clock,
-             const Slabs& slabs);
+             const std::vector<double>& body_state, const Slabs& slabs);
   void balance_if_due();
 
   Comm* comm_;
   BalancePolicy policy_;
   CellGrid grid_;
+  BodySystemSpec bodies_; // the case's floating bodies (none: empty)
   std::unique_ptr<SlabLink> link_;
   std::unique_ptr<Simulation> sim_;
   double compute_s_ = 0, window_compute_s_ = 0, comm_s_ = 0;

@@ -1,5 +1,6 @@
 #include "froude/parallel/slab_link.hpp"
 
+#include <cstring>
 #include <stdexcept>
 
 #include "froude/parallel/particle_records.hpp"
@@ -26,12 +27,27 @@ SlabLink::SlabLink(Comm& comm, Slabs slabs, const CellGrid& grid)
   wall_send_.assign(std::size_t(comm_.size()), {});
 }
 
-void SlabLink::index_walls(const ParticleStore& s) {
+void SlabLink::index_walls(ParticleStore& s, bool mark) {
+  for (auto& v : wall_send_) v.clear();
+  wall_slot_.clear();
   for (std::uint32_t i = 0; i < s.boundary_count(); ++i) {
-    if (s.is_ghost(i)) { wall_slot_[s.id[i]] = i; continue; }
-    for (int r : ghost_ranks_[std::size_t(column(s.x[i]))]) wall_send_[std::size_t(r)].push_back(i);
+    const int col = column(s.x[i]);
+    if (mark) s.ghost[i] = slabs_.owner(col) != me_ ? 1 : 0;
+    if (s.ghost[i]) { wall_slot_[s.id[i]] = i; continue; }
+    for (int r : ghost_ranks_[std::size_t(col)]) wall_send_[std::size_t(r)].push_back(i);
   }
   walls_indexed_ = true;
+}
+
+std::vector<std::vector<double>> SlabLink::all_gather(const std::vector<double>& mine) {
+  Bytes b(mine.size() * sizeof(double));
+  if (!mine.empty()) std::memcpy(b.data(), mine.data(), b.size());
+  std::vector<std::vector<double>> out;
+  for (const Bytes& part : comm_.all_gather(b)) {
+    out.emplace_back(part.size() / sizeof(double));
+    if (!part.empty()) std::memcpy(out.back().data(), part.data(), part.size());
+  }
+  return out;
 }
 
 void SlabLink::put_wall_densities(const ParticleStore& s, std::vector<Bytes>& out) const {
@@ -47,7 +63,8 @@ void SlabLink::take_wall_densities(const Bytes& b, std::size_t& at, std::uint64_
 }
 
 void SlabLink::sorted(const ParticleStore& s) {
-  if (!walls_indexed_) index_walls(s);
+  // The first sort: the marks are those the store came with (cut_store's, by column).
+  if (!walls_indexed_) index_walls(const_cast<ParticleStore&>(s), false);
   for (auto& v : send_) v.clear();
   ghost_slot_.clear();
   for (std::uint32_t i = std::uint32_t(s.boundary_count()); i < s.size(); ++i) {
@@ -93,7 +110,8 @@ void SlabLink::refresh_ghosts(ParticleStore& s) {
 
 void SlabLink::exchange(ParticleStore& s, std::vector<std::uint8_t>& flags, std::uint8_t handed_off,
                         const CarriedState& carried) {
-  if (!walls_indexed_) index_walls(s);
+  // With floating bodies the walls were just re-sorted and the bodies' particles moved.
+  if (!walls_indexed_ || s.has_bodies()) index_walls(s, s.has_bodies());
   const std::size_t P = send_.size(), nb = s.boundary_count(), n = s.size();
   std::vector<Bytes> migrants(P), ghosts(P), walls(P);
   std::vector<std::uint64_t> n_mig(P, 0), n_gho(P, 0);

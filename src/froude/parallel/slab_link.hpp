@@ -32,6 +32,7 @@ public:
                 const CarriedState& carried) override;
   void sorted(const ParticleStore& s) override;
   const std::vector<std::uint8_t>& ghost_columns() const override { return ghost_columns_; }
+  std::vector<std::vector<double>> all_gather(const std::vector<double>& mine) override;
 
   const Slabs& slabs() const { return slabs_; }
   const HaloStats& stats() const { return stats_; }
@@ -39,7 +40,9 @@ public:
 
 private:
   int column(double x) const { return grid_.coord(0, x); }
-  void index_walls(const ParticleStore& s);
+  // The walls' send lists and ghost slots; with `mark`, first the ghost marks of every wall from
+  // its cell column (floating bodies' particles change owner as their body moves).
+  void index_walls(ParticleStore& s, bool mark);
   void put_wall_densities(const ParticleStore& s, std::vector<Bytes>& out) const;
   void take_wall_densities(const Bytes& b, std::size_t& at, std::uint64_t count, ParticleStore& s) const;
 
@@ -51,7 +54,7 @@ private:
   std::vector<std::uint8_t> ghost_columns_;   // per column: 1 if another rank owns it
   std::vector<std::vector<std::uint32_t>> send_; // per rank: slots of the owned fluid it keeps ghosts of
   std::unordered_map<std::uint32_t, std::uint32_t> ghost_slot_; // fluid ghost id -> slot
-  bool walls_indexed_ = false; // fixed walls never move: indexed once
+  bool walls_indexed_ = false; // fixed walls never move: indexed once (with bodies: at every exchange)
   std::vector<std::vector<std::uint32_t>> wall_send_;
   std::unordered_map<std::uint32_t, std::uint32_t> wall_slot_;
   HaloStats stats_;

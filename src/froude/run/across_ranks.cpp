@@ -29,4 +29,23 @@ double sample_across_ranks(const Gauge& g, parallel::PartitionedSimulation& part
   return v[0];
 }
 
+BodyLoads body_loads_across_ranks(parallel::PartitionedSimulation& part, std::size_t body) {
+  parallel::Comm& comm = part.comm();
+  const Simulation& sim = part.sim();
+  const int me = comm.rank();
+  BodyLoads L = body_loads(sim, body, [&](const double p[3]) {
+    return part.slabs().owner(sim.grid().coord(0, p[0])) == me;
+  });
+  double v[8] = {L.pressure[0], L.pressure[1], L.pressure[2], L.viscous[0], L.viscous[1], L.viscous[2],
+                 double(L.wetted_particles), L.wetted_area};
+  comm.sum(v);
+  for (int a = 0; a < 3; ++a) { L.pressure[a] = v[a]; L.viscous[a] = v[3 + a]; }
+  L.wetted_particles = std::size_t(v[6]);
+  L.wetted_area = v[7];
+  L.wetted_min = comm.min(L.wetted_min);
+  L.wetted_max = comm.max(L.wetted_max);
+  L.wetted_length = L.wetted_max >= L.wetted_min ? L.wetted_max - L.wetted_min : 0.0;
+  return L;
+}
+
 } // namespace froude

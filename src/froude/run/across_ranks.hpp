@@ -8,6 +8,7 @@
 #include "froude/io/output_error.hpp"
 #include "froude/parallel/comm.hpp"
 #include "froude/parallel/partitioned_simulation.hpp"
+#include "froude/solver/body_loads.hpp"
 
 namespace froude {
 
@@ -29,5 +30,9 @@ void agree_on_output(parallel::Comm& comm, F&& write) {
 
 // One sample of `g` over the whole domain (collective), as GaugeScope says.
 double sample_across_ranks(const Gauge& g, parallel::PartitionedSimulation& part);
+// A floating body's loads over the whole domain (collective): each rank's owned particles and the
+// surface samples in its slab, summed (equal to one rank's to round-off: the order of the sum
+// differs).
+BodyLoads body_loads_across_ranks(parallel::PartitionedSimulation& part, std::size_t body);
 
 } // namespace froude

@@ -24,7 +24,7 @@ CheckpointData merged(std::vector<CheckpointData> parts) {
   CheckpointData out = std::move(parts.front());
   if (parts.size() == 1) return out;
   const bool surfaces = !out.particles.wall_nx.empty(), history = !out.history.vx.empty();
-  parallel::StoreAssembler a(surfaces, history);
+  parallel::StoreAssembler a(surfaces, history, out.particles.has_bodies());
   auto take = [&](const CheckpointData& d) {
     parallel::Bytes b;
     for (std::size_t i = 0; i < d.particles.size(); ++i) parallel::StoreAssembler::put(b, d.particles, d.history, i, false);
@@ -66,6 +66,7 @@ std::string write_partitioned_checkpoint(const CheckpointFolder& folder, paralle
   d.source = source;
   d.clock = part.global_clock();
   d.schedule = schedule;
+  if (part.sim().bodies()) d.body_state = part.sim().bodies()->saved_state(); // the same on every rank
   const std::string index = (fs::path(folder.dir()) / fmt::format("checkpoint_{:012d}.h5", d.clock.steps)).string();
   agree_on_output(comm, [&] {
     std::error_code ec;

@@ -123,12 +123,10 @@ void Runner::start() {
   gauges_ = make_gauges(c_.gauges, {c_.dp, built.fluid.x_min, built.fluid.z_floor, built.fluid.height(), built.domain.hi[2]});
   checkpoint_every_ = o_.checkpoint_every >= 0 ? o_.checkpoint_every : c_.checkpoints.every;
   std::vector<std::string> warnings;
-  if (partitioned() && (!built.bodies.bodies.empty() || !built.open_boundaries.empty() ||
-                        built.physics.backend == BackendKind::device))
+  if (partitioned() && (!built.open_boundaries.empty() || built.physics.backend == BackendKind::device))
     throw InputError(fmt::format("{}: a run on {} ranks does not take {} yet; run it on one rank", c_.file,
-                                 comm_->size(), !built.bodies.bodies.empty() ? "floating bodies (key 'bodies')"
-                                               : !built.open_boundaries.empty() ? "open boundaries (key 'open_boundaries')"
-                                                                                : "the device backend (key 'backend')"));
+                                 comm_->size(), !built.open_boundaries.empty() ? "open boundaries (key 'open_boundaries')"
+                                                                               : "the device backend (key 'backend')"));
   std::optional<LoadedCheckpoint> loaded;
   if (o_.write_output) {
     checkpoints_ = std::make_unique<CheckpointFolder>((fs::path(o_.output_dir) / "checkpoints").string(),
@@ -164,15 +162,17 @@ void Runner::start() {
 // Every rank builds the case (or reads its share of a checkpoint) and keeps its slab.
 void Runner::start_partitioned(const BuiltCase& built, std::optional<LoadedCheckpoint>& ck) {
   using parallel::PartitionedSimulation;
+  const BodySystemSpec* bodies = bodies_.bodies.empty() ? nullptr : &bodies_;
   try {
-    if (ck && ck->share)
-      part_ = std::make_unique<PartitionedSimulation>(PartitionedSimulation::from_parts(
-          *comm_, physics_, ck->data.particles, ck->data.history, built.domain, ck->data.clock));
-    else if (ck)
-      part_ = std::make_unique<PartitionedSimulation>(*comm_, physics_, ck->data.particles, built.domain,
-                                                      ck->data.clock, ck->data.history);
-    else
-      part_ = std::make_unique<PartitionedSimulation>(*comm_, physics_, built.particles, built.domain);
+    if (ck) {
+      const parallel::RunState state{ck->data.clock, ck->data.history, ck->data.body_state};
+      part_ = ck->share ? std::make_unique<PartitionedSimulation>(PartitionedSimulation::from_parts(
+                              *comm_, physics_, ck->data.particles, built.domain, bodies, state))
+                        : std::make_unique<PartitionedSimulation>(*comm_, physics_, ck->data.particles, built.domain,
+                                                                  bodies, state);
+    } else {
+      part_ = std::make_unique<PartitionedSimulation>(*comm_, physics_, built.particles, built.domain, bodies);
+    }
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("{}: cannot run on {} ranks: {}", c_.file, comm_->size(), e.what()));
   }
@@ -232,12 +232,20 @@ void Runner::sample_gauges(bool force) {
     const std::size_t k = gauges_.size();
     const double iv = bodies_.output_interval;
     if (force || sim.time() >= schedule_.next_sample[k]) {
-      for (std::size_t b = 0; b < fb->size(); ++b) out_->csv(k + b).row(body_row(sim.time(), *fb, b));
+      // The bodies' motion and the joints are the same on every rank; rank 0 writes them.
+      for (std::size_t b = 0; out_ && b < fb->size(); ++b) out_->csv(k + b).row(body_row(sim.time(), *fb, b));
       const std::vector<bodies::Wrench> r = fb->reactions();
       std::size_t n = k + fb->size();
       for (std::size_t j = 0; j < r.size(); ++j)
-        if (bodies_.joint_reported[j]) out_->csv(n++).row(joint_row(sim.time(), r[j]));
-      for (std::size_t b = 0; b < fb->size(); ++b) out_->csv(n++).row(load_row(sim.time(), body_loads(sim, b)));
+        if (bodies_.joint_reported[j]) {
+          if (out_) out_->csv(n).row(joint_row(sim.time(), r[j]));
+          ++n;
+        }
+      for (std::size_t b = 0; b < fb->size(); ++b) {
+        const BodyLoads l = part_ ? body_loads_across_ranks(*part_, b) : body_loads(sim, b);
+        if (out_) out_->csv(n).row(load_row(sim.time(), l));
+        ++n;
+      }
       const double next = iv > 0 ? next_multiple(sim.time(), iv) : 0.0;
       for (std::size_t i = k; i < schedule_.next_sample.size(); ++i) schedule_.next_sample[i] = next;
     }

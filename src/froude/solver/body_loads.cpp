@@ -61,7 +61,7 @@ void split_forces(const Simulation& sim, std::size_t body, const Kernel& kern, B
   const double support = prm.support();
   std::vector<std::size_t> mine;
   for (std::size_t a = 0; a < s.boundary_count(); ++a)
-    if (s.body[a] == body + 1) mine.push_back(a);
+    if (s.body[a] == body + 1 && !s.is_ghost(a)) mine.push_back(a);
   // Per particle in parallel, then summed in particle order: the same sums on any thread count.
   std::vector<std::array<double, 6>> f(mine.size());
   std::vector<std::uint8_t> wet(mine.size(), 0);
@@ -106,7 +106,7 @@ void split_forces(const Simulation& sim, std::size_t body, const Kernel& kern, B
 }
 
 // Wetted area and length from the body's surface samples in its current pose.
-void wetted_surface(const Simulation& sim, std::size_t body, BodyLoads& L) {
+void wetted_surface(const Simulation& sim, std::size_t body, const PointFilter& owns, BodyLoads& L) {
   const FloatingBodies& fb = *sim.bodies();
   const auto& samples = fb.spec().bodies[body].surface;
   if (samples.empty()) return;
@@ -118,7 +118,7 @@ void wetted_surface(const Simulation& sim, std::size_t body, BodyLoads& L) {
     const SurfaceSample& q = samples[i];
     double p[3];
     for (int k = 0; k < 3; ++k) p[k] = st.x[k] + st.R[k][0] * q.l[0] + st.R[k][1] * q.l[1] + st.R[k][2] * q.l[2];
-    wet[i] = fluid_within(sim, p, radius) ? 1 : 0;
+    wet[i] = (!owns || owns(p)) && fluid_within(sim, p, radius) ? 1 : 0;
   }
   double lo = std::numeric_limits<double>::max(), hi = -lo;
   for (std::size_t i = 0; i < samples.size(); ++i) {
@@ -127,18 +127,20 @@ void wetted_surface(const Simulation& sim, std::size_t body, BodyLoads& L) {
     lo = std::min(lo, samples[i].l[0]);
     hi = std::max(hi, samples[i].l[0]);
   }
+  L.wetted_min = lo;
+  L.wetted_max = hi;
   if (hi >= lo) L.wetted_length = hi - lo;
 }
 
 } // namespace
 
-BodyLoads body_loads(const Simulation& sim, std::size_t body) {
+BodyLoads body_loads(const Simulation& sim, std::size_t body, const PointFilter& owns) {
   BodyLoads L;
   if (!sim.bodies() || body >= sim.bodies()->size()) return L;
   const PhysicsParams& prm = sim.params();
   if (prm.kernel == sph::KernelType::wendland) split_forces(sim, body, sph::WendlandKernel::make(prm.dim, prm.h), L);
   else split_forces(sim, body, sph::CubicSplineKernel::make(prm.dim, prm.h), L);
-  if (prm.dim == 3) wetted_surface(sim, body, L);
+  if (prm.dim == 3) wetted_surface(sim, body, owns, L);
   // A body cut by mirror planes: the whole body's loads (its samples and particles are one side's).
   const std::vector<int>& axes = sim.bodies()->spec().bodies[body].mirror_axes;
   complete_by_symmetry(L.pressure, nullptr, axes);

@@ -5,6 +5,8 @@
 // samples (SurfaceSample, built from its mesh or box) with a fluid particle within wet_radius.
 // Computed on demand at output times, never inside the step, so the step's speed is unchanged.
 #include <cstddef>
+#include <functional>
+#include <limits>
 
 #include "froude/solver/simulation.hpp"
 
@@ -16,6 +18,8 @@ struct BodyLoads {
   std::size_t wetted_particles = 0; // body particles with fluid within their support
   double wetted_area = 0;           // m^2: area of the wetted surface samples (3-D; 0 in 2-D)
   double wetted_length = 0;         // m: extent of the wetted samples along the body's initial x axis
+  // That extent's ends (body axes; min > max when nothing is wet): what ranks combine.
+  double wetted_min = std::numeric_limits<double>::max(), wetted_max = -std::numeric_limits<double>::max();
 };
 
 // Fluid within this distance of a surface sample wets it. DBC keeps the fluid about one dp off the
@@ -25,6 +29,9 @@ struct BodyLoads {
 // dp = 0.02 m and +8 % at 0.04 m; 1.5 dp gave +10 % and +26 %.
 constexpr double kWetRadiusOverDp = 1.25;
 
-BodyLoads body_loads(const Simulation& sim, std::size_t body);
+// `owns` (a partitioned run's sub-domain): the surface points this rank samples; its ghosts never
+// count. The ranks' loads then add up to the body's (run/across_ranks.hpp).
+using PointFilter = std::function<bool(const double p[3])>;
+BodyLoads body_loads(const Simulation& sim, std::size_t body, const PointFilter& owns = {});
 
 } // namespace froude

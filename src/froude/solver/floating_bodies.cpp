@@ -131,23 +131,38 @@ void FloatingBodies::attach(ParticleStore& s) const {
 
 // Seed eqs. 11-13: F = sum m_k a_k, M = sum (r_k - R) x m_k a_k over the body's particles, with a_k
 // the acceleration the fluid gives particle k (gravity not included).
-void FloatingBodies::measure(const ParticleStore& s, const float* ax, const float* ay, const float* az) {
+void FloatingBodies::measure(const ParticleStore& s, const float* ax, const float* ay, const float* az,
+                             const CellRanges& walls) {
   std::vector<BodyState> st(size());
   for (std::size_t b = 0; b < size(); ++b) st[b] = state(b);
-  fluid_.assign(size(), Wrench{});
-  for (std::size_t i = 0; i < s.boundary_count(); ++i) {
-    if (s.body[i] == 0) continue;
-    const std::size_t b = s.body[i] - 1u;
+  // Per (cell, body) partial sums in store order (cell order, id order within a cell).
+  std::vector<CellLoad> parts;
+  std::vector<std::ptrdiff_t> at(size(), -1); // the current cell's entry per body
+  std::uint32_t current = ~0u;
+  const auto& wb = walls.begin;
+  for (std::uint32_t i = 0; i < s.boundary_count(); ++i) {
+    if (s.body[i] == 0 || s.is_ghost(i)) continue;
+    const std::uint32_t b = s.body[i] - 1u;
+    const auto cell = std::uint32_t(std::upper_bound(wb.begin(), wb.end(), i) - wb.begin()) - 1u;
+    if (cell != current) { current = cell; std::fill(at.begin(), at.end(), -1); }
+    if (at[b] < 0) { at[b] = std::ptrdiff_t(parts.size()); parts.push_back({cell, b, Wrench{}}); }
     const double l[3] = {s.body_lx[i], s.body_ly[i], s.body_lz[i]};
     const double m = mass_ * mirror_weight(spec_.bodies[b].mirror_axes, l);
     const double f[3] = {m * ax[i], m * ay[i], m * az[i]};
     const double r[3] = {s.x[i] - st[b].x[0], s.y[i] - st[b].x[1], s.z[i] - st[b].x[2]};
-    Wrench& w = fluid_[b];
+    Wrench& w = parts[std::size_t(at[b])].w;
     for (int a = 0; a < 3; ++a) w.f[a] += f[a];
     w.m[0] += r[1] * f[2] - r[2] * f[1];
     w.m[1] += r[2] * f[0] - r[0] * f[2];
     w.m[2] += r[0] * f[1] - r[1] * f[0];
   }
+  std::stable_sort(parts.begin(), parts.end(), [](const CellLoad& a, const CellLoad& b) {
+    return a.cell != b.cell ? a.cell < b.cell : a.body < b.body;
+  });
+  if (gather_) parts = gather_(std::move(parts));
+  fluid_.assign(size(), Wrench{});
+  for (const CellLoad& p : parts)
+    for (int a = 0; a < 3; ++a) { fluid_[p.body].f[a] += p.w.f[a]; fluid_[p.body].m[a] += p.w.m[a]; }
   for (std::size_t b = 0; b < size(); ++b) complete_by_symmetry(fluid_[b].f, fluid_[b].m, spec_.bodies[b].mirror_axes);
   if (dim_ == 2)
     for (auto& w : fluid_) { w.f[1] = 0; w.m[0] = 0; w.m[2] = 0; }
@@ -183,24 +198,27 @@ void FloatingBodies::move_particles(ParticleStore& s) const {
   }
 }
 
-void FloatingBodies::predictor(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az) {
-  measure(s, ax, ay, az);
+void FloatingBodies::predictor(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az,
+                               const CellRanges& walls) {
+  measure(s, ax, ay, az, walls);
   integrator_->predictor(t, dt, dynamic_wrenches());
   imposed_x0_ = imposed_x_;
   advance_imposed(t, t + 0.5 * dt);
   move_particles(s);
 }
 
-void FloatingBodies::corrector(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az) {
-  measure(s, ax, ay, az);
+void FloatingBodies::corrector(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az,
+                               const CellRanges& walls) {
+  measure(s, ax, ay, az, walls);
   integrator_->corrector(t, dt, dynamic_wrenches());
   imposed_x_ = imposed_x0_;
   advance_imposed(t, t + dt);
   move_particles(s);
 }
 
-void FloatingBodies::full_step(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az) {
-  measure(s, ax, ay, az);
+void FloatingBodies::full_step(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az,
+                               const CellRanges& walls) {
+  measure(s, ax, ay, az, walls);
   integrator_->full_step(t, dt, dynamic_wrenches());
   advance_imposed(t, t + dt);
   move_particles(s);

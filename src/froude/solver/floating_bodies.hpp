@@ -5,10 +5,13 @@
 // Bodies with an imposed velocity move kinematically (their forces are still measured).
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "froude/bodies/body_integrator.hpp"
+#include "froude/neighbours/cell_grid.hpp"
 #include "froude/particles/particle_store.hpp"
 
 namespace froude {
@@ -77,6 +80,17 @@ struct BodySystemSpec {
   double output_interval = 0;            // bodies/ and joints/ CSV rows (s); 0 = every step
 };
 
+// The fluid load on the particles of one body that one cell holds (its cell at the last wall
+// sort): a body's load is the sum of these in cell order, so a partitioned run, whose ranks each
+// hold whole cells, gathers them and adds them as one rank does, to the last bit.
+struct CellLoad {
+  std::uint32_t cell = 0;
+  std::uint32_t body = 0;
+  bodies::Wrench w;
+};
+// Every rank's cell loads in (cell, body) order (a partitioned run's; null: this rank's alone).
+using CellLoadGather = std::function<std::vector<CellLoad>(std::vector<CellLoad>)>;
+
 class FloatingBodies {
 public:
   FloatingBodies(const BodySystemSpec& spec, int dim, const float gravity[3], double particle_mass);
@@ -88,10 +102,16 @@ public:
   // Puts every body particle where its body is, moving with it.
   void place(ParticleStore& s) const { move_particles(s); }
 
-  // Symplectic: forces at t (predictor) and t + dt/2 (corrector); Verlet: one full step.
-  void predictor(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az);
-  void corrector(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az);
-  void full_step(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az);
+  // Symplectic: forces at t (predictor) and t + dt/2 (corrector); Verlet: one full step. `walls`:
+  // the cells of the wall particles (the sort's ranges); ghosts (ParticleStore::ghost) are left to
+  // their owners.
+  void predictor(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az,
+                 const CellRanges& walls);
+  void corrector(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az,
+                 const CellRanges& walls);
+  void full_step(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az,
+                 const CellRanges& walls);
+  void set_gather(CellLoadGather g) { gather_ = std::move(g); }
 
   bodies::BodyState state(std::size_t b) const;
   const bodies::Wrench& fluid_wrench(std::size_t b) const { return fluid_[b]; } // of the last force pass
@@ -103,7 +123,7 @@ public:
   void restore_state(const std::vector<double>& q, double time);
 
 private:
-  void measure(const ParticleStore& s, const float* ax, const float* ay, const float* az);
+  void measure(const ParticleStore& s, const float* ax, const float* ay, const float* az, const CellRanges& walls);
   void move_particles(ParticleStore& s) const;
   std::vector<bodies::Wrench> dynamic_wrenches() const;
   void add_spring_wrenches(std::vector<bodies::Wrench>& per_body) const;
@@ -120,6 +140,7 @@ private:
   // Springs' end points in their bodies' axes relative to the CoG (or world points), and rest lengths.
   std::vector<std::array<double, 3>> spring_a_, spring_b_;
   std::vector<double> spring_rest_;
+  CellLoadGather gather_;
 };
 
 } // namespace froude

@@ -29,6 +29,33 @@ enum Flag : std::uint8_t {
 } // namespace
 
 namespace {
+// A partitioned run's body loads: every sub-domain's cell loads, in (cell, body) order. Each cell
+// is one sub-domain's, so the keys do not repeat.
+CellLoadGather gather_cell_loads(SubdomainLink* link) {
+  return [link](std::vector<CellLoad> mine) {
+    std::vector<double> flat;
+    flat.reserve(mine.size() * 8);
+    for (const CellLoad& c : mine) {
+      flat.insert(flat.end(), {double(c.cell), double(c.body)});
+      flat.insert(flat.end(), c.w.f, c.w.f + 3);
+      flat.insert(flat.end(), c.w.m, c.w.m + 3);
+    }
+    std::vector<CellLoad> all;
+    for (const std::vector<double>& part : link->all_gather(flat))
+      for (std::size_t k = 0; k + 8 <= part.size(); k += 8) {
+        CellLoad c;
+        c.cell = std::uint32_t(part[k]);
+        c.body = std::uint32_t(part[k + 1]);
+        for (int a = 0; a < 3; ++a) { c.w.f[a] = part[k + 2 + a]; c.w.m[a] = part[k + 5 + a]; }
+        all.push_back(c);
+      }
+    std::stable_sort(all.begin(), all.end(), [](const CellLoad& a, const CellLoad& b) {
+      return a.cell != b.cell ? a.cell < b.cell : a.body < b.body;
+    });
+    return all;
+  };
+}
+
 SimulationClock fresh_clock(const ParticleStore& s) {
   SimulationClock c;
   c.open_boundaries.next_id = s.size(); // the builder numbers particles 0 .. n-1
@@ -44,9 +71,8 @@ Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Doma
                        const SimulationClock& clock_in, VerletHistory history, std::vector<OpenBoundarySpec> zones,
                        const BodySystemSpec* bodies, const std::vector<double>& body_state, SubdomainLink* link)
     : prm_(prm), store_(std::move(store)), domain_(domain), isa_(cpu::detect_isa()), link_(link) {
-  if (link_ && ((bodies && !bodies->bodies.empty()) || !zones.empty() || prm_.backend == BackendKind::device))
-    throw std::invalid_argument("a partitioned run does not take floating bodies, open boundaries or the device "
-                                "backend yet");
+  if (link_ && (!zones.empty() || prm_.backend == BackendKind::device))
+    throw std::invalid_argument("a partitioned run does not take open boundaries or the device backend yet");
   if (link_ && store_.ghost.size() != store_.size())
     throw std::invalid_argument("a sub-domain's store must mark its ghosts");
   const bool fresh = clock_in.steps == 0 && clock_in.open_boundaries.next_id == 0;
@@ -58,6 +84,7 @@ Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Doma
     if (body_state.empty()) bodies_->attach(store_);
     else bodies_->restore_state(body_state, clock.time);
     bodies_->place(store_); // the particles take their bodies' initial velocities
+    if (link_) bodies_->set_gather(gather_cell_loads(link_));
   }
   if (!zones.empty()) {
     if (prm_.integrator != IntegratorType::symplectic)
@@ -421,7 +448,7 @@ void Simulation::symplectic_step() {
   }
   dt_ = dt;
   save_state();
-  if (bodies_) bodies_->predictor(time_, dt, store_, ax_.data(), ay_.data(), az_.data());
+  if (bodies_) bodies_->predictor(time_, dt, store_, ax_.data(), ay_.data(), az_.data(), wall_cells_);
   const std::size_t nb = store_.boundary_count();
   std::size_t n = store_.size();
   const float hdt = float(0.5 * dt);
@@ -463,7 +490,7 @@ void Simulation::symplectic_step() {
   p = store_.view();
   compute_forces();
   t0 = Clock::now();
-  if (bodies_) bodies_->corrector(time_, dt, store_, ax_.data(), ay_.data(), az_.data());
+  if (bodies_) bodies_->corrector(time_, dt, store_, ax_.data(), ay_.data(), az_.data(), wall_cells_);
   const float fdt = float(dt);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < nb; ++i)
@@ -501,7 +528,7 @@ void Simulation::verlet_step() {
   }
   // Every verlet_euler_every steps an Euler step decouples the leapfrog's two solutions.
   const bool euler = prm_.verlet_euler_every > 0 && (steps_ + 1) % prm_.verlet_euler_every == 0;
-  if (bodies_) bodies_->full_step(time_, dt, store_, ax_.data(), ay_.data(), az_.data());
+  if (bodies_) bodies_->full_step(time_, dt, store_, ax_.data(), ay_.data(), az_.data(), wall_cells_);
   const float gx = prm_.gravity[0], gy = prm_.gravity[1], gz = prm_.gravity[2];
   const float rho_ref = prm_.eos.rho0;
   const float fdt = float(dt), dt2 = float(2.0 * dt), hdt2 = float(0.5 * dt * dt);

@@ -38,6 +38,8 @@ public:
   // Per cell column along x: 1 where the cells hold only ghosts (the pair pass skips them as
   // targets).
   virtual const std::vector<std::uint8_t>& ghost_columns() const = 0;
+  // Every sub-domain's numbers, in sub-domain order, on every sub-domain.
+  virtual std::vector<std::vector<double>> all_gather(const std::vector<double>& mine) = 0;
 };
 
 } // namespace froude
