@@ -56,8 +56,9 @@ std::uint64_t expect_same_as_whole(const std::string& file, const std::vector<st
   const BuiltCase b = build_case(test::load_case(file, overrides));
 
   const BodySystemSpec* bodies = b.bodies.bodies.empty() ? nullptr : &b.bodies;
-  Simulation whole(b.physics, b.particles, b.domain, {}, bodies);
-  parallel::PartitionedSimulation part(comm, b.physics, b.particles, b.domain, bodies, {}, nullptr, balance);
+  Simulation whole(b.physics, b.particles, b.domain, b.open_boundaries, bodies);
+  parallel::PartitionedSimulation part(comm, b.physics, b.particles, b.domain, bodies, b.open_boundaries, {}, nullptr,
+                                       balance);
   const int columns = part.slabs().columns();
   for (int s = 0; s < steps; ++s) {
     whole.step();
@@ -128,6 +129,19 @@ TEST(Partitioned, FloatingBoxAcrossTheCuts) {
 
 TEST(Partitioned, FloatingBox3d) {
   expect_same_as_whole("cases/floating-box-3d.yaml", {"dp=0.04"}, 60);
+}
+
+TEST(Partitioned, Channel3dWithPeriodicSidesAndOpenBoundaries) {
+  // Inlet and outlet each whole on one rank (the cuts go round them); created particles numbered
+  // in the whole domain's order; periodic side walls (y) inside every slab.
+  expect_same_as_whole("cases/channel-3d.yaml", {"dp=0.0833333333333333"}, 150);
+}
+
+TEST(Partitioned, Channel2dCurrentThroughTheCuts) {
+  const std::uint64_t migrants = expect_same_as_whole("cases/channel-2d.yaml", {"dp=0.04"}, 600);
+  if (g_comm->size() > 1) {
+    EXPECT_GT(migrants, 100u) << "the current carries particles across the cuts";
+  }
 }
 
 TEST(Partitioned, PeriodicPoiseuilleAcrossTheSeam) {

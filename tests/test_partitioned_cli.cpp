@@ -152,14 +152,29 @@ TEST(PartitionedCli, FloatingBoxOnThreeRanksMovesAsOnOne) {
   fs::remove_all(dir);
 }
 
-TEST(PartitionedCli, OpenBoundariesOnSeveralRanksAreRefusedWithExitCode2) {
+TEST(PartitionedCli, DeviceBackendOnSeveralRanksIsRefusedWithExitCode2) {
   const std::string dir = work_dir();
   std::vector<std::string> a = {FROUDE_MPIEXEC, "-np", "2", "--oversubscribe", "--allow-run-as-root", "-x",
                                 "OMP_NUM_THREADS=1", FROUDE_BINARY, "run",
-                                froude::test::source_path("cases/channel-2d.yaml"), "-o", dir + "/channel"};
+                                froude::test::source_path("cases/dambreak-2d.yaml"), "--backend", "device", "-o",
+                                dir + "/device"};
   const auto r = run_process(a);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("open boundaries"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("key 'backend'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/device")) << "bad input must not leave a folder";
+  fs::remove_all(dir);
+}
+
+TEST(PartitionedCli, OpenBoundaryFacingAlongZIsRefusedWithExitCode2) {
+  // Slabs are cut along x: a zone facing along z would cross every cut.
+  const std::string dir = work_dir();
+  std::vector<std::string> a = {FROUDE_MPIEXEC, "-np", "2", "--oversubscribe", "--allow-run-as-root", "-x",
+                                "OMP_NUM_THREADS=1", FROUDE_BINARY, "run",
+                                froude::test::source_path("cases/channel-2d.yaml"), "--set",
+                                "open_boundaries.0.direction=[0, 1]", "-o", dir + "/channel"};
+  const auto r = run_process(a);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("does not face along x"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir + "/channel")) << "bad input must not leave a folder";
   fs::remove_all(dir);
 }

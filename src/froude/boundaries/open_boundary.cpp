@@ -43,7 +43,8 @@ double OpenBoundaries::imposed_speed(const OpenBoundarySpec& z, double height, d
   return u;
 }
 
-void OpenBoundaries::update_particles(ParticleStore& s, double t, std::vector<std::uint8_t>& remove) {
+void OpenBoundaries::update_particles(ParticleStore& s, double t, std::vector<std::uint8_t>& remove,
+                                      const CellRanges& cells, const CreationOrder& order) {
   (void)t;
   const std::size_t nb = s.boundary_count(), n = s.size();
   remove.assign(n - nb, 0);
@@ -53,8 +54,10 @@ void OpenBoundaries::update_particles(ParticleStore& s, double t, std::vector<st
     std::uint8_t kind;
   };
   std::vector<NewParticle> created;
+  std::vector<std::uint64_t> keys; // parent's (cell, id): increasing, as the store is in cell and id order
   // Serial and in particle order, so created ids do not depend on the thread count.
   for (std::size_t i = nb; i < n; ++i) {
+    if (s.is_ghost(i)) continue; // its owner converts, creates and removes
     const std::uint8_t kind = s.kind[i];
     if (kind == std::uint8_t(ParticleKind::fluid)) {
       for (std::size_t k = 0; k < zones_.size(); ++k) {
@@ -82,20 +85,31 @@ void OpenBoundaries::update_particles(ParticleStore& s, double t, std::vector<st
       const double T = thickness_[k];
       NewParticle p{s.x[i] - T * z.normal[0], s.y[i] - T * z.normal[1], s.z[i] - T * z.normal[2],
                     s.vx[i], s.vy[i], s.vz[i], s.rho[i], kind};
-      if (p.z <= levels_[k] + 1e-6 * prm_.dp) created.push_back(p);
+      if (p.z <= levels_[k] + 1e-6 * prm_.dp) {
+        created.push_back(p);
+        const auto& fb = cells.begin;
+        const auto cell = std::uint64_t(std::upper_bound(fb.begin(), fb.end(), std::uint32_t(i - nb)) - fb.begin() - 1);
+        keys.push_back(cell << 32 | s.id[i]);
+      }
     } else if (d < -thickness_[k]) {
       remove[i - nb] = 1; // out through the back of the buffer
       ++counters_.removed;
     }
   }
-  for (const auto& p : created) {
+  std::vector<std::uint64_t> index(created.size());
+  for (std::size_t k = 0; k < index.size(); ++k) index[k] = k;
+  const std::uint64_t total = order ? order(keys, index) : created.size();
+  for (std::size_t k = 0; k < created.size(); ++k) {
+    const NewParticle& p = created[k];
     s.x.push_back(p.x); s.y.push_back(p.y); s.z.push_back(p.z);
     s.vx.push_back(p.vx); s.vy.push_back(p.vy); s.vz.push_back(p.vz);
     s.rho.push_back(p.rho);
-    s.id.push_back(std::uint32_t(counters_.next_id++));
+    s.id.push_back(std::uint32_t(counters_.next_id + index[k]));
     s.kind.push_back(p.kind);
+    if (!s.ghost.empty()) s.ghost.push_back(0);
     remove.push_back(0);
   }
+  counters_.next_id += total;
 }
 
 double OpenBoundaries::level(std::size_t k, const ParticleStore& s, const CellGrid& grid, const CellRanges& cells,
@@ -116,7 +130,7 @@ void OpenBoundaries::assign_buffers(ParticleStore& s, const CellGrid& grid, cons
   const double gz = std::fabs(double(prm_.gravity[2]));
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t i = nb; i < n; ++i) {
-    if (!is_buffer(s.kind[i])) continue;
+    if (!is_buffer(s.kind[i]) || s.is_ghost(i)) continue; // a ghost's values come from its owner
     const std::size_t k = std::size_t(s.kind[i] - 2);
     const OpenBoundarySpec& z = zones_[k];
     const double p[3] = {s.x[i], s.y[i], s.z[i]};

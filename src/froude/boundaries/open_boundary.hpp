@@ -5,6 +5,7 @@
 // are kind 2 + zone index in the fluid range of the store: fluid sees them as neighbours, the
 // integrator leaves them alone, and this class moves them between fluid, buffer and nothing.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -56,6 +57,12 @@ struct OpenBoundaryCounters {
   std::uint64_t removed = 0;       // particles removed (left a buffer, or fluid entering an inlet)
 };
 
+// A partitioned run's numbering of created particles: given this rank's keys of the particles it
+// creates (their parents' cell and id, increasing), sets each one's index among every rank's keys
+// in key order and returns how many all ranks create. Null: this rank's alone.
+using CreationOrder = std::function<std::uint64_t(const std::vector<std::uint64_t>& keys,
+                                                  std::vector<std::uint64_t>& index)>;
+
 class OpenBoundaries {
 public:
   OpenBoundaries() = default;
@@ -70,8 +77,11 @@ public:
   // removal, buffer particles entering the domain become fluid and a new buffer particle is
   // created a buffer thickness behind each (below the zone's level), buffer particles leaving the
   // back of the buffer are flagged. remove[i - nb] is set for fluid-range particle i to remove;
-  // created particles are appended to the store (remove grows with them).
-  void update_particles(ParticleStore& s, double t, std::vector<std::uint8_t>& remove);
+  // created particles are appended to the store (remove grows with them). Their ids follow their
+  // parents' (cell, id) order over the whole domain (`cells`: the fluid's sort; `order`: a
+  // partitioned run's), so they are the same on any rank count. Ghosts are left to their owners.
+  void update_particles(ParticleStore& s, double t, std::vector<std::uint8_t>& remove, const CellRanges& cells,
+                        const CreationOrder& order = {});
 
   // Sets every buffer particle's velocity and density (imposed or extrapolated from the fluid
   // around its ghost node) for time t; the store must be sorted into `fluid_cells`.

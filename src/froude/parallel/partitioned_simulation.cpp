@@ -1,6 +1,8 @@
 #include "froude/parallel/partitioned_simulation.hpp"
 
 #include <chrono>
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace froude::parallel {
@@ -16,7 +18,11 @@ CellGrid grid_of(const PhysicsParams& prm, const Domain& d) {
 // stay the whole run's.
 SimulationClock share_of(const SimulationClock& c, int rank) {
   SimulationClock s = c;
-  if (rank != 0) { s.excluded = 0; s.interactions = 0; }
+  if (rank != 0) {
+    s.excluded = 0;
+    s.interactions = 0;
+    s.open_boundaries.particles_in = s.open_boundaries.particles_out = s.open_boundaries.removed = 0;
+  }
   return s;
 }
 
@@ -24,11 +30,14 @@ SimulationClock share_of(const SimulationClock& c, int rank) {
 
 PartitionedSimulation::PartitionedSimulation(Comm& comm, const PhysicsParams& prm, const ParticleStore& whole,
                                              const Domain& domain, const BodySystemSpec* bodies,
-                                             const RunState& state, const Slabs* slabs, BalancePolicy policy)
+                                             std::vector<OpenBoundarySpec> zones, const RunState& state,
+                                             const Slabs* slabs, BalancePolicy policy)
     : comm_(&comm), policy_(policy) {
   grid_ = grid_of(prm, domain);
   if (bodies) bodies_ = *bodies;
-  const Slabs s = slabs ? *slabs : balance_slabs(column_loads(whole, grid_), comm.size(), grid_.periodic[0]);
+  set_zones(std::move(zones), prm);
+  const Slabs s = slabs ? *slabs
+                        : balance_slabs(column_loads(whole, grid_), comm.size(), grid_.periodic[0], keep_whole_);
   SimulationClock c = state.clock;
   if (c.steps == 0 && c.open_boundaries.next_id == 0) c.open_boundaries.next_id = whole.size();
   build(prm, cut_store(whole, state.history, s, grid_, comm.rank()), domain, c, state.body_state, s);
@@ -36,14 +45,16 @@ PartitionedSimulation::PartitionedSimulation(Comm& comm, const PhysicsParams& pr
 
 PartitionedSimulation PartitionedSimulation::from_parts(Comm& comm, const PhysicsParams& prm,
                                                         const ParticleStore& mine, const Domain& domain,
-                                                        const BodySystemSpec* bodies, const RunState& state,
+                                                        const BodySystemSpec* bodies,
+                                                        std::vector<OpenBoundarySpec> zones, const RunState& state,
                                                         BalancePolicy policy) {
   PartitionedSimulation p(comm, policy);
   p.grid_ = grid_of(prm, domain);
   if (bodies) p.bodies_ = *bodies;
+  p.set_zones(std::move(zones), prm);
   std::vector<double> load = column_loads(mine, p.grid_);
   comm.sum(load);
-  const Slabs s = balance_slabs(load, comm.size(), p.grid_.periodic[0]);
+  const Slabs s = balance_slabs(load, comm.size(), p.grid_.periodic[0], p.keep_whole_);
   p.build(prm, distribute(comm, mine, state.history, s, p.grid_), domain, state.clock, state.body_state, s);
   return p;
 }
@@ -54,8 +65,25 @@ void PartitionedSimulation::build(const PhysicsParams& prm, ParticleSet part, co
   sim_.reset(); // the old simulation refers to the old link
   link_ = std::make_unique<SlabLink>(*comm_, slabs, grid_);
   sim_ = std::make_unique<Simulation>(prm, std::move(part.store), domain, share_of(clock, comm_->rank()),
-                                      std::move(part.history), std::vector<OpenBoundarySpec>{},
-                                      bodies_.bodies.empty() ? nullptr : &bodies_, body_state, link_.get());
+                                      std::move(part.history), zones_, bodies_.bodies.empty() ? nullptr : &bodies_,
+                                      body_state, link_.get());
+}
+
+// Each zone's columns from three supports behind its threshold to three supports (plus its
+// velocity smoothing) inside: its buffer (at most a support or `layers` dp deep), the ghost nodes
+// mirrored into the fluid and the fluid around them, and the line its level is measured on.
+void PartitionedSimulation::set_zones(std::vector<OpenBoundarySpec> zones, const PhysicsParams& prm) {
+  zones_ = std::move(zones);
+  keep_whole_.clear();
+  for (const OpenBoundarySpec& z : zones_) {
+    if (std::fabs(std::fabs(z.normal[0]) - 1.0) > 1e-9)
+      throw std::invalid_argument("open boundary '" + z.name + "' does not face along x: on several ranks every "
+                                  "zone must (the slabs are cut along x)");
+    const double depth = std::max(3.0 * prm.support(), (z.layers + 1) * prm.dp);
+    const double reach = depth + 3.0 * prm.support() + z.smoothing;
+    const double behind = z.point[0] - depth * z.normal[0], inside = z.point[0] + reach * z.normal[0];
+    keep_whole_.emplace_back(grid_.coord(0, std::min(behind, inside)), grid_.coord(0, std::max(behind, inside)));
+  }
 }
 
 void PartitionedSimulation::step() {
@@ -92,7 +120,7 @@ void PartitionedSimulation::balance_if_due() {
   const double per_unit = mine > 0 ? cost[std::size_t(comm_->rank())] / mine : 0.0;
   for (double& v : load) v *= per_unit;
   comm_->sum(load);
-  repartition(balance_slabs(load, comm_->size(), grid_.periodic[0]));
+  repartition(balance_slabs(load, comm_->size(), grid_.periodic[0], keep_whole_));
 }
 
 void PartitionedSimulation::repartition(const Slabs& slabs) {
@@ -107,11 +135,16 @@ void PartitionedSimulation::repartition(const Slabs& slabs) {
 
 SimulationClock PartitionedSimulation::global_clock() const {
   SimulationClock c = sim_->clock();
-  double v[2] = {double(c.excluded), double(c.interactions)};
+  OpenBoundaryCounters& ob = c.open_boundaries;
+  double v[5] = {double(c.excluded), double(c.interactions), double(ob.particles_in), double(ob.particles_out),
+                 double(ob.removed)};
   comm_->sum(v);
   c.excluded = std::uint64_t(v[0]);
   c.interactions = std::uint64_t(v[1]);
-  c.open_boundaries.next_id = global_count();
+  ob.particles_in = std::uint64_t(v[2]);
+  ob.particles_out = std::uint64_t(v[3]);
+  ob.removed = std::uint64_t(v[4]);
+  if (sim_->open_boundaries().empty()) ob.next_id = global_count(); // else the zones' counter, the same everywhere
   return c;
 }
 

@@ -45,13 +45,16 @@ public:
   // Slabs: balanced by particle count when null. Throws std::invalid_argument for what a
   // partitioned run cannot take (open boundaries, the device backend; fewer cell columns than
   // ranks).
+  // Open boundaries must face along x: each zone, with the fluid its buffer reads, stays whole on
+  // one rank (the cuts go round it).
   PartitionedSimulation(Comm& comm, const PhysicsParams& prm, const ParticleStore& whole, const Domain& domain,
-                        const BodySystemSpec* bodies = nullptr, const RunState& state = {},
-                        const Slabs* slabs = nullptr, BalancePolicy policy = {});
+                        const BodySystemSpec* bodies = nullptr, std::vector<OpenBoundarySpec> zones = {},
+                        const RunState& state = {}, const Slabs* slabs = nullptr, BalancePolicy policy = {});
   // From each rank's own particles (a checkpoint's part per rank): moved to the new slabs.
   static PartitionedSimulation from_parts(Comm& comm, const PhysicsParams& prm, const ParticleStore& mine,
                                           const Domain& domain, const BodySystemSpec* bodies,
-                                          const RunState& state, BalancePolicy policy = {});
+                                          std::vector<OpenBoundarySpec> zones, const RunState& state,
+                                          BalancePolicy policy = {});
 
   void step();
   Simulation& sim() { return *sim_; }
@@ -81,6 +84,9 @@ private:
   BalancePolicy policy_;
   CellGrid grid_;
   BodySystemSpec bodies_; // the case's floating bodies (none: empty)
+  std::vector<OpenBoundarySpec> zones_;
+  std::vector<std::pair<int, int>> keep_whole_; // column ranges of the zones, never cut
+  void set_zones(std::vector<OpenBoundarySpec> zones, const PhysicsParams& prm);
   std::unique_ptr<SlabLink> link_;
   std::unique_ptr<Simulation> sim_;
   double compute_s_ = 0, window_compute_s_ = 0, comm_s_ = 0;

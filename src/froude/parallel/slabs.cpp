@@ -34,7 +34,8 @@ std::vector<std::vector<int>> Slabs::ghost_table() const {
   return t;
 }
 
-Slabs balance_slabs(std::span<const double> column_load, int ranks, bool periodic) {
+Slabs balance_slabs(std::span<const double> column_load, int ranks, bool periodic,
+                    const std::vector<std::pair<int, int>>& keep_whole) {
   const int n = int(column_load.size());
   if (ranks < 1 || n < ranks)
     throw std::invalid_argument("cannot cut " + std::to_string(n) + " cell columns into " + std::to_string(ranks) +
@@ -56,6 +57,15 @@ Slabs balance_slabs(std::span<const double> column_load, int ranks, bool periodi
     while (c < hi && std::abs(run + column_load[std::size_t(c)] - target) <= std::abs(run - target)) {
       run += column_load[std::size_t(c)];
       ++c;
+    }
+    // A cut between columns c - 1 and c splits [a, b] when a < c <= b: move it to a side.
+    for (const auto& [a, b] : keep_whole) {
+      if (!(a < c && c <= b)) continue;
+      const bool up_ok = b + 1 <= hi, down_ok = a >= lo;
+      if (!up_ok && !down_ok)
+        throw std::invalid_argument("cannot cut " + std::to_string(n) + " cell columns into " + std::to_string(ranks) +
+                                    " slabs without splitting an open boundary's zone: use fewer ranks");
+      c = up_ok && (!down_ok || b + 1 - c <= c - a) ? b + 1 : a;
     }
     s.cut[std::size_t(k)] = c;
   }

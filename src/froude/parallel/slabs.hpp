@@ -6,6 +6,7 @@
 // when x is periodic), which holds every neighbour of every particle it owns because a cell is at
 // least the kernel support plus the skin.
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace froude::parallel {
@@ -26,7 +27,10 @@ struct Slabs {
 // Contiguous slabs with loads as even as whole columns allow: each cut at the column where the
 // running load passes k / ranks of the total (every slab at least one column). Throws
 // std::invalid_argument when there are fewer columns than ranks.
-Slabs balance_slabs(std::span<const double> column_load, int ranks, bool periodic);
+// `keep_whole`: column ranges [first, last] no cut may split (an open boundary's zone and the
+// fluid its buffer reads): a cut that would is moved to the nearer end.
+Slabs balance_slabs(std::span<const double> column_load, int ranks, bool periodic,
+                    const std::vector<std::pair<int, int>>& keep_whole = {});
 
 // Largest load over the mean (1 = perfect balance).
 double imbalance(std::span<const double> rank_load);

@@ -123,10 +123,9 @@ void Runner::start() {
   gauges_ = make_gauges(c_.gauges, {c_.dp, built.fluid.x_min, built.fluid.z_floor, built.fluid.height(), built.domain.hi[2]});
   checkpoint_every_ = o_.checkpoint_every >= 0 ? o_.checkpoint_every : c_.checkpoints.every;
   std::vector<std::string> warnings;
-  if (partitioned() && (!built.open_boundaries.empty() || built.physics.backend == BackendKind::device))
-    throw InputError(fmt::format("{}: a run on {} ranks does not take {} yet; run it on one rank", c_.file,
-                                 comm_->size(), !built.open_boundaries.empty() ? "open boundaries (key 'open_boundaries')"
-                                                                               : "the device backend (key 'backend')"));
+  if (partitioned() && built.physics.backend == BackendKind::device)
+    throw InputError(fmt::format("{}: key 'backend': a run on {} ranks does not take the device backend yet; run it "
+                                 "on one rank or with backend: cpu", c_.file, comm_->size()));
   std::optional<LoadedCheckpoint> loaded;
   if (o_.write_output) {
     checkpoints_ = std::make_unique<CheckpointFolder>((fs::path(o_.output_dir) / "checkpoints").string(),
@@ -167,11 +166,12 @@ void Runner::start_partitioned(const BuiltCase& built, std::optional<LoadedCheck
     if (ck) {
       const parallel::RunState state{ck->data.clock, ck->data.history, ck->data.body_state};
       part_ = ck->share ? std::make_unique<PartitionedSimulation>(PartitionedSimulation::from_parts(
-                              *comm_, physics_, ck->data.particles, built.domain, bodies, state))
+                              *comm_, physics_, ck->data.particles, built.domain, bodies, built.open_boundaries, state))
                         : std::make_unique<PartitionedSimulation>(*comm_, physics_, ck->data.particles, built.domain,
-                                                                  bodies, state);
+                                                                  bodies, built.open_boundaries, state);
     } else {
-      part_ = std::make_unique<PartitionedSimulation>(*comm_, physics_, built.particles, built.domain, bodies);
+      part_ = std::make_unique<PartitionedSimulation>(*comm_, physics_, built.particles, built.domain, bodies,
+                                                      built.open_boundaries);
     }
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("{}: cannot run on {} ranks: {}", c_.file, comm_->size(), e.what()));

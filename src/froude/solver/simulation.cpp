@@ -56,6 +56,23 @@ CellLoadGather gather_cell_loads(SubdomainLink* link) {
   };
 }
 
+// A partitioned run's created particles: numbered in (parent cell, parent id) order over every
+// sub-domain, as the whole domain numbers them.
+CreationOrder creation_order(SubdomainLink* link) {
+  return [link](const std::vector<std::uint64_t>& keys, std::vector<std::uint64_t>& index) {
+    std::vector<double> flat; // a key as two exact doubles
+    for (std::uint64_t k : keys) flat.insert(flat.end(), {double(k >> 32), double(k & 0xffffffffu)});
+    std::vector<std::uint64_t> all;
+    for (const std::vector<double>& part : link->all_gather(flat))
+      for (std::size_t j = 0; j + 2 <= part.size(); j += 2)
+        all.push_back(std::uint64_t(part[j]) << 32 | std::uint64_t(part[j + 1]));
+    std::sort(all.begin(), all.end());
+    for (std::size_t j = 0; j < keys.size(); ++j)
+      index[j] = std::uint64_t(std::lower_bound(all.begin(), all.end(), keys[j]) - all.begin());
+    return std::uint64_t(all.size());
+  };
+}
+
 SimulationClock fresh_clock(const ParticleStore& s) {
   SimulationClock c;
   c.open_boundaries.next_id = s.size(); // the builder numbers particles 0 .. n-1
@@ -71,8 +88,8 @@ Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Doma
                        const SimulationClock& clock_in, VerletHistory history, std::vector<OpenBoundarySpec> zones,
                        const BodySystemSpec* bodies, const std::vector<double>& body_state, SubdomainLink* link)
     : prm_(prm), store_(std::move(store)), domain_(domain), isa_(cpu::detect_isa()), link_(link) {
-  if (link_ && (!zones.empty() || prm_.backend == BackendKind::device))
-    throw std::invalid_argument("a partitioned run does not take open boundaries or the device backend yet");
+  if (link_ && prm_.backend == BackendKind::device)
+    throw std::invalid_argument("a partitioned run does not take the device backend yet");
   if (link_ && store_.ghost.size() != store_.size())
     throw std::invalid_argument("a sub-domain's store must mark its ghosts");
   const bool fresh = clock_in.steps == 0 && clock_in.open_boundaries.next_id == 0;
@@ -173,7 +190,7 @@ void Simulation::sync_host() const {
 
 void Simulation::update_open_boundaries() {
   if (zones_.empty()) return;
-  zones_.update_particles(store_, time_, zone_remove_);
+  zones_.update_particles(store_, time_, zone_remove_, fluid_cells_, link_ ? creation_order(link_) : CreationOrder{});
 }
 
 void Simulation::flag_excluded() {
