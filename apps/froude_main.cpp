@@ -301,16 +301,21 @@ int main(int argc, char** argv) {
       if (only_dp > 0) tow.only_dp = only_dp;
       tow.plots = !no_plots;
       tow.stop_requested = [] { return int(g_stop_signal); };
+      tow.comm = comm.get();
+      tow.threads = threads_per_rank(tow.threads, *comm);
       install_signal_handlers();
       return froude::run_tow(tow);
     }
     return bench_command(bench_args, steps, json_out, *comm);
   } catch (const froude::InputError& e) {
     // Every rank read the same input: one of them says so.
-    if (comm->rank() == 0) std::fprintf(stderr, "froude: error: %s\n", e.what());
+    if (comm->rank() == 0 || std::getenv("FROUDE_DEBUG_RANKS")) std::fprintf(stderr, "froude: error: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "froude: error: %s\n", e.what());
+    // Not bad input: this rank's own failure, which the other ranks cannot know of.
+    std::fprintf(stderr, "froude: error%s: %s\n", comm->size() > 1 ? fmt::format(" (rank {})", comm->rank()).c_str() : "",
+                 e.what());
+    comm->abort(1);
     return 1;
   }
 }

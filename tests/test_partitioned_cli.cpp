@@ -152,6 +152,33 @@ TEST(PartitionedCli, FloatingBoxOnThreeRanksMovesAsOnOne) {
   fs::remove_all(dir);
 }
 
+TEST(PartitionedCli, TinyTowOnTwoRanksGivesTheOneRankResults) {
+  // The towing tank (hull on the slider-plus-hinge rig, inlet, outlet, symmetry plane): every run
+  // of the sweep partitioned over 2 ranks; results.csv (resistance, trim, heave, the wetted
+  // surface and spray read back from the snapshot pieces) equal to the one-rank sweep's, text for text.
+  const std::string dir = work_dir();
+  auto tow = [&](int ranks, const std::string& out) {
+    std::vector<std::string> a;
+    if (ranks > 0)
+      a = {FROUDE_MPIEXEC, "-np", std::to_string(ranks), "--oversubscribe", "--allow-run-as-root", "--bind-to", "none",
+           "-x", "OMP_NUM_THREADS=1"};
+    for (const std::string& x : {std::string(FROUDE_BINARY), std::string("tow"),
+                                 froude::test::source_path("tests/data/tow/tiny.yaml"), std::string("-o"), out,
+                                 std::string("--no-plots")})
+      a.push_back(x);
+    return run_process(a);
+  };
+  ASSERT_EQ(tow(0, dir + "/one").exit_code, 0);
+  const auto r = tow(2, dir + "/two");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string a = read_file(dir + "/one/results.csv"), b = read_file(dir + "/two/results.csv");
+  EXPECT_GT(a.size(), 200u);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(read_file(dir + "/one/runs/V2.0000-dp0.04/joints/rig.csv"),
+            read_file(dir + "/two/runs/V2.0000-dp0.04/joints/rig.csv"));
+  fs::remove_all(dir);
+}
+
 TEST(PartitionedCli, DeviceBackendOnSeveralRanksIsRefusedWithExitCode2) {
   const std::string dir = work_dir();
   std::vector<std::string> a = {FROUDE_MPIEXEC, "-np", "2", "--oversubscribe", "--allow-run-as-root", "-x",

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -37,12 +38,30 @@ const VtpArray& VtpData::at(const std::string& name, const std::string& file) co
   return it->second;
 }
 
+// A .pvtp: its pieces (paths relative to it) read and joined, arrays in piece order.
+VtpData read_pieces(const std::string& path, const std::string& raw) {
+  VtpData all;
+  for (std::size_t k = raw.find("<Piece"); k != std::string::npos; k = raw.find("<Piece", k + 1)) {
+    const std::string src = attribute(raw.substr(k, raw.find('>', k) - k), "Source");
+    if (src.empty()) continue;
+    const VtpData d = read_vtp((std::filesystem::path(path).parent_path() / src).string());
+    all.points += d.points;
+    for (const auto& [name, a] : d.arrays) {
+      VtpArray& into = all.arrays[name];
+      into.components = a.components;
+      into.values.insert(into.values.end(), a.values.begin(), a.values.end());
+    }
+  }
+  return all;
+}
+
 VtpData read_vtp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(fmt::format("{}: cannot read", path));
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string raw = ss.str();
+  if (raw.find("<PPolyData") != std::string::npos) return read_pieces(path, raw);
   const std::string mark = "<AppendedData encoding=\"raw\">";
   const auto m = raw.find(mark);
   const auto start = m == std::string::npos ? std::string::npos : raw.find('_', m + mark.size());

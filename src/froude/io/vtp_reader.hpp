@@ -19,6 +19,7 @@ struct VtpData {
   const VtpArray& at(const std::string& name, const std::string& file) const;
 };
 
+// A partitioned run's .pvtp reads as the points of all its pieces, in piece order.
 VtpData read_vtp(const std::string& path);
 
 } // namespace froude::io

@@ -39,6 +39,9 @@ public:
   // Root's buffer, on every rank.
   virtual void broadcast(Bytes& buf, int root) = 0;
   virtual void barrier() = 0;
+  // Ends every rank's process with `code` (a rank that failed alone: the others would wait on it
+  // for ever). Returns only on one rank.
+  virtual void abort(int code) = 0;
   const CommStats& stats() const { return stats_; }
 
 protected:

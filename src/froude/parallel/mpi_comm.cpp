@@ -126,6 +126,8 @@ public:
     MPI_Barrier(MPI_COMM_WORLD);
   }
 
+  void abort(int code) override { MPI_Abort(MPI_COMM_WORLD, code); }
+
 private:
   std::size_t np() const { return static_cast<std::size_t>(size_); }
   double reduce(double v, MPI_Op op) {

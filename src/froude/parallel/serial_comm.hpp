@@ -16,6 +16,7 @@ public:
   std::vector<Bytes> all_gather(const Bytes& mine) override { return {mine}; }
   void broadcast(Bytes&, int) override {}
   void barrier() override {}
+  void abort(int) override {}
 };
 
 } // namespace froude::parallel

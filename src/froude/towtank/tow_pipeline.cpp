@@ -274,12 +274,16 @@ void write_results(const Sweep& s, const TowOptions& o) {
 
 int run_tow(const TowOptions& o) {
   const Sweep s = prepare(o); // every InputError comes from here: nothing is written before
-  for (const auto& n : s.tank.notes) std::printf("tow: %s\n", n.c_str());
+  // Under mpirun every rank takes every decision from the same files; rank 0 alone speaks and writes.
+  const bool lead = !o.comm || o.comm->rank() == 0;
+  auto together = [&] { if (o.comm) o.comm->barrier(); };
+  auto any_rank = [&](int v) { return o.comm ? int(o.comm->max(double(v))) : v; };
+  if (lead) for (const auto& n : s.tank.notes) std::printf("tow: %s\n", n.c_str());
   for (const TowRun& r : s.runs)
-    if (r.kind == TowRunKind::resistance && r.speed / sound_speed(s, r) > 0.1 + 1e-12)
+    if (lead && r.kind == TowRunKind::resistance && r.speed / sound_speed(s, r) > 0.1 + 1e-12)
       std::fprintf(stderr, "froude: warning: run %s: Mach number %.3g exceeds 0.1 (raise tank.coefsound)\n", r.id.c_str(),
                    r.speed / sound_speed(s, r));
-  if (o.plan) return print_plan(s, o.threads);
+  if (o.plan) return lead ? print_plan(s, o.threads) : 0;
   // A run folder made from another tow file is refused before anything is written.
   for (std::size_t i = 0; i < s.runs.size(); ++i) {
     const fs::path d = s.dir / "runs" / s.runs[i].id;
@@ -288,13 +292,16 @@ int run_tow(const TowOptions& o) {
       throw InputError(fmt::format("{}: run {} in {} was made from a different tow file (its case.yaml differs); use "
                                    "another output folder (-o) or remove that run", s.c.file, s.runs[i].id, d.string()));
   }
-  fs::create_directories(s.dir / "runs");
-  write_if_changed(s.dir / "hull.stl", [&] {
-    write_stl(s.hull.mesh, (s.dir / "hull.stl.tmp").string(), "froude tow " + s.c.name);
-    std::string b = io::read_file_or_empty((s.dir / "hull.stl.tmp").string());
-    fs::remove(s.dir / "hull.stl.tmp");
-    return b;
-  }());
+  if (lead) {
+    fs::create_directories(s.dir / "runs");
+    write_if_changed(s.dir / "hull.stl", [&] {
+      write_stl(s.hull.mesh, (s.dir / "hull.stl.tmp").string(), "froude tow " + s.c.name);
+      std::string b = io::read_file_or_empty((s.dir / "hull.stl.tmp").string());
+      fs::remove(s.dir / "hull.stl.tmp");
+      return b;
+    }());
+  }
+  together(); // every rank's runs read hull.stl
   std::vector<double> work;
   for (const TowRun& r : s.runs) work.push_back(end_time(s.c, r) * estimated_particles(s, r) / r.dp);
   SweepProgress progress(work);
@@ -302,48 +309,60 @@ int run_tow(const TowOptions& o) {
   for (std::size_t i = 0; i < s.runs.size(); ++i) {
     const TowRun& r = s.runs[i];
     const fs::path d = s.dir / "runs" / r.id;
-    if (o.stop_requested && o.stop_requested()) {
-      write_results(s, o);
-      std::printf("tow: interrupted before %s; run the same command again to continue\n", r.id.c_str());
+    if (any_rank(o.stop_requested ? o.stop_requested() : 0)) {
+      if (lead) write_results(s, o);
+      if (lead) std::printf("tow: interrupted before %s; run the same command again to continue\n", r.id.c_str());
       return 3;
     }
     std::string st;
     const Done done = run_state(d, st);
+    together(); // rank 0 may write into d below: all have read it
     if (done != Done::no) {
-      std::printf("tow: %s already %s\n", r.id.c_str(), st.c_str());
-      progress.done(i);
+      if (lead) std::printf("tow: %s already %s\n", r.id.c_str(), st.c_str());
+      if (lead) progress.done(i);
       if (done == Done::failed) code = 5;
       continue;
     }
-    fs::create_directories(d);
-    write_if_changed(d / "case.yaml", s.texts[i]);
     const bool resume = fs::exists(d / "checkpoints") && !fs::is_empty(d / "checkpoints");
-    std::printf("tow: %s %s (%s)\n", resume ? "resuming" : "running", r.id.c_str(), d.c_str());
-    std::fflush(stdout);
+    together();
+    if (lead) {
+      fs::create_directories(d);
+      write_if_changed(d / "case.yaml", s.texts[i]);
+      std::printf("tow: %s %s (%s)\n", resume ? "resuming" : "running", r.id.c_str(), d.c_str());
+      std::fflush(stdout);
+    }
+    together(); // the case's relative paths resolve from its folder: it exists for every rank
     RunOptions ro;
     ro.output_dir = d.string();
     ro.threads = o.threads;
     ro.resume = resume;
     ro.source = {(d / "case.yaml").string(), s.texts[i], {}};
     ro.stop_requested = o.stop_requested;
-    progress.begin(i, r.id, end_time(s.c, r));
-    ro.on_step = [&](double t) { progress.update(t); };
+    ro.comm = o.comm;
+    if (lead) progress.begin(i, r.id, end_time(s.c, r));
+    ro.on_step = [&](double t) { if (lead) progress.update(t); };
     const CaseConfig cc = parse_case(s.texts[i], ro.source.file);
     const RunReport rep = run_case(cc, ro);
-    progress.finish_line();
-    progress.done(i);
-    std::printf("tow: %s %s (%lld steps, %.1f s, %.3g particle-steps/s)\n", r.id.c_str(), status_name(rep.status),
-                static_cast<long long>(rep.steps), rep.wall_time_s, rep.particle_steps_per_s);
+    if (lead) {
+      progress.finish_line();
+      progress.done(i);
+      std::printf("tow: %s %s (%lld steps, %.1f s, %.3g particle-steps/s)\n", r.id.c_str(), status_name(rep.status),
+                  static_cast<long long>(rep.steps), rep.wall_time_s, rep.particle_steps_per_s);
+    }
+    together(); // rank 0's summary.json is on disk before any rank looks at the next run
     if (rep.status == RunStatus::interrupted) {
-      write_results(s, o);
-      std::printf("tow: interrupted; run the same command again to continue\n");
+      if (lead) write_results(s, o);
+      if (lead) std::printf("tow: interrupted; run the same command again to continue\n");
       return 3;
     }
     if (rep.status == RunStatus::output_failed) return 4;
     if (rep.status == RunStatus::unstable) code = 5;
   }
-  write_results(s, o);
-  std::printf("tow: results in %s (results.csv, results.json, report.md, plots/)\n", s.dir.c_str());
+  if (lead) {
+    write_results(s, o);
+    std::printf("tow: results in %s (results.csv, results.json, report.md, plots/)\n", s.dir.c_str());
+  }
+  together();
   return code;
 }
 

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "froude/parallel/comm.hpp"
+
 namespace froude {
 
 struct TowOptions {
@@ -20,6 +22,9 @@ struct TowOptions {
   bool plan = false;                     // print the runs, their size, time and disk; run nothing
   bool plots = true;
   std::function<int()> stop_requested;   // a non-zero signal number stops the sweep with a checkpoint
+  // Under mpirun: every run of the sweep is partitioned over these ranks (not owned; null: one).
+  // Rank 0 prints, writes the tow's files and the results; every rank runs every run.
+  parallel::Comm* comm = nullptr;
 };
 
 // Exit code as for `froude run`: 0 done, 3 interrupted (resumable), 4 output failed, 5 a run went

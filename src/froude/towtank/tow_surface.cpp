@@ -124,6 +124,7 @@ FluidCloud load_fluid(const std::string& file, double cell) {
   const auto& vel = d.at("velocity", file).values;
   const auto& pr = d.at("pressure", file).values;
   const auto& rho = d.at("density", file).values;
+  const auto& ids = d.at("id", file).values;
   const auto fs_it = d.arrays.find("free_surface");
   FluidCloud f;
   std::vector<std::size_t> keep;
@@ -137,9 +138,14 @@ FluidCloud load_fluid(const std::string& file, double cell) {
   for (int a = 0; a < 3; ++a) { lo[a] -= cell; hi[a] += cell; }
   f.grid = CellGrid::make(3, lo, hi, cell);
   std::vector<double> x, y, z;
-  for (std::size_t i : keep) { x.push_back(pos[3 * i]); y.push_back(pos[3 * i + 1]); z.push_back(pos[3 * i + 2]); }
+  std::vector<std::uint32_t> id;
+  for (std::size_t i : keep) {
+    x.push_back(pos[3 * i]); y.push_back(pos[3 * i + 1]); z.push_back(pos[3 * i + 2]);
+    id.push_back(std::uint32_t(ids[i]));
+  }
+  // Cells in id order: the same sums whether the snapshot is one file or a partitioned run's pieces.
   CellSorter sorter;
-  sorter.sort(f.grid, x.data(), y.data(), z.data(), keep.size(), nullptr, f.cells);
+  sorter.sort(f.grid, x.data(), y.data(), z.data(), keep.size(), nullptr, f.cells, id.data());
   for (std::uint32_t k : sorter.permutation()) {
     const std::size_t i = keep[k];
     f.x.push_back(x[k]); f.y.push_back(y[k]); f.z.push_back(z[k]);
