@@ -45,39 +45,24 @@ void BM_FreeSurface(benchmark::State& state) {
 }
 BENCHMARK(BM_FreeSurface)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The counting sort of the fluid by cell alone.
+// The counting sort of the fluid by cell; range(1) = 1: with each cell's particles in id order (what
+// the step does, so that a run is the same on any rank count), from the step's order as between steps.
 void BM_CellSort(benchmark::State& state) {
   froude::BuiltCase b = built(kCases[state.range(0)]);
   froude::Simulation sim(b.physics, std::move(b.particles), b.domain);
   const auto& s = sim.particles();
   const std::size_t nb = s.boundary_count();
+  const std::uint32_t* ids = state.range(1) ? s.id.data() + nb : nullptr;
+  state.SetLabel(ids ? "by cell, then id" : "by cell");
   froude::CellSorter sorter;
   froude::CellRanges ranges;
   for (auto _ : state) {
-    sorter.sort(sim.grid(), s.x.data() + nb, s.y.data() + nb, s.z.data() + nb, s.fluid_count(), nullptr, ranges);
+    sorter.sort(sim.grid(), s.x.data() + nb, s.y.data() + nb, s.z.data() + nb, s.fluid_count(), nullptr, ranges, ids);
     benchmark::DoNotOptimize(ranges.begin.data());
   }
   state.SetItemsProcessed(state.iterations() * std::int64_t(s.fluid_count()));
 }
-BENCHMARK(BM_CellSort)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
-
-// The same with each cell's particles in id order (what the step does): the cost of the order that
-// makes a run the same on any rank count. The store is in the step's order already, as between steps.
-void BM_CellSortById(benchmark::State& state) {
-  froude::BuiltCase b = built(kCases[state.range(0)]);
-  froude::Simulation sim(b.physics, std::move(b.particles), b.domain);
-  const auto& s = sim.particles();
-  const std::size_t nb = s.boundary_count();
-  froude::CellSorter sorter;
-  froude::CellRanges ranges;
-  for (auto _ : state) {
-    sorter.sort(sim.grid(), s.x.data() + nb, s.y.data() + nb, s.z.data() + nb, s.fluid_count(), nullptr, ranges,
-                s.id.data() + nb);
-    benchmark::DoNotOptimize(ranges.begin.data());
-  }
-  state.SetItemsProcessed(state.iterations() * std::int64_t(s.fluid_count()));
-}
-BENCHMARK(BM_CellSortById)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_CellSort)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // One pass of the pair interactions (every pair term, fluid and walls) after a first step has
 // sorted the particles; range(1) picks the instruction set (0 generic, 1 AVX2, 2 AVX-512), capped

@@ -27,18 +27,22 @@ std::string work_dir() {
   return d.string();
 }
 
-std::vector<std::string> froude_run(int ranks, const std::string& out, double end_time, bool resume = false) {
+// froude with `args`, under mpirun on `ranks` ranks (one thread each); ranks 0: no mpirun.
+std::vector<std::string> froude_on(int ranks, const std::vector<std::string>& args) {
   std::vector<std::string> a;
   if (ranks > 0)
     a = {FROUDE_MPIEXEC, "-np", std::to_string(ranks), "--oversubscribe", "--allow-run-as-root", "--bind-to", "none",
          "-x", "OMP_NUM_THREADS=1"};
-  for (const std::string& s :
-       {std::string(FROUDE_BINARY), std::string("run"), froude::test::source_path("cases/dambreak-3d.yaml"),
-        std::string("--dp"), std::string("0.05"), std::string("--set"), std::string("output_interval=0.01"),
-        std::string("--end-time"), std::to_string(end_time), std::string("-o"), out})
-    a.push_back(s);
-  if (resume) a.push_back("--resume");
+  a.push_back(FROUDE_BINARY);
+  a.insert(a.end(), args.begin(), args.end());
   return a;
+}
+
+std::vector<std::string> froude_run(int ranks, const std::string& out, double end_time, bool resume = false) {
+  std::vector<std::string> a = {"run", froude::test::source_path("cases/dambreak-3d.yaml"), "--dp", "0.05", "--set",
+                                "output_interval=0.01", "--end-time", std::to_string(end_time), "-o", out};
+  if (resume) a.push_back("--resume");
+  return froude_on(ranks, a);
 }
 
 // Every particle of the last snapshot (a .vtp or the pieces of a .pvtp), by id: x, z, vx, rho.
@@ -123,15 +127,8 @@ std::vector<std::vector<double>> csv_numbers(const std::string& path) {
 TEST(PartitionedCli, FloatingBoxOnThreeRanksMovesAsOnOne) {
   const std::string dir = work_dir();
   auto box = [&](int ranks, const std::string& out) {
-    std::vector<std::string> a;
-    if (ranks > 0)
-      a = {FROUDE_MPIEXEC, "-np", std::to_string(ranks), "--oversubscribe", "--allow-run-as-root", "--bind-to", "none",
-           "-x", "OMP_NUM_THREADS=1"};
-    for (const std::string& x : {std::string(FROUDE_BINARY), std::string("run"),
-                                 froude::test::source_path("cases/floating-box-2d.yaml"), std::string("--dp"),
-                                 std::string("0.02"), std::string("--end-time"), std::string("0.1"), std::string("-o"), out})
-      a.push_back(x);
-    return run_process(a);
+    return run_process(froude_on(ranks, {"run", froude::test::source_path("cases/floating-box-2d.yaml"), "--dp", "0.02",
+                                         "--end-time", "0.1", "-o", out}));
   };
   ASSERT_EQ(box(0, dir + "/one").exit_code, 0);
   const auto r = box(3, dir + "/three");
@@ -158,15 +155,8 @@ TEST(PartitionedCli, TinyTowOnTwoRanksGivesTheOneRankResults) {
   // surface and spray read back from the snapshot pieces) equal to the one-rank sweep's, text for text.
   const std::string dir = work_dir();
   auto tow = [&](int ranks, const std::string& out) {
-    std::vector<std::string> a;
-    if (ranks > 0)
-      a = {FROUDE_MPIEXEC, "-np", std::to_string(ranks), "--oversubscribe", "--allow-run-as-root", "--bind-to", "none",
-           "-x", "OMP_NUM_THREADS=1"};
-    for (const std::string& x : {std::string(FROUDE_BINARY), std::string("tow"),
-                                 froude::test::source_path("tests/data/tow/tiny.yaml"), std::string("-o"), out,
-                                 std::string("--no-plots")})
-      a.push_back(x);
-    return run_process(a);
+    return run_process(froude_on(ranks, {"tow", froude::test::source_path("tests/data/tow/tiny.yaml"), "-o", out,
+                                         "--no-plots"}));
   };
   ASSERT_EQ(tow(0, dir + "/one").exit_code, 0);
   const auto r = tow(2, dir + "/two");
@@ -181,11 +171,8 @@ TEST(PartitionedCli, TinyTowOnTwoRanksGivesTheOneRankResults) {
 
 TEST(PartitionedCli, DeviceBackendOnSeveralRanksIsRefusedWithExitCode2) {
   const std::string dir = work_dir();
-  std::vector<std::string> a = {FROUDE_MPIEXEC, "-np", "2", "--oversubscribe", "--allow-run-as-root", "-x",
-                                "OMP_NUM_THREADS=1", FROUDE_BINARY, "run",
-                                froude::test::source_path("cases/dambreak-2d.yaml"), "--backend", "device", "-o",
-                                dir + "/device"};
-  const auto r = run_process(a);
+  const auto r = run_process(froude_on(2, {"run", froude::test::source_path("cases/dambreak-2d.yaml"), "--backend",
+                                            "device", "-o", dir + "/device"}));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("key 'backend'"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir + "/device")) << "bad input must not leave a folder";
@@ -195,11 +182,8 @@ TEST(PartitionedCli, DeviceBackendOnSeveralRanksIsRefusedWithExitCode2) {
 TEST(PartitionedCli, OpenBoundaryFacingAlongZIsRefusedWithExitCode2) {
   // Slabs are cut along x: a zone facing along z would cross every cut.
   const std::string dir = work_dir();
-  std::vector<std::string> a = {FROUDE_MPIEXEC, "-np", "2", "--oversubscribe", "--allow-run-as-root", "-x",
-                                "OMP_NUM_THREADS=1", FROUDE_BINARY, "run",
-                                froude::test::source_path("cases/channel-2d.yaml"), "--set",
-                                "open_boundaries.0.direction=[0, 1]", "-o", dir + "/channel"};
-  const auto r = run_process(a);
+  const auto r = run_process(froude_on(2, {"run", froude::test::source_path("cases/channel-2d.yaml"), "--set",
+                                            "open_boundaries.0.direction=[0, 1]", "-o", dir + "/channel"}));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("does not face along x"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir + "/channel")) << "bad input must not leave a folder";
