@@ -1,6 +1,7 @@
 // The MPI communicator (built only with FROUDE_MPI): MPI_COMM_WORLD, doubles and byte buffers.
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <stdexcept>
@@ -73,18 +74,28 @@ public:
     MPI_Alltoall(send_n.data(), 1, MPI_LONG_LONG, recv_n.data(), 1, MPI_LONG_LONG, MPI_COMM_WORLD);
     std::vector<Bytes> in(np());
     std::vector<MPI_Request> req;
+    // MPI counts are int: a buffer over kChunk bytes (a resume that moves a whole run) goes in pieces.
+    constexpr long long kChunk = 1LL << 30;
     for (int r = 0; r < size_; ++r) {
-      if (r == rank_ || recv_n[std::size_t(r)] == 0) continue;
-      in[std::size_t(r)].resize(std::size_t(recv_n[std::size_t(r)]));
-      req.emplace_back();
-      MPI_Irecv(in[std::size_t(r)].data(), int(recv_n[std::size_t(r)]), MPI_BYTE, r, 7, MPI_COMM_WORLD, &req.back());
+      const long long n = recv_n[std::size_t(r)];
+      if (r == rank_ || n == 0) continue;
+      in[std::size_t(r)].resize(std::size_t(n));
+      for (long long at = 0; at < n; at += kChunk) {
+        req.emplace_back();
+        MPI_Irecv(in[std::size_t(r)].data() + at, int(std::min(kChunk, n - at)), MPI_BYTE, r, 7, MPI_COMM_WORLD,
+                  &req.back());
+      }
     }
     for (int r = 0; r < size_; ++r) {
-      if (send_n[std::size_t(r)] == 0) continue;
-      req.emplace_back();
-      MPI_Isend(out[std::size_t(r)].data(), int(send_n[std::size_t(r)]), MPI_BYTE, r, 7, MPI_COMM_WORLD, &req.back());
+      const long long n = send_n[std::size_t(r)];
+      if (n == 0) continue;
+      for (long long at = 0; at < n; at += kChunk) {
+        req.emplace_back();
+        MPI_Isend(out[std::size_t(r)].data() + at, int(std::min(kChunk, n - at)), MPI_BYTE, r, 7, MPI_COMM_WORLD,
+                  &req.back());
+      }
       ++stats_.messages;
-      stats_.bytes += std::uint64_t(send_n[std::size_t(r)]);
+      stats_.bytes += std::uint64_t(n);
     }
     MPI_Waitall(int(req.size()), req.data(), MPI_STATUSES_IGNORE);
     in[std::size_t(rank_)] = out[std::size_t(rank_)];
@@ -104,6 +115,8 @@ public:
       d[std::size_t(r)] = int(total);
       total += counts[std::size_t(r)];
     }
+    // Used for small things (body loads per cell, created particles' keys, tests' gathers).
+    if (total > (1LL << 31) - 1) throw std::runtime_error("all_gather: more than 2 GB in all");
     Bytes all(static_cast<std::size_t>(total));
     MPI_Allgatherv(mine.data(), int(n), MPI_BYTE, all.data(), c.data(), d.data(), MPI_BYTE, MPI_COMM_WORLD);
     std::vector<Bytes> out(np());

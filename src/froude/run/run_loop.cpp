@@ -397,7 +397,11 @@ void Runner::report_ranks() {
   r_.excluded = std::size_t(n[3]);
   const double loop = comm_->max(step_loop_s_); // the slowest rank's time is the run's
   r_.particle_steps_per_s = loop > 0 ? n[2] / loop : 0;
-  r_.interactions_per_s = loop > 0 ? double(part_->global_clock().interactions) / loop : 0;
+  const SimulationClock whole = part_->global_clock();
+  r_.interactions_per_s = loop > 0 ? double(whole.interactions) / loop : 0;
+  r_.particles_in = whole.open_boundaries.particles_in;
+  r_.particles_out = whole.open_boundaries.particles_out;
+  r_.particles_removed = whole.open_boundaries.removed;
   r_.ranks = comm_->size();
   r_.rebalances = part_->rebalances();
   for (const parallel::RankLoad& l : part_->loads()) {
