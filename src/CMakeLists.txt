@@ -40,6 +40,7 @@ add_library(froude_core
   froude/setup/symmetry_check.cpp
   froude/boundaries/open_boundary.cpp
   froude/boundaries/corrected_interpolation.cpp
+  froude/boundaries/mdbc.cpp
   froude/gauges/gauges.cpp
   froude/gauges/free_surface.cpp
   froude/towtank/savitsky.cpp

@@ -14,6 +14,7 @@
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
+using froude::test::mean_between;
 using froude::test::read_file;
 using froude::test::run_process;
 
@@ -47,14 +48,6 @@ Table read_csv(const std::string& path) {
   return t;
 }
 
-// Mean of y over x in [a, b).
-double mean_between(const std::vector<double>& x, const std::vector<double>& y, double a, double b) {
-  double s = 0;
-  int n = 0;
-  for (std::size_t i = 0; i < x.size(); ++i)
-    if (x[i] >= a && x[i] < b) { s += y[i]; ++n; }
-  return n ? s / n : NAN;
-}
 
 fs::path run_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("froude_bodies_" + std::to_string(::getpid())) / name;

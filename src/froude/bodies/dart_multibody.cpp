@@ -36,9 +36,11 @@ Eigen::Isometry3d shift(const Eigen::Vector3d& t) {
   return T;
 }
 // Carriers between single-degree-of-freedom joints (the rig's slider carriage, the links of a
-// dofs chain) are massless: the articulated-body algorithm needs only the chain's end to carry
-// mass, and a carriage with mass would load the reported reactions with its own weight.
-constexpr double kCarrierMassFraction = 0.0;
+// dofs chain) are all but massless: the articulated-body algorithm needs only the chain's end to
+// carry mass, and a carriage with real mass would load the reported reactions with its own weight.
+// 1e-15 of the body's mass (not zero: DART warns of every zero mass and inertia, four lines on
+// every rig run) changes a reaction by 1e-15 of the weight, far below the CSVs' digits.
+constexpr double kCarrierMassFraction = 1e-15;
 
 class DartMultibody final : public Multibody {
 public:

@@ -80,6 +80,7 @@ GhostSample interpolate(const Kernel& kern, const ParticleStore& s, const CellGr
     }
   });
   if (out.neighbours == 0) return out;
+  out.kernel_sum = wsum;
   const double det = out.neighbours > dim ? solve<4>(a, b, n) : 0.0;
   out.first_order = std::fabs(det) >= det_threshold;
   for (int q = 0; q < kGhostFields; ++q) {
@@ -94,6 +95,26 @@ GhostSample interpolate(const Kernel& kern, const ParticleStore& s, const CellGr
 }
 
 } // namespace
+
+CorrectedValue corrected_density(const sph::KernelMoments& m, int dim, double det_threshold) {
+  const int axes[3] = {0, dim == 3 ? 1 : 2, 2};
+  const int n = dim + 1;
+  double a[4][4] = {}, b[kGhostFields][4] = {};
+  a[0][0] = m.w;
+  b[0][0] = m.rho_w;
+  for (int p = 0; p < dim; ++p) {
+    a[0][1 + p] = m.wr[axes[p]];
+    a[1 + p][0] = m.fr[axes[p]];
+    b[0][1 + p] = m.rho_fr[axes[p]];
+    for (int q = 0; q < dim; ++q) a[1 + p][1 + q] = m.frr[sph::frr_index(axes[p], axes[q])];
+  }
+  CorrectedValue out;
+  if (!(m.w > 0)) return out;
+  const double det = int(m.count) > dim ? solve<4>(a, b, n) : 0.0;
+  out.first_order = std::fabs(det) >= det_threshold;
+  out.value = out.first_order ? b[0][0] : double(m.rho_w) / double(m.w);
+  return out;
+}
 
 GhostSample corrected_interpolation(const ParticleStore& s, const CellGrid& grid, const CellRanges& fluid_cells,
                                     const PhysicsParams& prm, const double point[3], double det_threshold) {

@@ -9,6 +9,7 @@
 #include <array>
 
 #include "froude/neighbours/cell_grid.hpp"
+#include "froude/sph/kernel_moments.hpp"
 #include "froude/particles/particle_store.hpp"
 #include "froude/sph/physics_params.hpp"
 
@@ -22,6 +23,7 @@ struct GhostSample {
   std::array<std::array<double, 3>, kGhostFields> gradient{}; // zero when not first order
   bool first_order = false;
   int neighbours = 0;
+  double kernel_sum = 0; // sum W V over the fluid: about 1 where the support is full of fluid
   // The value extrapolated from the ghost node to point p: value + (p - ghost) . gradient.
   double at(int field, const double ghost[3], const double p[3]) const {
     return value[field] + gradient[field][0] * (p[0] - ghost[0]) + gradient[field][1] * (p[1] - ghost[1]) +
@@ -33,5 +35,13 @@ struct GhostSample {
 // zeros where the point has no fluid within the support.
 GhostSample corrected_interpolation(const ParticleStore& s, const CellGrid& grid, const CellRanges& fluid_cells,
                                     const PhysicsParams& prm, const double point[3], double det_threshold);
+
+// One field's first-order corrected value from kernel moments summed elsewhere (the density's, as
+// its departure from rho0): the same solve, Shepard's value where |det| < det_threshold.
+struct CorrectedValue {
+  double value = 0;
+  bool first_order = false;
+};
+CorrectedValue corrected_density(const sph::KernelMoments& m, int dim, double det_threshold);
 
 } // namespace froude

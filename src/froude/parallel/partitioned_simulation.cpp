@@ -73,6 +73,11 @@ void PartitionedSimulation::build(const PhysicsParams& prm, ParticleSet part, co
 // velocity smoothing) inside: its buffer (at most a support or `layers` dp deep), the ghost nodes
 // mirrored into the fluid and the fluid around them, and the line its level is measured on.
 void PartitionedSimulation::set_zones(std::vector<OpenBoundarySpec> zones, const PhysicsParams& prm) {
+  // Checked here, where every constructor passes before it cuts anything: a boundary particle's
+  // ghost node reads fluid up to several supports away, beyond a slab's one column of halo.
+  if (prm.boundary == BoundaryModel::mdbc)
+    throw std::invalid_argument("physics.boundary: mdbc runs on one rank only for now (its ghost nodes read "
+                                "fluid beyond a slab's halo)");
   zones_ = std::move(zones);
   keep_whole_.clear();
   for (const OpenBoundarySpec& z : zones_) {

@@ -76,6 +76,8 @@ PhysicsParams derive_physics(const CaseConfig& c, double depth) {
   p.alpha = float(c.alpha);
   p.nu = float(c.nu);
   p.wall_viscosity_factor = float(c.wall_viscosity_factor);
+  p.boundary = c.boundary;
+  p.wall_slip = c.wall_slip;
   p.eta2 = float(0.01 * p.h * p.h);
   p.morris_no_slip = c.morris_no_slip && c.viscosity == ViscosityType::laminar;
   p.wall_viscosity_normal_only = c.wall_viscosity_normal_only;
@@ -165,9 +167,10 @@ BuiltCase build_case(const CaseConfig& c_in) {
   const int support_layers = int(std::ceil(2.0 * h / c.dp - 1e-9));
   for (auto& z : c.open_boundaries)
     if (z.layers == 0) z.layers = support_layers + 1;
-  // Mesh obstacles' default: as many layers as the kernel support needs.
+  // Mesh obstacles' default: as many layers as the kernel support needs; with mDBC box bodies too
+  // (a fluid particle at the interface must see boundary particles across its whole support).
   for (auto& g : c.geometry)
-    if (g.mesh && g.layers == 0) g.layers = support_layers;
+    if ((g.mesh || (g.body >= 0 && c.boundary == BoundaryModel::mdbc)) && g.layers == 0) g.layers = support_layers;
   GeneratedParticles g = generate_particles(c);
   if (g.fluid.empty())
     throw InputError(fmt::format("{}: key 'geometry': expected at least one fluid box that yields particles "
@@ -181,7 +184,8 @@ BuiltCase build_case(const CaseConfig& c_in) {
   b.domain = c.domain ? *c.domain : default_domain(c, g, b.physics.h);
   check_periodic(c, b.physics, b.domain);
   check_symmetry_planes(c, b.physics, b.domain);
-  b.particles = ParticleStore(g.walls, g.fluid, b.physics.morris_no_slip || b.physics.wall_viscosity_normal_only);
+  b.particles = ParticleStore(g.walls, g.fluid, b.physics.morris_no_slip || b.physics.wall_viscosity_normal_only ||
+                                                    b.physics.boundary == BoundaryModel::mdbc);
   b.open_boundaries = c.open_boundaries;
   b.mesh_reports = g.mesh_reports;
   b.bodies = build_bodies(c);

@@ -202,6 +202,10 @@ void read_physics(CaseConfig& c, const YAML::Node& node) {
   c.alpha = f.non_negative("alpha", 0.01);
   c.nu = f.non_negative("nu", 1e-6);
   c.wall_viscosity_factor = f.non_negative("wall_viscosity_factor", 1.0);
+  c.boundary = f.choice("boundary", "dbc", {"dbc", "mdbc"}) == "mdbc" ? BoundaryModel::mdbc : BoundaryModel::dbc;
+  if (f.has("wall_slip") && c.boundary != BoundaryModel::mdbc) f.fail("wall_slip", "no wall_slip without boundary: mdbc");
+  const std::string slip = f.choice("wall_slip", "free_slip", {"free_slip", "no_slip", "own"});
+  c.wall_slip = slip == "no_slip" ? WallSlip::no_slip : slip == "free_slip" ? WallSlip::free_slip : WallSlip::own;
   c.morris_no_slip = f.choice("wall_no_slip", "morris", {"morris", "dbc"}) == "morris";
   c.wall_viscosity_normal_only = f.choice("wall_viscosity", "full", {"full", "normal"}) == "normal";
   const std::string ddt = f.choice("density_diffusion", "fourtakas", {"fourtakas", "molteni-colagrossi", "none"});
@@ -434,6 +438,8 @@ CaseConfig parse_root(const YAML::Node& root, const std::string& file) {
   if (c.backend == BackendKind::device && (!c.bodies.empty() || !c.open_boundaries.empty()))
     f.fail("backend", "cpu for a case with floating bodies or open boundaries (the device backend does not run "
                       "them yet)");
+  if (c.backend == BackendKind::device && c.boundary == BoundaryModel::mdbc)
+    f.fail("backend", "cpu for a case with physics.boundary: mdbc (the device backend does not run mDBC yet)");
   std::set<std::string> names;
   const YAML::Node gauges = f.child("gauges");
   if (gauges) {

@@ -82,8 +82,13 @@ private:
 };
 
 // The sites of a wall (layers outside the chosen faces) or an obstacle (layers inside them).
+// interface: mDBC's, whose normal and distance every site needs, corners included (the vector to
+// the corner, so the ghost node is the site's image through it), measured to the interface, which
+// lies half a dp outside the first layer: on the face on the centred lattice, dp/2 off it on the
+// nodes lattice (where the first layer lies on the face). Otherwise (DBC's wall models) the faces'
+// normals and depths below the face, none at corners.
 template <class F>
-void for_wall_sites(const ParticleLattice& L, const GeometryItem& g, F&& f) {
+void for_wall_sites(const ParticleLattice& L, const GeometryItem& g, bool interface, F&& f) {
   const double thick = g.layers * L.dp;
   // On the nodes lattice the first layer lies on the face; on the centred one dp/2 off it.
   const double half = L.shift == 0 ? 0.5 * L.dp : 0.0;
@@ -122,7 +127,23 @@ void for_wall_sites(const ParticleLattice& L, const GeometryItem& g, F&& f) {
       }
     }
     if (slabs == 0) return;
-    if (slabs > 1) { normal[0] = normal[1] = normal[2] = 0.f; depth = 0.f; }
+    if (interface) {
+      // The nearest interface point: each slab's face moved by `half` towards the fluid.
+      double v[3] = {0, 0, 0}, len2 = 0;
+      for (int a = 0; a < 3; ++a) {
+        if (normal[a] == 0.f) continue;
+        const bool low_face = outward == (normal[a] > 0);
+        const double face = low_face ? g.box.min[a] : g.box.max[a];
+        v[a] = face + double(normal[a]) * half - p[a];
+        len2 += v[a] * v[a];
+      }
+      const double len = std::sqrt(len2);
+      for (int a = 0; a < 3; ++a) normal[a] = len > 0 ? float(v[a] / len) : 0.f;
+      depth = float(len);
+    } else if (slabs > 1) {
+      normal[0] = normal[1] = normal[2] = 0.f;
+      depth = 0.f;
+    }
     f(i, j, k, x, y, z, normal, std::max(depth, 0.f));
   });
 }
@@ -316,21 +337,26 @@ void add_mesh_walls(const CaseConfig& c, std::size_t item, const MeshSolid& soli
 // on the lattice shifted by dp/2 (centred <-> nodes) and one dp or more inside the surface: a box
 // with faces on cell faces then has its outer layer exactly one dp inside, and its effective
 // surface on the geometry. They move with the body, so they need not share the fluid's sites.
+//
+// With mDBC the surface is the boundary interface itself (the ghost nodes mirror across it): the
+// particles sit on the fluid's lattice, from the first site inside the surface (dp/2 inside where a
+// face lies on a cell face) inwards, and their normals and distances are the mesh's.
 void add_body(const CaseConfig& c, std::size_t item, const ParticleLattice& L, GeneratedParticles& out) {
   const GeometryItem& g = c.geometry[item];
   const TriangleMesh shape = g.mesh ? *g.mesh
                              : box_mesh({g.box.min[0], c.dim == 2 ? -0.5 : g.box.min[1], g.box.min[2]},
                                         {g.box.max[0], c.dim == 2 ? 0.5 : g.box.max[1], g.box.max[2]});
+  const bool mdbc = c.boundary == BoundaryModel::mdbc;
   ParticleLattice shifted = L;
-  shifted.shift = L.shift == 0 ? 0.5 : 0.0;
-  const int layers = std::max(g.layers, 1) + 1; // the first dp is the DBC gap
+  if (!mdbc) shifted.shift = L.shift == 0 ? 0.5 : 0.0;
+  const int layers = std::max(g.layers, 1) + (mdbc ? 0 : 1); // DBC: the first dp is the gap
   const MeshSolid solid(shape, shifted, (layers + 1) * c.dp);
   MeshSetReport rep;
   rep.item = item;
   rep.file = g.mesh ? g.mesh_file : fmt::format("body box {}", c.bodies[std::size_t(g.body)].name);
   rep.fill = g.fill;
   rep.layers = g.layers;
-  const double inset = c.dp * (1 - 1e-6);
+  const double inset = mdbc ? 0.0 : c.dp * (1 - 1e-6);
   std::size_t kept = 0;
   // A body cut by a mirror plane keeps its sites on the domain side; its lattice (shifted) puts
   // sites on the plane, each the one particle of the whole body there (CellImage::is_itself).
@@ -342,6 +368,7 @@ void add_body(const CaseConfig& c, std::size_t item, const ParticleLattice& L, G
   }
   rep.report.particles = kept;
   rep.body = true;
+  rep.mdbc = mdbc;
   out.mesh_reports.push_back(rep);
 }
 
@@ -358,7 +385,7 @@ GeneratedParticles generate_particles(const CaseConfig& c) {
     if (g.kind != GeometryKind::wall && g.kind != GeometryKind::obstacle) continue;
     if (g.body >= 0) { add_body(c, n, L, out); continue; }
     if (g.mesh) { add_mesh_walls(c, n, *solids.mesh(n), solids, wall_sites, out); continue; }
-    for_wall_sites(L, g, [&](long i, long j, long k, double x, double y, double z, const float* normal, float depth) {
+    for_wall_sites(L, g, c.boundary == BoundaryModel::mdbc, [&](long i, long j, long k, double x, double y, double z, const float* normal, float depth) {
       if (solids.in_void(i, j, x, y, z) || is_image_site(c, x, y, z, tol) || !wall_sites.insert(site_key(i, j, k)).second)
         return;
       ParticleRecord r;
@@ -405,6 +432,12 @@ namespace froude {
 
 std::string describe(const MeshSetReport& m) {
   const MeshFillReport& r = m.report;
+  if (m.body && m.mdbc)
+    return fmt::format("geometry.{} ({}): {} particles ({}) on the fluid's lattice from the first site inside the body's "
+                       "surface, which is mDBC's boundary interface; the body's mass and inertia come from the case and "
+                       "the geometry, not from its particles",
+                       m.item, m.file, r.particles,
+                       m.fill == MeshFill::solid ? std::string("the whole solid") : fmt::format("{} layers", m.layers));
   if (m.body)
     return fmt::format("geometry.{} ({}): {} particles ({}), one dp or more inside the body's surface, so that the "
                        "surface the fluid sees (about one dp beyond the outer particles) lies on the geometry; the "

@@ -18,7 +18,8 @@ struct MeshSetReport {
   std::string file;
   MeshFill fill = MeshFill::surface;
   int layers = 0;
-  bool body = false; // a floating body's particles: one dp or more inside its surface
+  bool body = false; // a floating body's particles: one dp or more inside its surface (DBC)
+  bool mdbc = false; // ... or from the first lattice site inside it (mDBC)
   MeshFillReport report;
 };
 

@@ -65,18 +65,22 @@ void split_forces(const Simulation& sim, std::size_t body, const Kernel& kern, B
   // Per particle in parallel, then summed in particle order: the same sums on any thread count.
   std::vector<std::array<double, 6>> f(mine.size());
   std::vector<std::uint8_t> wet(mine.size(), 0);
+  // With mDBC the pair terms saw the slip mode's velocity of the boundary particles, not their own.
+  const BoundaryVelocities& bv = sim.boundary_velocities();
+  const bool slip = bv.vx.size() == s.boundary_count();
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t i = 0; i < mine.size(); ++i) {
     const std::size_t a = mine[i];
     const float rhoa = s.rho[a], ira = 1.f / rhoa, pa = prm.eos.pressure(rhoa);
+    const float vxa = slip ? bv.vx[a] : s.vx[a], vya = slip ? bv.vy[a] : s.vy[a], vza = slip ? bv.vz[a] : s.vz[a];
     std::array<double, 6> acc{};
     for_fluid_near(sim, s.x[a], s.y[a], s.z[a], support, [&](std::size_t k, double dx, double dy, double dz, double r2, const CellImage& im) {
       wet[i] = 1;
       const float rhob = s.rho[k], irb = 1.f / rhob;
       const float fw = kern.grad_factor(float(std::sqrt(r2)));
-      const float dvx = s.vx[a] - im.sign[0] * s.vx[k];
-      const float dvy = prm.dim == 3 ? s.vy[a] - im.sign[1] * s.vy[k] : 0.f;
-      const float dvz = s.vz[a] - im.sign[2] * s.vz[k];
+      const float dvx = vxa - im.sign[0] * s.vx[k];
+      const float dvy = prm.dim == 3 ? vya - im.sign[1] * s.vy[k] : 0.f;
+      const float dvz = vza - im.sign[2] * s.vz[k];
       const float vr = float(dvx * dx + dvy * dy + dvz * dz);
       const sph::PairReciprocals inv = sph::pair_reciprocals(float(r2), eta2, rhoa, rhob);
       const float cp = sph::pressure_coefficient(pa, prm.eos.pressure(rhob), ira, irb, mb);
@@ -111,7 +115,7 @@ void wetted_surface(const Simulation& sim, std::size_t body, const PointFilter& 
   const auto& samples = fb.spec().bodies[body].surface;
   if (samples.empty()) return;
   const bodies::BodyState st = fb.state(body);
-  const double radius = kWetRadiusOverDp * sim.params().dp;
+  const double radius = wet_radius_over_dp(sim.params().boundary) * sim.params().dp;
   std::vector<std::uint8_t> wet(samples.size(), 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < samples.size(); ++i) {

@@ -28,6 +28,13 @@ struct BodyLoads {
 // demo hull at rest against its mesh wetted surface (docs/validation.md): 1.25 dp gives -5 % at
 // dp = 0.02 m and +8 % at 0.04 m; 1.5 dp gave +10 % and +26 %.
 constexpr double kWetRadiusOverDp = 1.25;
+// With mDBC the fluid stands dp/2 off the surface (its particles fill the lattice up to the
+// interface): under a wetted patch every sample, dp/2 apart, has a fluid particle within
+// sqrt(2) dp/2 = 0.71 dp; 1.0 dp leaves room for disorder but reads a layer a whole dp off dry.
+constexpr double kWetRadiusOverDpMdbc = 1.0;
+inline double wet_radius_over_dp(BoundaryModel b) {
+  return b == BoundaryModel::mdbc ? kWetRadiusOverDpMdbc : kWetRadiusOverDp;
+}
 
 // `owns` (a partitioned run's sub-domain): the surface points this rank samples; its ghosts never
 // count. The ranks' loads then add up to the body's (run/across_ranks.hpp).

@@ -92,6 +92,8 @@ Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Doma
     throw std::invalid_argument("a partitioned run does not take the device backend yet");
   if (link_ && store_.ghost.size() != store_.size())
     throw std::invalid_argument("a sub-domain's store must mark its ghosts");
+  if (prm_.boundary == BoundaryModel::mdbc && (link_ || prm_.backend == BackendKind::device))
+    throw std::invalid_argument("modified dynamic boundaries (mDBC) run on the CPU backend of one rank only");
   const bool fresh = clock_in.steps == 0 && clock_in.open_boundaries.next_id == 0;
   const SimulationClock clock = fresh ? fresh_clock(store_) : clock_in;
   if (store_.has_bodies() != (bodies != nullptr && !bodies->bodies.empty()))
@@ -372,6 +374,9 @@ void Simulation::sort_walls() {
     for (auto* v : {&x0_, &y0_, &z0_}) gather_range(*v, 0, perm, scratch_);
   if (vx0_.size() == n)
     for (auto* v : {&vx0_, &vy0_, &vz0_, &rho0_}) gather_range(*v, 0, perm, scratch_);
+  // mDBC's boundary velocities of the last pass, still read at output (body loads).
+  if (wall_v_.vx.size() == nb)
+    for (auto* v : {&wall_v_.vx, &wall_v_.vy, &wall_v_.vz}) gather_range(*v, 0, perm, scratch_);
 }
 
 cpu::InteractionStats Simulation::pair_pass(cpu::Isa isa, const cpu::InteractionOutput& out) {
@@ -381,7 +386,30 @@ cpu::InteractionStats Simulation::pair_pass(cpu::Isa isa, const cpu::Interaction
                            {store_.wall_nx.data(), store_.wall_ny.data(), store_.wall_nz.data(), store_.wall_dist.data()}};
   if (bodies_) in.body = store_.body.data();
   if (link_) in.skip_column = link_->ghost_columns().data(); // ghosts' sums are their owners' work
+  if (prm_.boundary == BoundaryModel::mdbc && wall_v_.vx.size() == store_.boundary_count()) {
+    in.wall_vx = wall_v_.vx.data(); in.wall_vy = wall_v_.vy.data(); in.wall_vz = wall_v_.vz.data();
+  }
   return cpu::compute_interactions(isa, prm_, in, out);
+}
+
+// mDBC: every boundary particle's density and pair-term velocity from its ghost node, from the
+// fluid as it stands at the start of the step (bodies where they stand then). Once per step, as
+// DualSPHysics does: the Symplectic corrector's pass reuses the predictor's boundary values, which
+// halves the cost (the ghost sums cost about what the fluid's own pair pass does per particle).
+void Simulation::correct_boundaries() {
+  if (prm_.boundary != BoundaryModel::mdbc) return;
+  const auto t0 = Clock::now();
+  std::vector<MdbcBodyFrame> frames;
+  if (bodies_)
+    for (std::size_t b = 0; b < bodies_->size(); ++b) {
+      const bodies::BodyState st = bodies_->state(b);
+      MdbcBodyFrame f;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) f.R[r][c] = st.R[r][c];
+      frames.push_back(f);
+    }
+  mdbc_counts_ = mdbc_.apply(isa_, prm_, store_, grid_, fluid_cells_, frames, wall_v_);
+  phase_.forces += seconds_since(t0);
 }
 
 void Simulation::compute_forces() {
@@ -455,6 +483,7 @@ void Simulation::save_state() {
 
 void Simulation::symplectic_step() {
   // Predictor (seed eq. 8-9): forces at t^n, half step of dt/2.
+  correct_boundaries();
   compute_forces();
   auto t0 = Clock::now();
   double dt = compute_dt();
@@ -472,8 +501,11 @@ void Simulation::symplectic_step() {
   const float gx = prm_.gravity[0], gy = prm_.gravity[1], gz = prm_.gravity[2];
   const float rho_ref = prm_.eos.rho0;
   ParticleView p = store_.view();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < nb; ++i) p.rho[i] = sph::wall_density(sph::symplectic_predict_value(rho0_[i], drho_[i], hdt), rho_ref);
+  // DBC walls integrate their continuity; mDBC's take their density from the ghosts at each pass.
+  const bool dbc = prm_.boundary == BoundaryModel::dbc;
+#pragma omp parallel for schedule(static) if (dbc)
+  for (std::size_t i = 0; i < (dbc ? nb : 0); ++i)
+    p.rho[i] = sph::wall_density(sph::symplectic_predict_value(rho0_[i], drho_[i], hdt), rho_ref);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = nb; i < n; ++i) {
     p.rho[i] = sph::symplectic_predict_value(rho0_[i], drho_[i], hdt);
@@ -509,8 +541,8 @@ void Simulation::symplectic_step() {
   t0 = Clock::now();
   if (bodies_) bodies_->corrector(time_, dt, store_, ax_.data(), ay_.data(), az_.data(), wall_cells_);
   const float fdt = float(dt);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < nb; ++i)
+#pragma omp parallel for schedule(static) if (dbc)
+  for (std::size_t i = 0; i < (dbc ? nb : 0); ++i)
     p.rho[i] = sph::wall_density(sph::symplectic_correct_density(rho0_[i], p.rho[i], drho_[i], fdt), rho_ref);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = nb; i < n; ++i) {
@@ -530,6 +562,7 @@ void Simulation::symplectic_step() {
 }
 
 void Simulation::verlet_step() {
+  correct_boundaries();
   compute_forces();
   const auto t0 = Clock::now();
   double dt = compute_dt();
@@ -550,8 +583,9 @@ void Simulation::verlet_step() {
   const float rho_ref = prm_.eos.rho0;
   const float fdt = float(dt), dt2 = float(2.0 * dt), hdt2 = float(0.5 * dt * dt);
   ParticleView p = store_.view();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < nb; ++i) {
+  const bool dbc = prm_.boundary == BoundaryModel::dbc; // mDBC walls: density from the ghosts
+#pragma omp parallel for schedule(static) if (dbc)
+  for (std::size_t i = 0; i < (dbc ? nb : 0); ++i) {
     const float base = euler ? p.rho[i] : rho0_[i];
     const float rnew = sph::wall_density(sph::verlet_value(base, euler ? fdt : dt2, drho_[i]), rho_ref);
     rho0_[i] = p.rho[i];
@@ -628,6 +662,7 @@ double Simulation::bytes_per_particle() const {
   for (const auto* v : {&x0_, &y0_, &z0_, &scratch_}) total += bytes(*v);
   total += bytes(exclude_) + 2.0 * 4.0 * nf; // sorter: cell keys and permutation
   total += bytes(fluid_cells_.begin) + bytes(wall_cells_.begin);
+  total += mdbc_.bytes() + bytes(wall_v_.vx) + bytes(wall_v_.vy) + bytes(wall_v_.vz);
   return total / n;
 }
 

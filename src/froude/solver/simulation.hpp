@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "froude/backends/cpu/interactions.hpp"
+#include "froude/boundaries/mdbc.hpp"
 #include "froude/boundaries/open_boundary.hpp"
 #include "froude/neighbours/cell_grid.hpp"
 #include "froude/particles/particle_store.hpp"
@@ -123,6 +124,10 @@ public:
   const CellRanges& wall_cells() const { return wall_cells_; }
   const OpenBoundaries& open_boundaries() const { return zones_; }
   const FloatingBodies* bodies() const { return bodies_.get(); }
+  // mDBC: the ghost nodes of the last force pass (corrected, Shepard, dry), and the boundary
+  // velocities the pair terms saw (empty with DBC).
+  const MdbcCounts& mdbc_counts() const { return mdbc_counts_; }
+  const BoundaryVelocities& boundary_velocities() const { return wall_v_; }
   // Pressure of every particle from its density (computed on demand, for output and gauges).
   std::vector<float> pressures() const;
   // Working memory per particle of the whole solver (store, integrator, neighbour structure).
@@ -138,6 +143,7 @@ private:
   void sort_fluid();
   void sort_walls();
   void compute_forces();
+  void correct_boundaries();
   double compute_dt() const;
   void symplectic_step();
   void verlet_step();
@@ -169,6 +175,9 @@ private:
   std::unique_ptr<FloatingBodies> bodies_;
   CellSorter wall_sorter_;
   std::vector<std::uint8_t> zone_remove_; // per fluid particle: removed by an open boundary
+  BoundaryVelocities wall_v_;             // mDBC: per wall particle, for the pair terms
+  MdbcBoundaries mdbc_;
+  MdbcCounts mdbc_counts_;
 
   // Forces of the last evaluation.
   std::vector<float> ax_, ay_, az_, drho_;

@@ -11,6 +11,14 @@ enum class IntegratorType { symplectic, verlet };
 // Which engine advances the step: the CPU loops (SIMD, OpenMP) or the device backend (CUDA on a
 // GPU, its OpenMP build elsewhere). The physics are the same functions either way.
 enum class BackendKind { cpu, device };
+// Boundary particles: plain dynamic boundaries (DBC: density from their own continuity, kept at or
+// above rho0) or modified DBC (mDBC, English et al. 2022: density cloned from a ghost node mirrored
+// into the fluid, boundaries/mdbc.hpp).
+enum class BoundaryModel { dbc, mdbc };
+// The boundary velocity the fluid's continuity and viscous terms see with mDBC: the particle's own
+// (as DBC), no-slip (2 v_wall - v_ghost) or free slip (the ghost's tangential part, the normal part
+// mirrored).
+enum class WallSlip { own, no_slip, free_slip };
 
 struct PhysicsParams {
   int dim = 2;
@@ -26,6 +34,8 @@ struct PhysicsParams {
   float alpha = 0.01f;            // artificial viscosity coefficient
   float nu = 1e-6f;               // laminar kinematic viscosity (m^2/s)
   float wall_viscosity_factor = 1.f; // scales viscous terms between fluid and walls
+  BoundaryModel boundary = BoundaryModel::dbc;
+  WallSlip wall_slip = WallSlip::free_slip; // mDBC only
   float eta2 = 0.f;               // 0.01 h^2
   // Laminar viscosity against walls: extrapolate the wall velocity behind the surface (Morris,
   // Fox and Zhu 1997) instead of using the wall particle's own velocity (plain DBC).

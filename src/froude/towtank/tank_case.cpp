@@ -81,6 +81,14 @@ double gravity_of(const TowConfig& c) {
   throw InputError(fmt::format("{}: key 'physics.gravity': a towing tank needs vertical gravity [0, 0, -g]", c.file));
 }
 
+BoundaryModel tow_boundary(const TowConfig& c) {
+  if (!c.physics || !c.physics.IsMap() || !c.physics["boundary"]) return BoundaryModel::dbc;
+  const YAML::Node b = c.physics["boundary"];
+  if (b.IsScalar() && b.Scalar() == "mdbc") return BoundaryModel::mdbc;
+  if (b.IsScalar() && b.Scalar() == "dbc") return BoundaryModel::dbc;
+  throw InputError(fmt::format("{}: key 'physics.boundary': expected dbc or mdbc", c.file));
+}
+
 double tow_h_over_dp(const TowConfig& c) {
   const double coefh = tow_physics_number(c, "coefh", 0);
   return coefh > 0 ? coefh * std::sqrt(3.0) : tow_physics_number(c, "h_over_dp", 2.0);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "froude/towtank/tow_config.hpp"
+#include "froude/sph/physics_params.hpp"
 #include "froude/towtank/tow_hull.hpp"
 
 namespace froude {
@@ -56,6 +57,8 @@ struct HullPlacement {
 
 // The smoothing length over dp of the tow's runs (h = coefh sqrt(3) dp, or h_over_dp dp).
 double tow_h_over_dp(const TowConfig& c);
+// The boundary model the tow's cases run (physics.boundary; DBC unless the tow file says mdbc).
+BoundaryModel tow_boundary(const TowConfig& c);
 HullPlacement place_hull(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank, const TowRun& run);
 
 } // namespace froude

@@ -15,6 +15,7 @@
 #include "froude/neighbours/cell_grid.hpp"
 #include "froude/solver/body_loads.hpp"
 #include "froude/sph/kernels.hpp"
+#include "froude/towtank/tank_case.hpp"
 #include "froude/towtank/tow_analysis.hpp"
 
 namespace froude {
@@ -265,7 +266,7 @@ SurfaceResult analyse_surface(const TowConfig& c, const TowHullModel& hull, cons
   const std::string bf = (fs::path(dir) / "bodies/hull.csv").string();
   const CsvTable poses = read_csv_table(bf);
   const sph::WendlandKernel kern = sph::WendlandKernel::make(3, float(h));
-  const double wet_radius = kWetRadiusOverDp * dp, calm = tank.depth;
+  const double wet_radius = wet_radius_over_dp(tow_boundary(c)) * dp, calm = tank.depth;
   std::vector<double> wet_sum(ns, 0), p_sum(ns, 0), pd_sum(ns, 0);
   const double g = gravity_of(c);
   std::vector<double> t_series, keel_s, chine_s, lambda_s, angle_s, whisker_s, mass_s, flux_s;

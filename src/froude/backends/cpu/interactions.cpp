@@ -1,5 +1,7 @@
 #include "froude/backends/cpu/interactions.hpp"
 
+#include "froude/backends/cpu/ghost_moments.hpp"
+
 #include <cstdlib>
 #include <string>
 
@@ -9,6 +11,9 @@ namespace froude::cpu {
 namespace isa_generic { InteractionStats compute_interactions(const PhysicsParams&, const InteractionInput&, const InteractionOutput&); }
 namespace isa_avx2 { InteractionStats compute_interactions(const PhysicsParams&, const InteractionInput&, const InteractionOutput&); }
 namespace isa_avx512 { InteractionStats compute_interactions(const PhysicsParams&, const InteractionInput&, const InteractionOutput&); }
+namespace isa_generic { void compute_ghost_moments(const PhysicsParams&, const GhostInput&, sph::KernelMoments*); }
+namespace isa_avx2 { void compute_ghost_moments(const PhysicsParams&, const GhostInput&, sph::KernelMoments*); }
+namespace isa_avx512 { void compute_ghost_moments(const PhysicsParams&, const GhostInput&, sph::KernelMoments*); }
 
 Isa detect_isa() {
   // FROUDE_ISA=generic|avx2|avx512 caps the choice (benchmarks compare the paths with it).
@@ -38,6 +43,14 @@ InteractionStats compute_interactions(Isa isa, const PhysicsParams& prm, const I
   case Isa::avx512: return isa_avx512::compute_interactions(prm, in, out);
   case Isa::avx2: return isa_avx2::compute_interactions(prm, in, out);
   default: return isa_generic::compute_interactions(prm, in, out);
+  }
+}
+
+void compute_ghost_moments(Isa isa, const PhysicsParams& prm, const GhostInput& in, sph::KernelMoments* out) {
+  switch (isa) {
+  case Isa::avx512: return isa_avx512::compute_ghost_moments(prm, in, out);
+  case Isa::avx2: return isa_avx2::compute_ghost_moments(prm, in, out);
+  default: return isa_generic::compute_ghost_moments(prm, in, out);
   }
 }
 

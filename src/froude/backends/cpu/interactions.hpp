@@ -33,6 +33,12 @@ struct InteractionInput {
   // Per cell column along x (a partitioned run's sub-domain): 1 where the cells hold only ghosts,
   // which need no sums here (their owner forms them). Null: every cell.
   const std::uint8_t* skip_column = nullptr;
+  // mDBC (PhysicsParams::boundary): the boundary particles' velocities as the fluid's continuity and
+  // viscous terms see them (the slip mode's, per wall particle; null: their own), and no
+  // continuity of their own (their densities come from the ghost nodes).
+  const float* wall_vx = nullptr;
+  const float* wall_vy = nullptr;
+  const float* wall_vz = nullptr;
 };
 
 struct InteractionOutput {

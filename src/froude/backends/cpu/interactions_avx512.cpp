@@ -1,3 +1,4 @@
-// The interaction loops compiled for the avx512 instruction set (see interactions_impl.hpp).
+// The interaction loops and the ghost moments compiled for the avx512 instruction set (see interactions_impl.hpp).
 #define FROUDE_ISA_NS isa_avx512
 #include "froude/backends/cpu/interactions_impl.hpp"
+#include "froude/backends/cpu/ghost_moments_impl.hpp"

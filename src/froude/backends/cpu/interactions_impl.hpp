@@ -381,6 +381,12 @@ InteractionStats run(const PhysicsParams& prm, const Kernel& kern, const Interac
   k.normal_viscosity = k.normal_viscosity && in.walls.nx != nullptr;
   const bool surfaces = k.morris || k.normal_viscosity;
   const ParticleView p = in.p;
+  // The walls as the pair terms see them: with mDBC, at the slip mode's velocity.
+  ParticleView pw = p;
+  if (in.wall_vx) {
+    pw.vx = const_cast<float*>(in.wall_vx); pw.vy = const_cast<float*>(in.wall_vy); pw.vz = const_cast<float*>(in.wall_vz);
+  }
+  const bool wall_continuity = prm.boundary == BoundaryModel::dbc;
   const std::size_t nb = in.n_boundary;
   const CellGrid& grid = *in.grid;
   const std::uint32_t* fb = in.fluid_cells->begin.data();
@@ -408,7 +414,7 @@ InteractionStats run(const PhysicsParams& prm, const Kernel& kern, const Interac
                            grid.origin[2] + ic[2] * grid.cell[2]};
       fill_block<Dim>(fluid_blk, grid, ic, *in.fluid_cells, nb, p, k.eos, o);
       if (f1 > f0 && nb > 0)
-        fill_block<Dim>(wall_blk, grid, ic, *in.wall_cells, 0, p, k.eos, o, surfaces ? &in.walls : nullptr);
+        fill_block<Dim>(wall_blk, grid, ic, *in.wall_cells, 0, pw, k.eos, o, surfaces ? &in.walls : nullptr);
       for (std::size_t a = f0; a < f1; ++a) {
         const Target t = make_target<Dim>(p, a, o, k.eos);
         Sums s;
@@ -430,8 +436,8 @@ InteractionStats run(const PhysicsParams& prm, const Kernel& kern, const Interac
       // Wall particles (DBC): continuity only, from fluid neighbours; positions are prescribed.
       for (std::size_t a = w0; a < w1; ++a) {
         Sums s;
-        const Target t = make_target<Dim>(p, a, o, k.eos);
-        if (fluid_blk.n > 0) wall_from_block<Dim>(k, kern, fluid_blk, t, reach, s);
+        const Target t = make_target<Dim>(pw, a, o, k.eos);
+        if (fluid_blk.n > 0 && wall_continuity) wall_from_block<Dim>(k, kern, fluid_blk, t, reach, s);
         out.ax[a] = out.ay[a] = out.az[a] = 0.f;
         if (in.body && in.body[a] != 0 && fluid_blk.n > 0) {
           // A floating body's particle: the fluid's pressure and viscous pull on it, the mirror of

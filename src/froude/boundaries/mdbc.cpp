@@ -1,0 +1,124 @@
+#include "froude/boundaries/mdbc.hpp"
+
+#include <stdexcept>
+
+#include "froude/backends/cpu/ghost_moments.hpp"
+#include "froude/boundaries/corrected_interpolation.hpp"
+#include "froude/sph/mdbc_terms.hpp"
+
+namespace froude {
+namespace {
+
+// A ghost node beyond a periodic seam is sampled at its image inside the domain; one beyond a
+// mirror plane at its reflection, whose velocity along the plane's normal is reversed (flip).
+void into_domain(const CellGrid& g, double p[3], bool flip[3]) {
+  for (int a = 0; a < 3; ++a) {
+    flip[a] = false;
+    if (g.dim == 2 && a == 1) continue;
+    const double lo = g.plane_lo[a], hi = g.plane_hi[a];
+    if (g.periodic[a]) {
+      p[a] += p[a] < lo ? g.period[a] : (p[a] >= hi ? -g.period[a] : 0.0);
+    } else if (g.mirror_lo[a] && p[a] < lo) {
+      p[a] = 2 * lo - p[a];
+      flip[a] = true;
+    } else if (g.mirror_hi[a] && p[a] > hi) {
+      p[a] = 2 * hi - p[a];
+      flip[a] = true;
+    }
+  }
+}
+
+} // namespace
+
+double MdbcBoundaries::bytes() const {
+  auto b = [](const auto& v) { return double(v.capacity() * sizeof(v[0])); };
+  return b(gx_) + b(gy_) + b(gz_) + b(sx_) + b(sy_) + b(sz_) + b(no_ghost_) + b(flip_) + b(sorted_x_) +
+         b(sorted_y_) + b(sorted_z_) + b(moments_) + b(ghost_cells_.begin) + 8.0 * double(gx_.capacity());
+  // (the last term: the sorter's cell keys and permutation, 4 bytes each per ghost)
+}
+
+MdbcCounts MdbcBoundaries::apply(cpu::Isa isa, const PhysicsParams& prm, ParticleStore& s, const CellGrid& grid,
+                                 const CellRanges& fluid_cells, const std::vector<MdbcBodyFrame>& bodies,
+                                 BoundaryVelocities& out) {
+  const std::size_t nb = s.boundary_count();
+  if (nb > 0 && s.wall_nx.size() != nb) throw std::invalid_argument("mDBC needs the boundary particles' surfaces");
+  for (auto* v : {&out.vx, &out.vy, &out.vz}) v->resize(nb);
+  for (auto* v : {&gx_, &gy_, &gz_}) v->resize(nb);
+  for (auto* v : {&sx_, &sy_, &sz_}) v->resize(nb);
+  no_ghost_.resize(nb);
+  flip_.resize(nb);
+  const bool three = prm.dim == 3;
+  // 1. Every boundary particle's ghost node, from its interface vector (rotated with its body).
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < nb; ++i) {
+    const int body = s.has_bodies() ? int(s.body[i]) - 1 : -1;
+    const float sl[3] = {s.wall_nx[i] * s.wall_dist[i], s.wall_ny[i] * s.wall_dist[i], s.wall_nz[i] * s.wall_dist[i]};
+    float sv[3] = {sl[0], sl[1], sl[2]};
+    if (body >= 0) {
+      const MdbcBodyFrame& f = bodies.at(std::size_t(body));
+      for (int a = 0; a < 3; ++a) sv[a] = float(f.R[a][0] * sl[0] + f.R[a][1] * sl[1] + f.R[a][2] * sl[2]);
+    }
+    if (!three) sv[1] = 0.f;
+    sx_[i] = sv[0]; sy_[i] = sv[1]; sz_[i] = sv[2];
+    // A particle with no interface (deep inside a solid) or another sub-domain's has no ghost here.
+    no_ghost_[i] = std::uint8_t(!(sv[0] * sv[0] + sv[1] * sv[1] + sv[2] * sv[2] > 0.f) || s.is_ghost(i));
+    const double rb[3] = {s.x[i], three ? s.y[i] : 0.0, s.z[i]};
+    double g[3];
+    sph::mdbc_ghost(rb, sv, g);
+    bool flip[3];
+    into_domain(grid, g, flip);
+    gx_[i] = g[0]; gy_[i] = g[1]; gz_[i] = g[2];
+    flip_[i] = std::uint8_t((flip[0] ? 1 : 0) | (flip[1] ? 2 : 0) | (flip[2] ? 4 : 0));
+  }
+  // 2. The ghosts in cell order, and their moments summed the way the pair pass sums.
+  const std::size_t kept = sorter_.sort(grid, gx_.data(), gy_.data(), gz_.data(), nb, no_ghost_.data(), ghost_cells_);
+  const auto perm = sorter_.permutation();
+  for (auto* v : {&sorted_x_, &sorted_y_, &sorted_z_}) v->resize(kept);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < kept; ++k) {
+    sorted_x_[k] = gx_[perm[k]]; sorted_y_[k] = gy_[perm[k]]; sorted_z_[k] = gz_[perm[k]];
+  }
+  moments_.resize(kept);
+  cpu::GhostInput in{s.view(), nb, &fluid_cells, &grid, sorted_x_.data(), sorted_y_.data(), sorted_z_.data(), &ghost_cells_};
+  cpu::compute_ghost_moments(isa, prm, in, moments_.data());
+  // 3. Each boundary particle from its ghost: density by the pressure clone, velocity by the slip mode.
+  const sph::TaitEos eos = prm.eos;
+  const float rho_ref = eos.rho0;
+  std::uint64_t first = 0, shep = 0, dry = 0;
+#pragma omp parallel for schedule(static) reduction(+ : first, shep, dry)
+  for (std::size_t k = 0; k < nb; ++k) {
+    const std::size_t i = perm[k];
+    if (s.is_ghost(i)) continue;
+    const float vw[3] = {s.vx[i], three ? s.vy[i] : 0.f, s.vz[i]};
+    const sph::KernelMoments* m = k < kept ? &moments_[k] : nullptr;
+    if (!m || m->w < float(kMdbcWetKernelSum)) { // dry: ambient pressure, the wall's own velocity
+      s.rho[i] = rho_ref;
+      out.vx[i] = vw[0]; out.vy[i] = vw[1]; out.vz[i] = vw[2];
+      ++dry;
+      continue;
+    }
+    // First order wherever the determinant allows: near a free surface Shepard's value is biased
+    // upwards (it averages the deeper fluid in), and with Shepard below a kernel sum of 0.6 the
+    // Fridsma hull floated 15 mm high in still water at dp 0.04 m against 10 mm (measured).
+    const CorrectedValue rho = corrected_density(*m, prm.dim, kMdbcDetThreshold);
+    rho.first_order ? ++first : ++shep;
+    const int body = s.has_bodies() ? int(s.body[i]) - 1 : -1;
+    float g_minus_a[3] = {prm.gravity[0], prm.gravity[1], prm.gravity[2]};
+    if (body >= 0)
+      for (int a = 0; a < 3; ++a) g_minus_a[a] -= bodies[std::size_t(body)].accel[a];
+    const float sv[3] = {sx_[i], sy_[i], sz_[i]};
+    const float rb_minus_rg[3] = {-2.f * sv[0], -2.f * sv[1], -2.f * sv[2]};
+    s.rho[i] = sph::mdbc_boundary_density(eos, float(double(rho_ref) + rho.value), g_minus_a, rb_minus_rg);
+    float vg[3];
+    for (int a = 0; a < 3; ++a) vg[a] = m->v_w[a] / m->w * ((flip_[i] >> a) & 1 ? -1.f : 1.f);
+    if (!three) vg[1] = 0.f;
+    const float inv = 1.f / std::sqrt(sv[0] * sv[0] + sv[1] * sv[1] + sv[2] * sv[2]);
+    const float n[3] = {sv[0] * inv, sv[1] * inv, sv[2] * inv};
+    float vb[3];
+    sph::mdbc_boundary_velocity(prm.wall_slip, vg, vw, n, vb);
+    out.vx[i] = vb[0]; out.vy[i] = vb[1]; out.vz[i] = vb[2];
+  }
+  return {first, shep, dry};
+}
+
+} // namespace froude

@@ -1,0 +1,72 @@
+#pragma once
+// Modified dynamic boundaries (mDBC; English et al. 2022, Comp. Part. Mech. 9, 1-15), the sums: for
+// every boundary particle, its ghost node (its mirror image across the boundary interface, from the
+// particle's stored normal and distance: the exact geometry, not its neighbourhood) samples the
+// fluid with the first-order corrected interpolation of Liu and Liu (2006), and the particle takes
+// the ghost's pressure cloned along the normal with the hydrostatic and wall-acceleration term
+// (sph/mdbc_terms.hpp) and, for the pair terms, the slip mode's velocity. Run before every force
+// pass; the boundary densities then carry no history of their own (a resume recomputes them).
+#include <cstdint>
+#include <vector>
+
+#include "froude/backends/cpu/interactions.hpp"
+#include "froude/neighbours/cell_grid.hpp"
+#include "froude/particles/particle_store.hpp"
+#include "froude/sph/kernel_moments.hpp"
+#include "froude/sph/physics_params.hpp"
+
+namespace froude {
+
+// Below this |determinant| of the (dim + 1)-square moment matrix (about 1 with a full support, 0
+// with one-sided or collinear neighbours) the ghost's value falls back to Shepard's.
+constexpr double kMdbcDetThreshold = 1e-3;
+// A ghost whose kernel sum over the fluid (sum W m / rho) is below this is dry: the boundary
+// particle takes rho0 (ambient pressure) and its own velocity. A full support sums to 1, a ghost
+// on a flat free surface to about 0.5.
+constexpr double kMdbcWetKernelSum = 0.1;
+
+// A floating body as mDBC sees it: the rotation from body axes (world axes at t = 0, in which the
+// body particles' normals are stored) to world axes, and the acceleration its particles share in
+// the pressure clone (the CoG's; rotation ignored). The Simulation passes zero for now: a floating
+// body's acceleration is not part of its checkpointed state, and taking it from the last step
+// would break the bit-for-bit resume.
+struct MdbcBodyFrame {
+  double R[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  float accel[3] = {0, 0, 0};
+};
+
+// Per boundary particle: the velocity the fluid's continuity and viscous terms see.
+struct BoundaryVelocities {
+  std::vector<float> vx, vy, vz;
+};
+
+struct MdbcCounts {
+  std::uint64_t first_order = 0; // ghosts with the corrected value
+  std::uint64_t shepard = 0;     // ghosts with a near-singular matrix: Shepard's value
+  std::uint64_t dry = 0;         // ghosts outside the fluid (or particles with no interface)
+};
+
+// The correction and the buffers it reuses from step to step (ghost positions, their sort by cell,
+// the moments).
+class MdbcBoundaries {
+public:
+  // Sets the density of every boundary particle [0, boundary_count) that is not a ghost of a
+  // partitioned run, and fills `out` (resized to boundary_count). `bodies`: one frame per floating
+  // body (ParticleStore::body - 1), empty without bodies. The store must carry the walls' surfaces.
+  // The sums run on the CPU backend's loops for `isa`.
+  MdbcCounts apply(cpu::Isa isa, const PhysicsParams& prm, ParticleStore& s, const CellGrid& grid,
+                   const CellRanges& fluid_cells, const std::vector<MdbcBodyFrame>& bodies, BoundaryVelocities& out);
+  // Bytes held in the buffers (for the solver's memory per particle).
+  double bytes() const;
+
+private:
+  std::vector<double> gx_, gy_, gz_;       // per boundary particle: its ghost node (inside the domain)
+  std::vector<float> sx_, sy_, sz_;        // the vector to the interface (world axes)
+  std::vector<std::uint8_t> no_ghost_, flip_; // no interface known; velocity components to reverse (mirror)
+  CellSorter sorter_;
+  CellRanges ghost_cells_;
+  std::vector<double> sorted_x_, sorted_y_, sorted_z_;
+  std::vector<sph::KernelMoments> moments_;
+};
+
+} // namespace froude
