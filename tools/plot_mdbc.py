@@ -49,8 +49,13 @@ def still_water(runs, img):
 
 
 def floating_boxes(runs, img):
-    fig, axes = plt.subplots(1, 2, figsize=(9, 3.5))
-    for ax, dim, draft, half in ((axes[0], "2d", 0.1, 0.1), (axes[1], "3d", 0.1, 0.1)):
+    """The draft from the level gauges against time, one panel per box dimension that was run."""
+    dims = [d for d in ("2d", "3d") if any(os.path.exists(os.path.join(runs, f"floating-box-{d}-{k}", "bodies", "box.csv"))
+                                           for k, _, _ in MODELS)]
+    if not dims:
+        return
+    fig, axes = plt.subplots(1, len(dims), figsize=(4.5 * len(dims), 3.5), squeeze=False)
+    for ax, dim in zip(axes[0], dims):
         for key, label, colour in MODELS:
             d = os.path.join(runs, f"floating-box-{dim}-{key}")
             if not os.path.exists(os.path.join(d, "bodies", "box.csv")):
@@ -58,8 +63,8 @@ def floating_boxes(runs, img):
             b = table(os.path.join(d, "bodies", "box.csv"))
             left, right = table(os.path.join(d, "gauges", "level_left.csv")), table(os.path.join(d, "gauges", "level_right.csv"))
             level = 0.5 * (np.interp(b["time_s"], left["time_s"], left["z_m"]) + np.interp(b["time_s"], right["time_s"], right["z_m"]))
-            ax.plot(b["time_s"], level - (b["z_m"] - half), color=colour, lw=0.8, label=label)
-        ax.axhline(draft, color="k", lw=0.8, label="M / (rho A)")
+            ax.plot(b["time_s"], level - (b["z_m"] - 0.1), color=colour, lw=0.8, label=label)  # the box is 0.2 m tall
+        ax.axhline(0.1, color="k", lw=0.8, label="M / (rho A)")
         ax.set_xlabel("t (s)")
         ax.set_ylabel("draft (m)")
         ax.set_title(f"Floating box {dim.upper()}")
