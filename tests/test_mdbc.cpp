@@ -215,3 +215,31 @@ TEST(Mdbc, ContinuedRunIsBitForBit) {
   EXPECT_EQ(a.time(), c.time());
   EXPECT_GT(a.mdbc_counts().first_order, 0u);
 }
+
+// A floating box with mDBC (its particles' normals rotated with it, its loads from the cloned
+// pressures): continued from its state after 40 steps, bodies included, it runs on bit for bit.
+TEST(Mdbc, FloatingBodyContinuesBitForBit) {
+  BuiltCase b = build_case(parse_case("dp: 0.02\nphysics: {coefsound: 20, boundary: mdbc, hydrostatic_walls: true}\n"
+                                      "geometry:\n  - fluid: {min: [0, 0], max: [1.0, 0.4]}\n"
+                                      "  - wall: {min: [0, 0], max: [1.0, 0.6], faces: [left, right, bottom], layers: 3}\n"
+                                      "bodies:\n  - name: box\n    box: {min: [0.4, 0.34], max: [0.6, 0.5]}\n"
+                                      "    density: 500\n",
+                                      "box.yaml"));
+  Simulation a(b.physics, b.particles, b.domain, {}, &b.bodies);
+  for (int k = 0; k < 40; ++k) a.step();
+  Simulation c(b.physics, a.particles(), b.domain, a.clock(), a.verlet_history(), {}, &b.bodies,
+               a.bodies()->saved_state());
+  for (int k = 0; k < 40; ++k) {
+    a.step();
+    c.step();
+  }
+  ASSERT_FALSE(a.instability());
+  const bodies::BodyState sa = a.bodies()->state(0), sc = c.bodies()->state(0);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(sa.x[k], sc.x[k]);
+    EXPECT_EQ(sa.v[k], sc.v[k]);
+  }
+  EXPECT_TRUE(std::isfinite(a.bodies()->fluid_wrench(0).f[2]));
+  EXPECT_GT(a.bodies()->fluid_wrench(0).f[2], 0.0); // the water carries it
+  EXPECT_GT(a.mdbc_counts().first_order, 0u);
+}
