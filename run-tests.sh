@@ -12,10 +12,10 @@ if [ "${1:-}" = "--sanitize" ]; then
   cmake --build --preset sanitize
   # halt_on_error: the first report fails the test; the leak check covers the forked CLI runs too.
   export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-  # The tiny tow's full chain takes 3 minutes alone under the sanitizers (it runs on both cores):
-  # it runs in the release suite; the tow's other CLI tests run here.
+  # The tiny tow's full chain takes 3 minutes alone under the sanitizers (it runs on both cores),
+  # its equilibrium search as long: they run in the release suite; the tow's other CLI tests run here.
   ctest --test-dir build-sanitize --output-on-failure -j2 --timeout 1500 -L "unit|integration" \
-        -E "TowChain.TinyTowRunsReportsAndResumes" "$@"
+        -E "TowChain.TinyTowRunsReportsAndResumes|TowChain.EquilibriumSearchRunsHeldCaptiveRuns" "$@"
   exit
 fi
 preset="${FROUDE_PRESET:-release}" # .ci/run sets ci: warnings as errors

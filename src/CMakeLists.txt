@@ -61,6 +61,7 @@ add_library(froude_core
   froude/towtank/tow_statistics.cpp
   froude/towtank/tow_analysis.cpp
   froude/towtank/tow_surface.cpp
+  froude/towtank/tow_equilibrium.cpp
   froude/towtank/tow_report.cpp
   froude/towtank/tow_pipeline.cpp
   froude/io/atomic_file.cpp

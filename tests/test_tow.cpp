@@ -14,6 +14,7 @@
 #include "froude/towtank/planing_hulls.hpp"
 #include "froude/towtank/tank_case.hpp"
 #include "froude/towtank/tow_analysis.hpp"
+#include "froude/towtank/tow_equilibrium.hpp"
 #include "froude/towtank/tow_statistics.hpp"
 #include "froude/towtank/tow_surface.hpp"
 
@@ -160,7 +161,7 @@ TEST(TowHull, PointsOutsideTheHullAreRefused) {
 }
 
 TEST(TankLayout, WholeNumbersOfEveryDpAndTheHullAtItsWaterline) {
-  const TowConfig c = parse_tow(kTow, "t.yaml");
+  const TowConfig c = parse_tow(kTow, "t.yaml", {"time.start_attitude=static"});
   const TowHullModel hull = make_tow_hull(c);
   const TankLayout tank = layout_tank(c, hull);
   EXPECT_NEAR(tank.unit, 0.036, 1e-12); // the least common multiple of 0.012, 0.009, 0.006
@@ -203,6 +204,91 @@ TEST(TankLayout, WholeNumbersOfEveryDpAndTheHullAtItsWaterline) {
   const std::string roi = tank_case_text(parse_tow(kTow, "t.yaml", {"time.snapshot_region=hull"}), hull, tank, run, "hull.stl");
   EXPECT_NE(roi.find("output: {mirror: true, region: {min: ["), std::string::npos) << roi;
   EXPECT_EQ(half.find("region"), std::string::npos);
+}
+
+// The start attitude (time.start_attitude: savitsky, the default): the hull at Savitsky's running
+// trim with its keel entering the calm water L_K forward of the transom, i.e. the transom's keel
+// L_K sin(tau) deep (Savitsky 1964); the hydrostatic test and a speed outside his range at the
+// static float; the case file's hull rotation is the start trim.
+TEST(TankLayout, ResistanceRunsStartAtSavitskysAttitude) {
+  const TowConfig c = parse_tow(kTow, "t.yaml");
+  const TowHullModel hull = make_tow_hull(c);
+  const TankLayout tank = layout_tank(c, hull);
+  const SavitskyPoint sp = tow_savitsky(c, hull, 2.0);
+  ASSERT_TRUE(sp.warning.empty()) << sp.warning;
+  const TowRun run{TowRunKind::resistance, 2.0, 0.012, "x"};
+  const HullPlacement p = place_hull(c, hull, tank, run);
+  EXPECT_NEAR(p.trim, sp.trim_deg * M_PI / 180, 1e-12);
+  const double transom_keel[3] = {0, 0, 0}; // the prismatic hull's keel at the transom (hull frame origin)
+  double w[3];
+  p.to_world(transom_keel, w);
+  EXPECT_NEAR(w[2], tank.depth - sp.keel_length * std::sin(p.trim), 1e-9);
+  EXPECT_NE(tank_case_text(c, hull, tank, run, "hull.stl").find(fmt::format("angle_deg: {:.10g}", sp.trim_deg)),
+            std::string::npos);
+  const HullPlacement still = place_hull(c, hull, tank, {TowRunKind::hydrostatic, 0.0, 0.012, "h"});
+  EXPECT_NEAR(still.trim, hull.hydro.trim, 1e-12);
+  const HullPlacement slow = place_hull(c, hull, tank, {TowRunKind::resistance, 0.2, 0.012, "s"});
+  EXPECT_NEAR(slow.trim, hull.hydro.trim, 1e-12); // Cv 0.14: below Savitsky's range
+  EXPECT_NE(slow.attitude.find("Savitsky does not apply"), std::string::npos) << slow.attitude;
+}
+
+// A captive hull (hull.mode: captive): held at the given trim with its CoG heave_m above the
+// static float for the whole run; the reader refuses an attitude without the mode and a captive
+// hull without one.
+TEST(TankLayout, CaptiveHullIsHeldAtItsAttitude) {
+  const TowConfig c = parse_tow(kTow, "t.yaml", {"hull.mode=captive", "hull.trim_deg=5", "hull.heave_m=0.01"});
+  const TowHullModel hull = make_tow_hull(c);
+  const TankLayout tank = layout_tank(c, hull);
+  const TowRun run = sweep_runs(c, hull).back(); // a resistance run, held at the tow's attitude
+  ASSERT_TRUE(run.held);
+  const HullPlacement p = place_hull(c, hull, tank, run);
+  const HullPlacement still = place_hull(c, hull, tank, {TowRunKind::hydrostatic, 0.0, 0.012, "h"});
+  EXPECT_NEAR(p.trim, 5 * M_PI / 180, 1e-12);
+  double cog_static[3];
+  HullPlacement flat = still;
+  flat.origin[0] = p.origin[0];
+  flat.to_world(c.hull.cog.data(), cog_static);
+  EXPECT_NEAR(p.cog[2], cog_static[2] + 0.01, 1e-9);
+  const std::string text = tank_case_text(c, hull, tank, run, "hull.stl");
+  EXPECT_NE(text.find(fmt::format("floating: {{hold: {:.10g},", 2 * c.time.end)), std::string::npos) << text;
+  EXPECT_THROW(parse_tow(kTow, "t.yaml", {"hull.trim_deg=5"}), InputError);
+  EXPECT_THROW(parse_tow(kTow, "t.yaml", {"hull.mode=captive", "hull.trim_deg=5"}), InputError);
+  EXPECT_THROW(parse_tow(kTow, "t.yaml", {"hull.mode=captive", "hull.attitude=savitsky", "hull.heave_m=0"}), InputError);
+  EXPECT_NO_THROW(parse_tow(kTow, "t.yaml", {"hull.mode=captive", "hull.attitude=savitsky"}));
+}
+
+// The equilibrium search's steps on residuals linear in heave and trim: the start at Savitsky's
+// attitude, the two probes, then Newton on the finite-difference Jacobian lands on the root.
+TEST(Equilibrium, NewtonOnTheProbesJacobianFindsALinearRoot) {
+  const TowConfig c = parse_tow(kTow, "t.yaml", {"hull.mode=equilibrium"});
+  const TowHullModel hull = make_tow_hull(c);
+  const TankLayout tank = layout_tank(c, hull);
+  const TowRun base = sweep_runs(c, hull).back();
+  std::vector<EquilibriumPoint> h;
+  const std::array<double, 2> x0 = next_attitude(c, hull, tank, base, h);
+  const HullPlacement start = place_hull(c, hull, tank, base); // Savitsky's attitude, unheld
+  EXPECT_NEAR(x0[1], start.trim, 1e-12);
+  const double root[2] = {x0[0] + 0.3 * base.dp, x0[1] + 1.2 * M_PI / 180};
+  auto point = [&](const std::array<double, 2>& x) {
+    EquilibriumPoint p;
+    p.heave = x[0];
+    p.trim = x[1];
+    p.lift_residual = -4000 * (x[0] - root[0]) + 300 * (x[1] - root[1]);
+    p.moment_residual = 150 * (x[0] - root[0]) - 900 * (x[1] - root[1]);
+    return p;
+  };
+  h.push_back(point(x0));
+  const auto x1 = next_attitude(c, hull, tank, base, h);
+  EXPECT_NEAR(x1[0] - x0[0], kProbeHeaveDp * base.dp, 1e-12);
+  h.push_back(point(x1));
+  const auto x2 = next_attitude(c, hull, tank, base, h);
+  EXPECT_NEAR(x2[1] - x0[1], kProbeTrimDeg * M_PI / 180, 1e-12);
+  h.push_back(point(x2));
+  const auto x3 = next_attitude(c, hull, tank, base, h);
+  EXPECT_NEAR(x3[0], root[0], 1e-9);
+  EXPECT_NEAR(x3[1], root[1], 1e-9);
+  EXPECT_EQ(equilibrium_run(base, 3, x3).id, base.id + "-eq3");
+  EXPECT_TRUE(equilibrium_run(base, 3, x3).held);
 }
 
 TEST(TowHull, DeadriseRule) {

@@ -7,6 +7,9 @@
 #include <csignal>
 #include <chrono>
 #include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
 #include <thread>
 
 #include <unistd.h>
@@ -111,6 +114,54 @@ TEST(TowChain, TinyTowRunsReportsAndResumes) {
   EXPECT_EQ(read_file((killed / "runs/V2.0000-dp0.04/loads/hull.csv").string()),
             read_file((out / "runs/V2.0000-dp0.04/loads/hull.csv").string()));
   fs::remove_all(killed);
+  fs::remove_all(out);
+}
+
+// The equilibrium search end to end (three captive runs: the start at Savitsky's attitude and the
+// two probes): each run held still, the probes dp/4 of heave and 0.5 deg of trim off the start,
+// equilibrium.csv and the results row of the last run; a second call redoes nothing.
+TEST(TowChain, EquilibriumSearchRunsHeldCaptiveRuns) {
+  const fs::path out = test_dir("equilibrium");
+  const std::vector<std::string> set = {"--set", "hull.mode=equilibrium", "--set", "hull.max_iterations=3"};
+  const auto r = run_process(tow_args(out, set));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string eq = read_file((out / "equilibrium.csv").string());
+  std::vector<std::map<std::string, std::string>> rows;
+  {
+    std::stringstream in(eq);
+    std::string header, line;
+    std::getline(in, header);
+    while (std::getline(in, line)) rows.push_back(first_row(header + "\n" + line + "\n"));
+  }
+  ASSERT_EQ(rows.size(), 3u) << eq;
+  EXPECT_NEAR(std::stod(rows[1]["heave_m"]) - std::stod(rows[0]["heave_m"]), 0.25 * 0.04, 1e-6);
+  EXPECT_NEAR(std::stod(rows[2]["trim_deg"]) - std::stod(rows[0]["trim_deg"]), 0.5, 1e-4);
+  for (auto& row : rows) EXPECT_TRUE(std::isfinite(std::stod(row["lift_minus_weight_N"])));
+  // Held: the CoG never moves in a captive run.
+  const std::string body = read_file((out / "runs/V2.0000-dp0.04-eq1/bodies/hull.csv").string());
+  std::stringstream b(body);
+  std::string line;
+  std::getline(b, line);
+  std::set<std::string> z;
+  while (std::getline(b, line)) {
+    std::stringstream ls(line);
+    std::string cell;
+    for (int k = 0; k < 4 && std::getline(ls, cell, ','); ++k)
+      if (k == 3) z.insert(cell);
+  }
+  EXPECT_EQ(z.size(), 1u);
+  auto row = first_row(read_file((out / "results.csv").string()));
+  EXPECT_EQ(row["mode"], "equilibrium");
+  EXPECT_EQ(row["equilibrium_runs"], "3");
+  EXPECT_NEAR(std::stod(row["trim_deg"]), std::stod(rows[2]["trim_deg"]), 1e-4);
+  EXPECT_NE(read_file((out / "report.md").string()).find("## Equilibrium search"), std::string::npos);
+  const std::string csv = read_file((out / "results.csv").string());
+  const auto stamp = fs::last_write_time(out / "runs/V2.0000-dp0.04-eq2/summary.json");
+  const auto again = run_process(tow_args(out, set));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(fs::last_write_time(out / "runs/V2.0000-dp0.04-eq2/summary.json"), stamp); // not rerun
+  EXPECT_FALSE(fs::exists(out / "runs/V2.0000-dp0.04-eq3"));
+  EXPECT_EQ(read_file((out / "results.csv").string()), csv);
   fs::remove_all(out);
 }
 

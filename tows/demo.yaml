@@ -1,9 +1,10 @@
 # The quick-start tow (README): a small prismatic planing hull (0.8 m x 0.2 m, deadrise 20 deg,
 # 3 kg) at one speed, Fr = 1.0 on its static waterline (2.7 m/s), at a coarse dp = 0.02 m (beam 10
 # particles). The whole chain - mesh hydrostatics, the SPH hydrostatic test, the resistance run,
-# averages, Savitsky, report and plots - in 9.6 minutes on 2 cores (measured; `--plan` prints the
-# cost). dp = 0.02 m puts only 2.2 particles in the 44 mm draft (the seed asks for 8): the numbers
-# show the chain, not the hull (it rides too high at this resolution, docs/validation.md).
+# averages, Savitsky, report and plots - in 3.8 minutes on 2 cores (measured; `--plan` prints the
+# cost). dp = 0.02 m puts only 2.2 particles in the 44 mm draft (the seed asks for 8): the hull
+# rides 31 mm high and 1.2 deg under Savitsky's trim; the headline resistance (pressure + ITTC-57 on
+# the wetted footprint) is 4.07 N against his 4.64 N, the rig's reaction 2.06 N (docs/validation.md).
 name: demo
 hull:
   parametric: {family: prismatic, length: 0.8, beam: 0.2, deadrise: 20, bow_length: 0.2, topside: 0.1}

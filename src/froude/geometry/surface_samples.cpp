@@ -5,29 +5,49 @@
 
 namespace froude {
 
+namespace {
+
+double distance2(const double* a, const double* b) {
+  const double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+  return d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+}
+
+// Halves the triangle across its longest edge until no edge is longer than `spacing`, one sample
+// at each piece's centroid: a long thin triangle (the hull lofts' are 1 m by 2 cm) gets about
+// area / spacing^2 samples, where cutting it into n x n similar pieces (n from its longest edge)
+// gave (1 m / spacing)^2, forty times more at dp 0.04 m.
+void bisect(const double* a, const double* b, const double* c, double spacing2, const double* normal, double area,
+            std::vector<MeshSample>& out) {
+  const double ab = distance2(a, b), bc = distance2(b, c), ca = distance2(c, a);
+  if (std::max({ab, bc, ca}) <= spacing2) {
+    MeshSample q;
+    for (std::size_t k = 0; k < 3; ++k) {
+      q.p[k] = (a[k] + b[k] + c[k]) / 3;
+      q.n[k] = normal[k];
+    }
+    q.area = area;
+    out.push_back(q);
+    return;
+  }
+  // Rotate so that the longest edge is (p, q), r the opposite vertex; split at its midpoint m.
+  const double *p = a, *q = b, *r = c;
+  if (bc >= ab && bc >= ca) { p = b; q = c; r = a; }
+  else if (ca >= ab && ca >= bc) { p = c; q = a; r = b; }
+  const double m[3] = {0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2])};
+  bisect(p, m, r, spacing2, normal, 0.5 * area, out);
+  bisect(m, q, r, spacing2, normal, 0.5 * area, out);
+}
+
+} // namespace
+
 void add_triangle_samples(const double* a, const double* b, const double* c, double spacing, std::vector<MeshSample>& out) {
-  double e1[3], e2[3], len = 0;
+  double e1[3], e2[3];
   for (int i = 0; i < 3; ++i) { e1[i] = b[i] - a[i]; e2[i] = c[i] - a[i]; }
-  for (int i = 0; i < 3; ++i) len = std::max(len, std::fabs(e1[i]) + std::fabs(e2[i]));
   const double cr[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
   const double twice = std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
   if (!(twice > 0)) return;
-  const int n = std::max(1, int(std::ceil(len / spacing)));
-  const double sub = 0.5 * twice / (double(n) * n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; i + j < n; ++j)
-      for (int up = 0; up < (i + j + 1 < n ? 2 : 1); ++up) {
-        // Barycentric centroid of the sub-triangle (i, j) pointing up or down.
-        const double u = up == 0 ? (i + 1.0 / 3) / n : (i + 2.0 / 3) / n;
-        const double v = up == 0 ? (j + 1.0 / 3) / n : (j + 2.0 / 3) / n;
-        MeshSample q;
-        for (int k = 0; k < 3; ++k) {
-          q.p[std::size_t(k)] = a[k] + u * e1[k] + v * e2[k];
-          q.n[std::size_t(k)] = cr[k] / twice;
-        }
-        q.area = sub;
-        out.push_back(q);
-      }
+  const double normal[3] = {cr[0] / twice, cr[1] / twice, cr[2] / twice};
+  bisect(a, b, c, spacing * spacing, normal, 0.5 * twice, out);
 }
 
 std::vector<MeshSample> mesh_samples(const TriangleMesh& m, double spacing) {

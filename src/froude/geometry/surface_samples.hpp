@@ -1,8 +1,8 @@
 #pragma once
 // Points spread over a triangle mesh's surface at most `spacing` apart, each with the area it
 // stands for and its triangle's unit normal (outward for an outward-oriented mesh): every
-// triangle cut into n x n similar triangles, one sample at each one's centroid. The wetted
-// surface of a floating body and the hull's pressure map are sums over these.
+// triangle halved across its longest edge until no edge exceeds `spacing`, one sample at each
+// piece's centroid. The wetted surface of a floating body and the hull's pressure map are sums over these.
 #include <array>
 #include <vector>
 

@@ -36,10 +36,11 @@ BodyLoads body_loads_across_ranks(parallel::PartitionedSimulation& part, std::si
   BodyLoads L = body_loads(sim, body, [&](const double p[3]) {
     return part.slabs().owner(sim.grid().coord(0, p[0])) == me;
   });
-  double v[8] = {L.pressure[0], L.pressure[1], L.pressure[2], L.viscous[0], L.viscous[1], L.viscous[2],
-                 double(L.wetted_particles), L.wetted_area};
+  double v[11] = {L.pressure[0],      L.pressure[1],      L.pressure[2],     L.viscous[0],
+                  L.viscous[1],       L.viscous[2],       double(L.wetted_particles), L.wetted_area,
+                  L.surface_force[0], L.surface_force[1], L.surface_force[2]};
   comm.sum(v);
-  for (int a = 0; a < 3; ++a) { L.pressure[a] = v[a]; L.viscous[a] = v[3 + a]; }
+  for (int a = 0; a < 3; ++a) { L.pressure[a] = v[a]; L.viscous[a] = v[3 + a]; L.surface_force[a] = v[8 + a]; }
   L.wetted_particles = std::size_t(v[6]);
   L.wetted_area = v[7];
   L.wetted_min = comm.min(L.wetted_min);

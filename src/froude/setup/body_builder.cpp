@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "froude/geometry/body_mass.hpp"
+#include "froude/geometry/box_mesh.hpp"
 #include "froude/geometry/mesh_clip.hpp"
 #include "froude/geometry/surface_samples.hpp"
 #include "froude/io/input_error.hpp"
@@ -90,29 +91,18 @@ bodies::RigidBodySpec rigid_body(const CaseConfig& c, const BodyCase& bc) {
   return r;
 }
 
-// The body's surface samples (geometry/surface_samples.hpp), relative to its CoG.
+// The body's surface samples (geometry/surface_samples.hpp), relative to its CoG; a box body's
+// from its mesh with outward normals.
 std::vector<SurfaceSample> surface_samples(const GeometryItem& g, const double* cog, double spacing) {
-  std::vector<MeshSample> ms;
-  if (g.mesh) {
-    ms = mesh_samples(*g.mesh, spacing);
-  } else { // a box: its six faces as two triangles each
-    const Box& b = g.box;
-    for (int axis = 0; axis < 3; ++axis)
-      for (int side = 0; side < 2; ++side) {
-        const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-        double p[4][3];
-        for (int k = 0; k < 4; ++k) {
-          p[k][axis] = side ? b.max[axis] : b.min[axis];
-          p[k][u] = (k == 1 || k == 2) ? b.max[u] : b.min[u];
-          p[k][v] = k >= 2 ? b.max[v] : b.min[v];
-        }
-        add_triangle_samples(p[0], p[1], p[2], spacing, ms);
-        add_triangle_samples(p[0], p[2], p[3], spacing, ms);
-      }
-  }
+  const Box& b = g.box;
+  const std::vector<MeshSample> ms =
+      mesh_samples(g.mesh ? *g.mesh : box_mesh({b.min[0], b.min[1], b.min[2]}, {b.max[0], b.max[1], b.max[2]}), spacing);
   std::vector<SurfaceSample> out(ms.size());
   for (std::size_t i = 0; i < ms.size(); ++i) {
-    for (int k = 0; k < 3; ++k) out[i].l[k] = ms[i].p[std::size_t(k)] - cog[k];
+    for (int k = 0; k < 3; ++k) {
+      out[i].l[k] = ms[i].p[std::size_t(k)] - cog[k];
+      out[i].n[k] = ms[i].n[std::size_t(k)];
+    }
     out[i].area = ms[i].area;
   }
   return out;

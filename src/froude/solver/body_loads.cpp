@@ -7,6 +7,7 @@
 #include <limits>
 #include <vector>
 
+#include "froude/sph/mdbc_terms.hpp"
 #include "froude/sph/pair_terms.hpp"
 
 namespace froude {
@@ -31,26 +32,6 @@ void for_fluid_near(const Simulation& sim, double x, double y, double z, double 
                              if (r2 <= r2max) visit(k, dx, dy, dz, r2, im);
                            }
                          });
-}
-
-// Whether any fluid particle lies within `radius` of the point (stops at the first one found).
-bool fluid_within(const Simulation& sim, const double p[3], double radius) {
-  const CellGrid& g = sim.grid();
-  const ParticleStore& s = sim.particles();
-  const double r2max = radius * radius;
-  const int ix = g.coord(0, p[0]), iy = g.dim == 3 ? g.coord(1, p[1]) : 0, iz = g.coord(2, p[2]);
-  bool found = false;
-  for_each_neighbour_row(g, ix, iy, iz, sim.fluid_cells().begin.data(), s.fluid_begin(),
-                         [&](std::size_t first, std::size_t last, const CellImage& im) {
-                           for (std::size_t k = first; k < last && !found; ++k) {
-                             if (im.is_itself(s.x[k], s.y[k], s.z[k])) continue;
-                             const double dx = p[0] - im.position(0, s.x[k]);
-                             const double dy = g.dim == 3 ? p[1] - im.position(1, s.y[k]) : 0.0;
-                             const double dz = p[2] - im.position(2, s.z[k]);
-                             found = dx * dx + dy * dy + dz * dz <= r2max;
-                           }
-                         });
-  return found;
 }
 
 template <class Kernel>
@@ -85,13 +66,15 @@ void split_forces(const Simulation& sim, std::size_t body, const Kernel& kern, B
       const sph::PairReciprocals inv = sph::pair_reciprocals(float(r2), eta2, rhoa, rhob);
       const float cp = sph::pressure_coefficient(pa, prm.eos.pressure(rhob), ira, irb, mb);
       const double d[3] = {dx, dy, dz}, dv[3] = {dvx, dvy, dvz};
+      // The viscous terms between fluid and boundary particles carry the wall factor, as in the step.
+      const float vfac = prm.wall_viscosity_factor;
       if (prm.viscosity == ViscosityType::laminar) {
         const float lc = sph::laminar_viscosity_coefficient(float(r2), inv.r2eta, inv.rho_sum, fw, prm.nu, mb);
-        for (std::size_t c = 0; c < 3; ++c) { acc[c] += cp * fw * d[c]; acc[c + 3] += lc * dv[c]; }
+        for (std::size_t c = 0; c < 3; ++c) { acc[c] += cp * fw * d[c]; acc[c + 3] += vfac * lc * dv[c]; }
       } else {
         const float cv = sph::artificial_viscosity_coefficient(vr, inv.r2eta, inv.rho_sum, h, prm.alpha,
                                                                float(prm.eos.c0), mb);
-        for (std::size_t c = 0; c < 3; ++c) { acc[c] += cp * fw * d[c]; acc[c + 3] += cv * fw * d[c]; }
+        for (std::size_t c = 0; c < 3; ++c) { acc[c] += cp * fw * d[c]; acc[c + 3] += vfac * cv * fw * d[c]; }
       }
     });
     f[i] = acc;
@@ -109,31 +92,53 @@ void split_forces(const Simulation& sim, std::size_t body, const Kernel& kern, B
   if (prm.dim == 2) L.pressure[1] = L.viscous[1] = 0;
 }
 
-// Wetted area and length from the body's surface samples in its current pose.
-void wetted_surface(const Simulation& sim, std::size_t body, const PointFilter& owns, BodyLoads& L) {
+// The wetted footprint (FootprintSum) of the body's surface samples in its current pose: area,
+// extent along the body's x axis and the pressure integral -sum p n dA over the wetted samples.
+template <class Kernel>
+void wetted_footprint(const Simulation& sim, std::size_t body, const Kernel& kern, const PointFilter& owns, BodyLoads& L) {
   const FloatingBodies& fb = *sim.bodies();
   const auto& samples = fb.spec().bodies[body].surface;
   if (samples.empty()) return;
   const bodies::BodyState st = fb.state(body);
-  const double radius = wet_radius_over_dp(sim.params().boundary) * sim.params().dp;
+  const PhysicsParams& prm = sim.params();
+  const ParticleStore& s = sim.particles();
+  std::vector<double> pressure(samples.size(), 0);
   std::vector<std::uint8_t> wet(samples.size(), 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const SurfaceSample& q = samples[i];
     double p[3];
     for (int k = 0; k < 3; ++k) p[k] = st.x[k] + st.R[k][0] * q.l[0] + st.R[k][1] * q.l[1] + st.R[k][2] * q.l[2];
-    wet[i] = (!owns || owns(p)) && fluid_within(sim, p, radius) ? 1 : 0;
+    if (owns && !owns(p)) continue;
+    FootprintSum sum;
+    for_fluid_near(sim, p[0], p[1], p[2], prm.support(), [&](std::size_t k, double dx, double dy, double dz, double r2, const CellImage&) {
+      const float d[3] = {float(dx), float(dy), float(dz)};
+      const float rho = s.rho[k];
+      sum.add(double(kern.w(float(std::sqrt(r2)))) * prm.mass_fluid / rho,
+              sph::carried_pressure(prm.eos.pressure(rho), rho, prm.gravity, d));
+    });
+    wet[i] = sum.wet() ? 1 : 0;
+    pressure[i] = wet[i] ? sum.pressure() : 0.0;
   }
   double lo = std::numeric_limits<double>::max(), hi = -lo;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     if (!wet[i]) continue;
-    L.wetted_area += samples[i].area;
-    lo = std::min(lo, samples[i].l[0]);
-    hi = std::max(hi, samples[i].l[0]);
+    const SurfaceSample& q = samples[i];
+    L.wetted_area += q.area;
+    lo = std::min(lo, q.l[0]);
+    hi = std::max(hi, q.l[0]);
+    for (int k = 0; k < 3; ++k)
+      L.surface_force[k] -= pressure[i] * q.area * (st.R[k][0] * q.n[0] + st.R[k][1] * q.n[1] + st.R[k][2] * q.n[2]);
   }
   L.wetted_min = lo;
   L.wetted_max = hi;
   if (hi >= lo) L.wetted_length = hi - lo;
+}
+
+template <class Kernel>
+void body_loads_with(const Simulation& sim, std::size_t body, const Kernel& kern, const PointFilter& owns, BodyLoads& L) {
+  split_forces(sim, body, kern, L);
+  if (sim.params().dim == 3) wetted_footprint(sim, body, kern, owns, L);
 }
 
 } // namespace
@@ -142,13 +147,13 @@ BodyLoads body_loads(const Simulation& sim, std::size_t body, const PointFilter&
   BodyLoads L;
   if (!sim.bodies() || body >= sim.bodies()->size()) return L;
   const PhysicsParams& prm = sim.params();
-  if (prm.kernel == sph::KernelType::wendland) split_forces(sim, body, sph::WendlandKernel::make(prm.dim, prm.h), L);
-  else split_forces(sim, body, sph::CubicSplineKernel::make(prm.dim, prm.h), L);
-  if (prm.dim == 3) wetted_surface(sim, body, owns, L);
+  if (prm.kernel == sph::KernelType::wendland) body_loads_with(sim, body, sph::WendlandKernel::make(prm.dim, prm.h), owns, L);
+  else body_loads_with(sim, body, sph::CubicSplineKernel::make(prm.dim, prm.h), owns, L);
   // A body cut by mirror planes: the whole body's loads (its samples and particles are one side's).
   const std::vector<int>& axes = sim.bodies()->spec().bodies[body].mirror_axes;
   complete_by_symmetry(L.pressure, nullptr, axes);
   complete_by_symmetry(L.viscous, nullptr, axes);
+  complete_by_symmetry(L.surface_force, nullptr, axes);
   for (std::size_t k = 0; k < axes.size(); ++k) L.wetted_area *= 2;
   return L;
 }

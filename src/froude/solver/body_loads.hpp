@@ -1,8 +1,9 @@
 #pragma once
 // The fluid load on a floating body split the way a resistance report needs it: the pressure
 // part and the viscous part of the force (the same pair terms the step uses, evaluated over the
-// body's particles and their fluid neighbours), and the wetted surface: the body's surface
-// samples (SurfaceSample, built from its mesh or box) with a fluid particle within wet_radius.
+// body's particles and their fluid neighbours), and the wetted footprint: the body's surface
+// samples (SurfaceSample, built from its mesh or box) on which the fluid carries pressure, with
+// the pressure integral over them, -sum p n dA, beside the particle force as a check.
 // Computed on demand at output times, never inside the step, so the step's speed is unchanged.
 #include <cstddef>
 #include <functional>
@@ -15,6 +16,7 @@ namespace froude {
 struct BodyLoads {
   double pressure[3] = {0, 0, 0}; // N (2-D: per metre of span), world axes
   double viscous[3] = {0, 0, 0};
+  double surface_force[3] = {0, 0, 0}; // N: -sum p n dA over the wetted samples (3-D; 0 in 2-D), world axes
   std::size_t wetted_particles = 0; // body particles with fluid within their support
   double wetted_area = 0;           // m^2: area of the wetted surface samples (3-D; 0 in 2-D)
   double wetted_length = 0;         // m: extent of the wetted samples along the body's initial x axis
@@ -22,19 +24,25 @@ struct BodyLoads {
   double wetted_min = std::numeric_limits<double>::max(), wetted_max = -std::numeric_limits<double>::max();
 };
 
-// Fluid within this distance of a surface sample wets it. DBC keeps the fluid about one dp off the
-// body particles, which lie one dp or more inside the surface, so the first fluid row stands 1 to
-// 1.25 dp off the surface: at 1.0 dp most of a floating hull's bottom reads dry. Calibrated on the
-// demo hull at rest against its mesh wetted surface (docs/validation.md): 1.25 dp gives -5 % at
-// dp = 0.02 m and +8 % at 0.04 m; 1.5 dp gave +10 % and +26 %.
-constexpr double kWetRadiusOverDp = 1.25;
-// With mDBC the fluid stands dp/2 off the surface (its particles fill the lattice up to the
-// interface): under a wetted patch every sample, dp/2 apart, has a fluid particle within
-// sqrt(2) dp/2 = 0.71 dp; 1.0 dp leaves room for disorder but reads a layer a whole dp off dry.
-constexpr double kWetRadiusOverDpMdbc = 1.0;
-inline double wet_radius_over_dp(BoundaryModel b) {
-  return b == BoundaryModel::mdbc ? kWetRadiusOverDpMdbc : kWetRadiusOverDp;
-}
+// The wetted footprint: a surface point is wetted where the fluid carries pressure onto it, read
+// from the fluid around it, not from how close the nearest particle is (a boundary cushion keeps
+// the fluid 1-2 dp off a DBC hull at speed, yet it presses on the hull through it). Its pressure
+// is the Shepard mean of each neighbour's pressure carried to the point (sph::carried_pressure:
+// p_j + rho_j g . (r - r_j), exact in still water), and the point is wetted where that is above
+// zero and the fluid fills at least kFootprintFraction of its kernel support (the support's
+// filled fraction, sum W V: 0.5 for fluid in contact with a flat surface, 0.31 with the first row
+// one dp off, 0.07 at two dp, 0.003 at three, Wendland h = 2 dp). The tow's surface analysis and
+// the loads use this one criterion.
+constexpr double kFootprintFraction = 0.05;
+struct FootprintSum {
+  double fraction = 0, weighted_pressure = 0;
+  void add(double w_volume, double carried) {
+    fraction += w_volume;
+    weighted_pressure += w_volume * carried;
+  }
+  double pressure() const { return fraction > 0 ? weighted_pressure / fraction : 0.0; }
+  bool wet() const { return fraction >= kFootprintFraction && pressure() > 0; }
+};
 
 // `owns` (a partitioned run's sub-domain): the surface points this rank samples; its ghosts never
 // count. The ranks' loads then add up to the body's (run/across_ranks.hpp).

@@ -13,13 +13,15 @@ std::vector<std::string> body_columns() {
 std::vector<std::string> joint_columns() { return {"time_s", "fx_N", "fy_N", "fz_N", "mx_Nm", "my_Nm", "mz_Nm"}; }
 
 std::vector<std::string> load_columns() {
-  return {"time_s",        "pressure_fx_N", "pressure_fy_N",    "pressure_fz_N",  "viscous_fx_N",
-          "viscous_fy_N",  "viscous_fz_N",  "wetted_particles", "wetted_area_m2", "wetted_length_m"};
+  return {"time_s",           "pressure_fx_N",  "pressure_fy_N",   "pressure_fz_N",  "viscous_fx_N",
+          "viscous_fy_N",     "viscous_fz_N",   "wetted_particles", "wetted_area_m2", "wetted_length_m",
+          "surface_pressure_fx_N", "surface_pressure_fy_N", "surface_pressure_fz_N"};
 }
 
 std::vector<double> load_row(double time, const BodyLoads& l) {
   return {time,          l.pressure[0], l.pressure[1], l.pressure[2], l.viscous[0], l.viscous[1], l.viscous[2],
-          double(l.wetted_particles), l.wetted_area, l.wetted_length};
+          double(l.wetted_particles), l.wetted_area, l.wetted_length, l.surface_force[0], l.surface_force[1],
+          l.surface_force[2]};
 }
 
 std::vector<double> body_row(double time, const FloatingBodies& fb, std::size_t b) {

@@ -17,9 +17,11 @@
 namespace froude {
 
 // A point of a body's surface (position relative to the CoG in body axes, i.e. world axes at
-// t = 0) and the area it stands for: the wetted surface is summed over these (body_loads.hpp).
+// t = 0), its outward unit normal (body axes) and the area it stands for: the wetted footprint and
+// the surface pressure integral are summed over these (body_loads.hpp).
 struct SurfaceSample {
   double l[3] = {0, 0, 0};
+  double n[3] = {0, 0, 0};
   double area = 0;
 };
 

@@ -30,9 +30,15 @@ FROUDE_HD float mdbc_pressure_floor(const TaitEos& e) {
 // momentum balance at a wall moving with acceleration a (hydrostatic at a wall at rest), floored
 // (mdbc_pressure_floor), as a density through the equation of state. No clamp at rho0: a boundary
 // below ambient pressure pulls on the fluid (suction at a chine or a transom).
+// The pressure carried from a point of density rho (pressure p) to a point d away along the
+// momentum balance of fluid at rest in the frame moving with acceleration a: p + rho (g - a) . d.
+// mDBC's clone and the hull's surface pressure (solver/body_loads.hpp) both use it.
+FROUDE_HD float carried_pressure(float p, float rho, const float g_minus_a[3], const float d[3]) {
+  return p + rho * (g_minus_a[0] * d[0] + g_minus_a[1] * d[1] + g_minus_a[2] * d[2]);
+}
+
 FROUDE_HD float mdbc_boundary_density(const TaitEos& e, float rho_g, const float g_minus_a[3], const float rb_minus_rg[3]) {
-  const float head = g_minus_a[0] * rb_minus_rg[0] + g_minus_a[1] * rb_minus_rg[1] + g_minus_a[2] * rb_minus_rg[2];
-  float p = e.pressure(rho_g) + rho_g * head;
+  float p = carried_pressure(e.pressure(rho_g), rho_g, g_minus_a, rb_minus_rg);
   const float floor = mdbc_pressure_floor(e);
   p = p > floor ? p : floor;
   return float(e.density(double(p)));

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -81,14 +82,6 @@ double gravity_of(const TowConfig& c) {
   throw InputError(fmt::format("{}: key 'physics.gravity': a towing tank needs vertical gravity [0, 0, -g]", c.file));
 }
 
-BoundaryModel tow_boundary(const TowConfig& c) {
-  if (!c.physics || !c.physics.IsMap() || !c.physics["boundary"]) return BoundaryModel::dbc;
-  const YAML::Node b = c.physics["boundary"];
-  if (b.IsScalar() && b.Scalar() == "mdbc") return BoundaryModel::mdbc;
-  if (b.IsScalar() && b.Scalar() == "dbc") return BoundaryModel::dbc;
-  throw InputError(fmt::format("{}: key 'physics.boundary': expected dbc or mdbc", c.file));
-}
-
 double tow_h_over_dp(const TowConfig& c) {
   const double coefh = tow_physics_number(c, "coefh", 0);
   return coefh > 0 ? coefh * std::sqrt(3.0) : tow_physics_number(c, "h_over_dp", 2.0);
@@ -153,8 +146,15 @@ std::vector<TowRun> sweep_runs(const TowConfig& c, const TowHullModel& hull) {
   for (double dp : c.resolutions)
     runs.push_back({TowRunKind::hydrostatic, 0.0, dp, fmt::format("hydrostatic-dp{:.6g}", dp)});
   for (double dp : c.resolutions)
-    for (double v : sweep_speeds(c, hull))
-      runs.push_back({TowRunKind::resistance, v, dp, fmt::format("V{:.4f}-dp{:.6g}", v, dp)});
+    for (double v : sweep_speeds(c, hull)) {
+      TowRun r{TowRunKind::resistance, v, dp, fmt::format("V{:.4f}-dp{:.6g}", v, dp)};
+      if (c.hull.mode == HullMode::captive && !c.hull.captive_savitsky) {
+        r.held = true;
+        r.trim = c.hull.captive_trim;
+        r.heave = c.hull.captive_heave;
+      }
+      runs.push_back(r);
+    }
   return runs;
 }
 
@@ -170,11 +170,68 @@ std::pair<double, double> world_x_extent(const HullPlacement& p, const TowHullMo
   return {lo, hi};
 }
 
+SavitskyPoint tow_savitsky(const TowConfig& c, const TowHullModel& hull, double speed) {
+  SavitskyInput in;
+  in.beam = hull.savitsky_beam;
+  in.mass = c.hull.mass;
+  in.lcg = c.hull.cog[0];
+  in.vcg = c.hull.cog[2];
+  in.deadrise_deg = hull.deadrise / kDeg;
+  in.rho = tow_physics_number(c, "rho0", 1000);
+  in.nu = c.nu;
+  in.g = gravity_of(c);
+  in.spray = true;
+  return savitsky(in, speed);
+}
+
+namespace {
+
+// The keel at the transom (hull frame): the lowest vertex within 2 % of L_OA of the aftmost one.
+std::array<double, 2> transom_keel(const TowHullModel& hull) {
+  double x0 = std::numeric_limits<double>::max();
+  for (const auto& v : hull.mesh.vertices) x0 = std::min(x0, v[0]);
+  double z = std::numeric_limits<double>::max();
+  for (const auto& v : hull.mesh.vertices)
+    if (v[0] <= x0 + 0.02 * hull.loa) z = std::min(z, v[2]);
+  return {x0, z};
+}
+
+} // namespace
+
 HullPlacement place_hull(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank, const TowRun& run) {
   HullPlacement p;
   p.trim = hull.hydro.trim;
+  p.attitude = "the static float";
   p.origin[1] = 0.5 * tank.width;
   p.origin[2] = tank.depth - hull.hydro.waterplane_height;
+  if (run.kind == TowRunKind::resistance && run.held) {
+    // Held at the run's trim with the CoG `heave` above its static float.
+    double cog0[3];
+    p.to_world(c.hull.cog.data(), cog0);
+    p.trim = run.trim;
+    double cog1[3];
+    p.to_world(c.hull.cog.data(), cog1);
+    p.origin[2] += cog0[2] + run.heave - cog1[2];
+    p.attitude = fmt::format("a captive attitude (trim {:.4g} deg, CoG {:+.4g} m above its static float)",
+                             run.trim / kDeg, run.heave);
+  } else if (run.kind == TowRunKind::resistance &&
+             (c.hull.mode != HullMode::free || c.time.start_attitude == StartAttitude::savitsky)) {
+    // Savitsky's running attitude: his trim, the keel entering the calm water L_K forward of the
+    // transom (the transom's keel L_K sin(tau) deep). Where his method does not apply, the static float.
+    const SavitskyPoint sp = tow_savitsky(c, hull, run.speed);
+    if (std::isfinite(sp.trim_deg) && sp.warning.empty() && sp.keel_length > 0) {
+      const double tau = sp.trim_deg * kDeg;
+      const auto [xt, zt] = transom_keel(hull);
+      p.trim = tau;
+      // world z of the transom keel = origin_z + sin(tau) xt + cos(tau) zt (to_world).
+      p.origin[2] = tank.depth - sp.keel_length * std::sin(tau) - std::sin(tau) * xt - std::cos(tau) * zt;
+      p.attitude = fmt::format("Savitsky's running attitude (trim {:.3f} deg, keel wetted length {:.4g} m)", sp.trim_deg,
+                               sp.keel_length);
+    } else {
+      p.attitude = fmt::format("the static float (Savitsky does not apply at {:.4g} m/s: {})", run.speed,
+                               sp.warning.empty() ? std::string("no trim found") : sp.warning);
+    }
+  }
   const auto [lo, hi] = world_x_extent(p, hull);
   p.origin[0] = run.kind == TowRunKind::resistance ? tank.bow_x - lo : 0.5 * tank.hydrostatic_length - 0.5 * (lo + hi);
   p.to_world(c.hull.cog.data(), p.cog);
@@ -208,8 +265,8 @@ std::string tank_case_text(const TowConfig& c, const TowHullModel& hull, const T
                    still ? (c.tank.symmetry ? "the SPH hydrostatic test (still water, periodic in x, mirrored in y)"
                                             : "the SPH hydrostatic test (still water, periodic in x and y)")
                          : fmt::format("the resistance run at {:.6g} m/s", V), dp);
-  s += fmt::format("# Hull: {}; bow towards the inlet (-x), static trim {:.6g} deg, draft {:.6g} m.\n",
-                   hull.description, hull.hydro.trim / kDeg, hull.hydro.draft);
+  s += fmt::format("# Hull: {}; bow towards the inlet (-x), static trim {:.6g} deg, draft {:.6g} m; starts at {}.\n",
+                   hull.description, hull.hydro.trim / kDeg, hull.hydro.draft, pl.attitude);
   s += fmt::format("name: {}-{}\ndimensions: 3\ndp: {:.10g}\nend_time: {:.10g}\noutput_interval: {:.10g}\n", c.name, run.id,
                    dp, still ? c.time.hydrostatic_end : c.time.end, c.time.output_interval);
   // Symmetry: the half y >= W/2, mirrored at the centre plane and at the side wall (for a
@@ -241,12 +298,14 @@ std::string tank_case_text(const TowConfig& c, const TowHullModel& hull, const T
   s += "bodies:\n  - name: hull\n";
   s += fmt::format("    mesh: {}\n    transform:\n      - rotate: {{axis: z, angle_deg: 180, point: [0, 0, 0]}}\n"
                    "      - rotate: {{axis: y, angle_deg: {:.10g}, point: [0, 0, 0]}}\n      - translate: {}\n",
-                   hull_path, hull.hydro.trim / kDeg, pt(pl.origin));
+                   hull_path, pl.trim / kDeg, pt(pl.origin));
   s += fmt::format("    fill: surface\n    layers: {}\n    mass: {:.10g}\n    cog: {}\n    gyration: [{:.10g}, {:.10g}, {:.10g}]\n",
                    support_layers, c.hull.mass, pt(pl.cog), k[0], k[1], k[2]);
   s += fmt::format("joints:\n  - {{name: rig, type: slider_hinge, body: hull, point: {}}}\n", pt(pl.towing_point));
-  s += fmt::format("floating: {{hold: {:.10g}, ramp: {:.10g}, output_interval: {:.10g}}}\n", c.time.hold,
-                   c.time.release_ramp, c.time.body_output_interval);
+  // A captive hull is held for the whole run (and beyond its end: never released).
+  const bool captive = hull_held(c.hull.mode, run);
+  s += fmt::format("floating: {{hold: {:.10g}, ramp: {:.10g}, output_interval: {:.10g}}}\n",
+                   captive ? 2 * c.time.end : c.time.hold, c.time.release_ramp, c.time.body_output_interval);
   if (still) return s;
   s += "open_boundaries:\n";
   s += fmt::format("  - {{name: inlet, point: [0, 0, 0], direction: [1, 0, 0], velocity: {{type: fixed, value: {:.10g}, "

@@ -1,8 +1,8 @@
 #pragma once
 // The numerical towing tank of a tow (seed section 4): a current along +x from an inlet at x = 0
 // to an outlet at x = length, periodic side walls, a floor moving with the current, the hull
-// placed bow to the inlet at its static waterline and trim, on a slider-plus-hinge rig at the
-// towing point; and the SPH hydrostatic test (seed 5.1): still water, periodic in x and y, the
+// placed bow to the inlet at its start attitude (Savitsky's running trim and wetted length, or
+// its static waterline and trim), on a slider-plus-hinge rig at the towing point; and the SPH hydrostatic test (seed 5.1): still water, periodic in x and y, the
 // hull in the middle. Each run is written as an ordinary case file, so any run can be rerun or
 // inspected with `froude run` / `froude check`.
 #include <string>
@@ -10,6 +10,7 @@
 
 #include "froude/towtank/tow_config.hpp"
 #include "froude/sph/physics_params.hpp"
+#include "froude/towtank/savitsky.hpp"
 #include "froude/towtank/tow_hull.hpp"
 
 namespace froude {
@@ -21,7 +22,17 @@ struct TowRun {
   double speed = 0; // m/s (0 for the hydrostatic test)
   double dp = 0;
   std::string id;   // its folder under DIR/runs/
+  // Held for the whole run at this attitude (a captive run: trim in rad, bow up; the CoG's rise
+  // above its static float in m), or free from the tow's start attitude.
+  bool held = false;
+  double trim = 0, heave = 0;
+  int iteration = -1; // an equilibrium search's captive run (0, 1, ...)
 };
+
+// Whether the run holds the hull for its whole length (captive, or an equilibrium search's run).
+inline bool hull_held(HullMode mode, const TowRun& r) {
+  return r.kind == TowRunKind::resistance && (r.held || mode != HullMode::free);
+}
 
 // Tank dimensions (m), rounded so that every dp of the sweep fits them whole.
 struct TankLayout {
@@ -46,7 +57,8 @@ std::string tank_case_text(const TowConfig& c, const TowHullModel& hull, const T
 
 // Where the hull's CoG and towing point are in the run's world at t = 0.
 struct HullPlacement {
-  double trim = 0;                 // rad, bow up positive (static, from the mesh hydrostatics)
+  double trim = 0;                 // rad, bow up positive: the start attitude's (time.start_attitude)
+  std::string attitude;            // how it was chosen, said in the case file and the report
   double origin[3] = {0, 0, 0};    // world position of the hull frame's origin
   double cog[3] = {0, 0, 0}, towing_point[3] = {0, 0, 0};
   // world = origin + Ry(trim) Rz(pi) p_hull: bow to -x (the inlet), port to -y.
@@ -57,8 +69,9 @@ struct HullPlacement {
 
 // The smoothing length over dp of the tow's runs (h = coefh sqrt(3) dp, or h_over_dp dp).
 double tow_h_over_dp(const TowConfig& c);
-// The boundary model the tow's cases run (physics.boundary; DBC unless the tow file says mdbc).
-BoundaryModel tow_boundary(const TowConfig& c);
+// The hydrostatic test: the static float. A resistance run: the tow's start attitude.
 HullPlacement place_hull(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank, const TowRun& run);
+// Savitsky's prediction for the tow's hull at a speed (the same inputs the report compares with).
+SavitskyPoint tow_savitsky(const TowConfig& c, const TowHullModel& hull, double speed);
 
 } // namespace froude

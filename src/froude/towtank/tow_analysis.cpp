@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -26,7 +27,21 @@ std::vector<double> minus(const std::vector<double>& v, double s = 1, double off
   return out;
 }
 
+// Window statistics of a column that older runs' files lack (NaN then).
+WindowStats optional_stats(const CsvTable& t, const std::string& file, const std::string& column, double t0, double t1) {
+  if (!t.columns.count(column)) {
+    WindowStats w;
+    w.mean = w.std = kNaN;
+    return w;
+  }
+  return window_stats(t.column("time_s", file), t.column(column, file), t0, t1);
+}
+
 } // namespace
+
+double ResistanceResult::pressure_plus_ittc57() const {
+  return pressure.mean + ittc57_friction * std::cos(trim_deg.mean * kDeg);
+}
 
 const std::vector<double>& CsvTable::column(const std::string& name, const std::string& file) const {
   const auto it = columns.find(name);
@@ -85,6 +100,8 @@ HydrostaticResult analyse_hydrostatic(const TowConfig& c, const TowHullModel& hu
   r.weight = c.hull.mass * gravity_of(c);
   r.net_force = window_stats(t, minus(b.column("fz_N", bf), 1, -r.weight), t0, t1);
   r.wetted_area = window_stats(l.column("time_s", lf), l.column("wetted_area_m2", lf), t0, t1);
+  r.pressure_lift = window_stats(l.column("time_s", lf), l.column("pressure_fz_N", lf), t0, t1);
+  r.surface_lift = optional_stats(l, lf, "surface_pressure_fz_N", t0, t1);
   r.mesh_trim_deg = hull.hydro.trim / kDeg;
   r.mesh_wetted_surface = hull.hydro.wetted_surface;
   return r;
@@ -103,17 +120,7 @@ ResistanceResult analyse_resistance(const TowConfig& c, const TowHullModel& hull
   r.wall_time_s = summary_number(summary, "wall_time_s");
   r.particle_steps_per_s = summary_number(summary, "particle_steps_per_s");
   // Savitsky beside, whatever became of the run.
-  SavitskyInput in;
-  in.beam = hull.savitsky_beam;
-  in.mass = c.hull.mass;
-  in.lcg = c.hull.cog[0];
-  in.vcg = c.hull.cog[2];
-  in.deadrise_deg = hull.deadrise / kDeg;
-  in.rho = rho;
-  in.nu = c.nu;
-  in.g = g;
-  in.spray = true;
-  const SavitskyPoint sp = savitsky(in, run.speed);
+  const SavitskyPoint sp = tow_savitsky(c, hull, run.speed);
   r.savitsky_resistance = sp.resistance;
   r.savitsky_spray = sp.spray;
   r.savitsky_trim_deg = sp.trim_deg;
@@ -125,31 +132,69 @@ ResistanceResult analyse_resistance(const TowConfig& c, const TowHullModel& hull
   const std::string bf = (fs::path(dir) / "bodies/hull.csv").string(), jf = (fs::path(dir) / "joints/rig.csv").string();
   const std::string lf = (fs::path(dir) / "loads/hull.csv").string();
   const CsvTable b = read_csv_table(bf), j = read_csv_table(jf), l = read_csv_table(lf);
-  r.resistance = window_stats(j.column("time_s", jf), minus(j.column("fx_N", jf), -1), t0, t1);
   const auto& tb = b.column("time_s", bf);
-  r.trim_deg = window_stats(tb, minus(b.column("pitch_deg", bf), 1, hull.hydro.trim / kDeg), t0, t1);
+  // Free: the rig's reaction; captive (held, the rig carries nothing): the fluid's force itself.
+  r.mode = c.hull.mode;
+  const bool captive = hull_held(c.hull.mode, run);
+  const std::vector<double> drag = captive ? b.column("fx_N", bf) : minus(j.column("fx_N", jf), -1);
+  const std::vector<double>& td = captive ? tb : j.column("time_s", jf);
+  r.resistance = window_stats(td, drag, t0, t1);
+  {
+    // M about the towing point = M about the CoG + (r_cog - r_tp) x F, y component (the start's lever).
+    const HullPlacement pl = place_hull(c, hull, tank, run);
+    const double lx = pl.cog[0] - pl.towing_point[0], lz = pl.cog[2] - pl.towing_point[2];
+    const auto& fx = b.column("fx_N", bf);
+    const auto& fz = b.column("fz_N", bf);
+    const auto& my = b.column("my_Nm", bf);
+    std::vector<double> mtp(my.size());
+    for (std::size_t i = 0; i < my.size(); ++i) mtp[i] = my[i] + lz * fx[i] - lx * fz[i];
+    r.lift = window_stats(tb, fz, t0, t1);
+    r.pitch_moment_cog = window_stats(tb, my, t0, t1);
+    r.pitch_moment_towing_point = window_stats(tb, mtp, t0, t1);
+  }
+  // Pitch is the rotation from the start attitude (bodies/hull.csv), trim the keel's to the calm water.
+  const HullPlacement start = place_hull(c, hull, tank, run);
+  r.start_trim_deg = start.trim / kDeg;
+  r.start_attitude = start.attitude;
+  r.trim_deg = window_stats(tb, minus(b.column("pitch_deg", bf), 1, start.trim / kDeg), t0, t1);
   const double z_still = still ? still->cog_z : b.column("z_m", bf).front();
   r.heave = window_stats(tb, minus(b.column("z_m", bf), 1, -z_still), t0, t1);
   r.heave_m = r.heave.mean;
   r.trim_change_deg = r.trim_deg.mean - (still ? still->trim_deg.mean : hull.hydro.trim / kDeg);
   r.steady = is_steady(r.resistance);
+  {
+    const std::vector<double> trim = minus(b.column("pitch_deg", bf), 1, start.trim / kDeg);
+    const std::vector<double> heave = minus(b.column("z_m", bf), 1, -z_still);
+    r.settling_time_s = std::max({settling_time(td, drag, r.resistance.second_half_mean,
+                                                kSettleResistance * std::fabs(r.resistance.mean)),
+                                  settling_time(tb, trim, r.trim_deg.second_half_mean, kSettleTrimDeg),
+                                  settling_time(tb, heave, r.heave.second_half_mean, kSettleHeaveDp * run.dp)});
+    r.settled = r.settling_time_s <= c.time.average_from + 1e-9;
+  }
   const auto& tl = l.column("time_s", lf);
   r.pressure = window_stats(tl, l.column("pressure_fx_N", lf), t0, t1);
   r.viscous = window_stats(tl, l.column("viscous_fx_N", lf), t0, t1);
   r.wetted_area = window_stats(tl, l.column("wetted_area_m2", lf), t0, t1);
   r.wetted_length = window_stats(tl, l.column("wetted_length_m", lf), t0, t1);
-  const double length = r.wetted_length.mean > 0 ? r.wetted_length.mean : hull.lwl;
-  r.reynolds = run.speed * length / c.nu;
-  r.ittc57_cf = ittc57_cf(r.reynolds);
-  r.ittc57_friction = 0.5 * rho * run.speed * run.speed * r.wetted_area.mean * r.ittc57_cf;
-  r.reported_resistance = c.resistance_model == ResistanceModel::sph ? r.resistance.mean
-                                                                     : r.pressure.mean + r.ittc57_friction;
+  r.surface_pressure = optional_stats(l, lf, "surface_pressure_fx_N", t0, t1);
+  r.pressure_lift = window_stats(tl, l.column("pressure_fz_N", lf), t0, t1);
+  r.viscous_lift = window_stats(tl, l.column("viscous_fz_N", lf), t0, t1);
+  r.surface_lift = optional_stats(l, lf, "surface_pressure_fz_N", t0, t1);
   // The wetted surface and the spray from the window's snapshots; a run without them still reports.
   try {
     r.surface = analyse_surface(c, hull, tank, run, dir, r.trim_deg.mean);
   } catch (const std::exception& e) {
     r.surface.note = e.what();
   }
+  // Re on Savitsky's mean wetted length lambda b from the footprint itself, S = lambda b^2 / cos(beta):
+  // defined whatever the hull does (the stagnation line's L_K, L_C are not when it plows bow down).
+  const double footprint_length = r.wetted_area.mean * std::cos(hull.deadrise) / hull.savitsky_beam;
+  r.friction_length = footprint_length > 0 ? footprint_length : hull.lwl;
+  r.reynolds = run.speed * r.friction_length / c.nu;
+  r.ittc57_cf = ittc57_cf(r.reynolds);
+  r.ittc57_friction = 0.5 * rho * run.speed * run.speed * r.wetted_area.mean * r.ittc57_cf;
+  r.model = c.resistance_model;
+  r.reported_resistance = r.model == ResistanceModel::sph ? r.resistance.mean : r.pressure_plus_ittc57();
   return r;
 }
 

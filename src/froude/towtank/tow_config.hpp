@@ -17,6 +17,15 @@ namespace froude {
 
 enum class HullSource { prismatic, fridsma, c1, mesh };
 
+// A free hull rides on the rig (heave and pitch free); a captive one is held at a given attitude
+// for the whole run (the ITTC captive model test): its fluid forces and moments are the result;
+// equilibrium: a sequence of captive runs searching the attitude where lift = weight and the
+// moment about the towing point vanishes (towtank/tow_equilibrium.hpp).
+enum class HullMode { free, captive, equilibrium };
+inline const char* hull_mode_name(HullMode m) {
+  return m == HullMode::free ? "free" : m == HullMode::captive ? "captive" : "equilibrium";
+}
+
 struct TowHull {
   HullSource source = HullSource::prismatic;
   PrismaticHullSpec prismatic;
@@ -30,6 +39,12 @@ struct TowHull {
   std::optional<std::array<double, 3>> towing_point; // hull frame; default: the CoG
   std::optional<double> deadrise;                // rad: Savitsky's deadrise (default: rule in docs)
   std::optional<double> beam;                    // m: Savitsky's chine beam (default: the hull's widest)
+  HullMode mode = HullMode::free;
+  // Captive: the trim (rad, bow up) and the CoG's rise above its static float (m), or Savitsky's
+  // running attitude at each speed (captive_savitsky).
+  double captive_trim = 0, captive_heave = 0;
+  bool captive_savitsky = false;
+  int max_iterations = 8; // equilibrium: captive runs at most per speed x dp
 };
 
 // The tank in hull dimensions (seed section 4); an absolute value in metres replaces a ratio.
@@ -48,17 +63,28 @@ struct TowTank {
   bool mirror_output = true;     // with symmetry: snapshots hold both halves (twice the snapshot bytes)
 };
 
+// The hull's attitude at the start of a resistance run, held until the release: Savitsky's
+// running trim and wetted keel length at the run's speed (where his method applies: a trim found
+// and no validity warning), else the static float of the mesh hydrostatics.
+enum class StartAttitude { savitsky, static_float };
+
 struct TowTime {
   double end = 5.0, average_from = 1.0;            // resistance runs (s)
   double hydrostatic_end = 2.0, hydrostatic_average_from = 1.0; // SPH hydrostatic test (s)
   double hold = 0.2, release_ramp = 0.3;           // hull held still, then released over the ramp (s)
+  StartAttitude start_attitude = StartAttitude::savitsky;
   double output_interval = 0.1;                    // ParaView snapshots (s); 0 = none
   bool snapshot_near_hull = false;                 // snapshot_region: hull (only the particles near the hull)
   double body_output_interval = 0.005;             // bodies/, joints/, loads/ rows (s)
   double checkpoint_every = 0.5;                   // simulated seconds between checkpoints
 };
 
+// What the tow reports as its resistance: the rig's reaction (the SPH total, pressure and the
+// particles' viscous force) or the SPH pressure resistance plus ITTC-57 friction on the wetted footprint.
 enum class ResistanceModel { sph, pressure_plus_ittc57 };
+inline const char* resistance_model_name(ResistanceModel m) {
+  return m == ResistanceModel::sph ? "sph" : "pressure_plus_ittc57";
+}
 
 struct TowConfig {
   std::string file;               // for messages; relative paths are taken from its folder
@@ -70,7 +96,9 @@ struct TowConfig {
   TowTank tank;
   TowTime time;
   YAML::Node physics;                  // overrides of the generated cases' physics keys (a map)
-  ResistanceModel resistance_model = ResistanceModel::sph;
+  // The pressure resistance plus ITTC-57 on the footprint came within 9-34 % of Savitsky's on the
+  // Fridsma hull at dp 0.04 m, the rig's reaction 19-83 % below (docs/validation.md): the default.
+  ResistanceModel resistance_model = ResistanceModel::pressure_plus_ittc57;
   double nu = 1.0e-6;                  // kinematic viscosity for ITTC-57 and Savitsky (m^2/s)
 };
 

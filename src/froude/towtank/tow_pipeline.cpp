@@ -21,6 +21,7 @@
 #include "froude/io/input_error.hpp"
 #include "froude/run/run_loop.hpp"
 #include "froude/towtank/plot_script.hpp"
+#include "froude/towtank/tow_equilibrium.hpp"
 #include "froude/towtank/tow_report.hpp"
 
 namespace froude {
@@ -155,6 +156,15 @@ int print_plan(const Sweep& s, int threads) {
 
 // ---- running the sweep --------------------------------------------------------------------------
 
+// A run folder whose case.yaml was made from another tow file: InputError (exit 2).
+void refuse_other_tow(const Sweep& s, const std::string& id, const std::string& text) {
+  const fs::path d = s.dir / "runs" / id;
+  const std::string old = io::read_file_or_empty((d / "case.yaml").string());
+  if (!old.empty() && old != text)
+    throw InputError(fmt::format("{}: run {} in {} was made from a different tow file (its case.yaml differs); use "
+                                 "another output folder (-o) or remove that run", s.c.file, id, d.string()));
+}
+
 enum class Done { no, finished, failed };
 
 Done run_state(const fs::path& run_dir, std::string& status) {
@@ -171,13 +181,19 @@ public:
     for (double w : work_) total_ += w;
   }
   void begin(std::size_t i, const std::string& id, double end) { i_ = i; id_ = id; end_ = end; first_ = -1; }
-  void done(std::size_t i) { done_ += work_[i]; }
+  void done(std::size_t i) { // once per entry (an equilibrium search's runs share one)
+    if (counted_.size() < work_.size()) counted_.assign(work_.size(), false);
+    if (!counted_[i]) done_ += work_[i];
+    counted_[i] = true;
+  }
   void update(double t) {
     if (first_ < 0) { first_ = t; start_done_ = done_ + work_[i_] * t / end_; t0_ = Clock::now(); }
     const auto now = Clock::now();
     if (std::chrono::duration<double>(now - last_).count() < (tty_ ? 1.0 : 30.0)) return;
     last_ = now;
-    const double frac = (done_ + work_[i_] * std::min(1.0, t / end_)) / total_;
+    // An entry already counted (an equilibrium search's later runs) adds nothing more.
+    const bool counted = i_ < counted_.size() && counted_[i_];
+    const double frac = (done_ + (counted ? 0.0 : work_[i_] * std::min(1.0, t / end_))) / total_;
     const double spent = std::chrono::duration<double>(now - t0_).count();
     const double gained = frac * total_ - start_done_;
     const double eta = gained > 0 ? spent * (total_ - frac * total_) / gained : -1;
@@ -190,6 +206,7 @@ public:
 
 private:
   std::vector<double> work_;
+  std::vector<bool> counted_;
   double total_ = 0, done_ = 0, start_done_ = 0, end_ = 1, first_ = -1;
   std::size_t i_ = 0;
   std::string id_;
@@ -231,6 +248,7 @@ std::vector<std::string> make_plots(const fs::path& dir) {
 
 void write_results(const Sweep& s, const TowOptions& o) {
   TowResults res;
+  std::string eq_csv = "speed_mps,dp_m,run,trim_deg,heave_m,lift_minus_weight_N,moment_towing_point_Nm,resistance_N,converged\n";
   std::vector<HydrostaticResult> still;
   for (double dp : s.c.resolutions) {
     const fs::path d = s.dir / "runs" / fmt::format("hydrostatic-dp{:.6g}", dp);
@@ -242,10 +260,30 @@ void write_results(const Sweep& s, const TowOptions& o) {
     const fs::path d = s.dir / "runs" / r.id;
     std::string st;
     const Done done = run_state(d, st);
-    if (done == Done::no) continue;
     const HydrostaticResult* h = nullptr;
     for (const auto& x : res.hydrostatic)
       if (near(x.dp, r.dp)) h = &x;
+    if (done == Done::no && s.c.hull.mode != HullMode::equilibrium) continue;
+    if (s.c.hull.mode == HullMode::equilibrium) {
+      // The search's last run is the row; every run of it goes to equilibrium.csv.
+      const auto hist = equilibrium_history(s.c, s.hull, s.tank, r, (s.dir / "runs").string(), h);
+      if (hist.empty()) continue;
+      std::vector<EquilibriumPoint> points;
+      for (std::size_t k = 0; k < hist.size(); ++k) {
+        points.push_back(equilibrium_point(s.c, s.hull, s.tank, hist[k]));
+        const EquilibriumPoint& q = points.back();
+        eq_csv += fmt::format("{:.6g},{:.6g},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", r.speed, r.dp, k, hist[k].trim_deg.mean,
+                              hist[k].heave_m, q.lift_residual, q.moment_residual, hist[k].reported_resistance,
+                              q.converged ? "true" : "false");
+      }
+      ResistanceResult last = hist.back();
+      last.equilibrium_runs = int(hist.size());
+      last.equilibrium_converged = points.back().converged;
+      last.lift_residual = points.back().lift_residual;
+      last.moment_residual = points.back().moment_residual;
+      res.resistance.push_back(last);
+      continue;
+    }
     if (done == Done::finished) {
       res.resistance.push_back(analyse_resistance(s.c, s.hull, s.tank, r, d.string(), h));
     } else {
@@ -256,18 +294,21 @@ void write_results(const Sweep& s, const TowOptions& o) {
     }
   }
   add_convergence(res);
+  if (s.c.hull.mode == HullMode::equilibrium) io::write_file_atomic((s.dir / "equilibrium.csv").string(), eq_csv);
   io::write_file_atomic((s.dir / "results.csv").string(), results_csv(res));
   io::write_file_atomic((s.dir / "hydrostatic.csv").string(), hydrostatic_csv(res));
   io::write_file_atomic((s.dir / "convergence.csv").string(), convergence_csv(res));
   io::write_file_atomic((s.dir / "results.json").string(), results_json(s.c, s.hull, s.tank, res));
   const std::vector<std::string> plots = o.plots ? make_plots(s.dir) : std::vector<std::string>{};
   io::write_file_atomic((s.dir / "report.md").string(), report_markdown(s.c, s.hull, s.tank, res, plots));
+  std::printf("resistance: %s (resistance_model)\n", resistance_model_name(s.c.resistance_model));
   std::printf("%8s %6s %8s %10s %8s %9s %10s %9s  %s\n", "V (m/s)", "Fr", "dp (m)", "R (N)", "trim", "heave", "R Sav.",
               "trim Sav.", "status");
   for (const auto& r : res.resistance)
-    std::printf("%8.4g %6.3f %8.4g %10.4g %8.3f %8.2fmm %10.4g %9.3f  %s%s\n", r.run.speed, r.froude_number, r.run.dp,
-                r.resistance.mean, r.trim_deg.mean, 1000 * r.heave_m, r.savitsky_resistance, r.savitsky_trim_deg,
-                r.status.c_str(), r.status == "finished" && !r.steady ? " (not steady)" : "");
+    std::printf("%8.4g %6.3f %8.4g %10.4g %8.3f %8.2fmm %10.4g %9.3f  %s%s%s\n", r.run.speed, r.froude_number, r.run.dp,
+                r.reported_resistance, r.trim_deg.mean, 1000 * r.heave_m, r.savitsky_resistance, r.savitsky_trim_deg,
+                r.status.c_str(), r.status == "finished" && !r.steady ? " (not steady)" : "",
+                r.status == "finished" && !r.settled ? " (not settled before the window)" : "");
 }
 
 } // namespace
@@ -284,14 +325,9 @@ int run_tow(const TowOptions& o) {
       std::fprintf(stderr, "froude: warning: run %s: Mach number %.3g exceeds 0.1 (raise tank.coefsound)\n", r.id.c_str(),
                    r.speed / sound_speed(s, r));
   if (o.plan) return lead ? print_plan(s, o.threads) : 0;
-  // A run folder made from another tow file is refused before anything is written.
-  for (std::size_t i = 0; i < s.runs.size(); ++i) {
-    const fs::path d = s.dir / "runs" / s.runs[i].id;
-    const std::string old = io::read_file_or_empty((d / "case.yaml").string());
-    if (!old.empty() && old != s.texts[i])
-      throw InputError(fmt::format("{}: run {} in {} was made from a different tow file (its case.yaml differs); use "
-                                   "another output folder (-o) or remove that run", s.c.file, s.runs[i].id, d.string()));
-  }
+  // A run folder made from another tow file is refused before anything is written (an equilibrium
+  // search's later runs, whose attitudes come from the earlier ones, are checked as they come).
+  for (std::size_t i = 0; i < s.runs.size(); ++i) refuse_other_tow(s, s.runs[i].id, s.texts[i]);
   if (lead) {
     fs::create_directories(s.dir / "runs");
     write_if_changed(s.dir / "hull.stl", [&] {
@@ -305,29 +341,29 @@ int run_tow(const TowOptions& o) {
   std::vector<double> work;
   for (const TowRun& r : s.runs) work.push_back(end_time(s.c, r) * estimated_particles(s, r) / r.dp);
   SweepProgress progress(work);
-  int code = 0;
-  for (std::size_t i = 0; i < s.runs.size(); ++i) {
-    const TowRun& r = s.runs[i];
+  // One run: skipped when done, resumed from its checkpoint, or run. 0 or 5 (unstable) to go on;
+  // 3 (interrupted) or 4 (output failed) to stop the sweep.
+  auto execute = [&](const TowRun& r, const std::string& text, std::size_t i) -> int {
     const fs::path d = s.dir / "runs" / r.id;
     if (any_rank(o.stop_requested ? o.stop_requested() : 0)) {
       if (lead) write_results(s, o);
       if (lead) std::printf("tow: interrupted before %s; run the same command again to continue\n", r.id.c_str());
       return 3;
     }
+    refuse_other_tow(s, r.id, text);
     std::string st;
     const Done done = run_state(d, st);
     together(); // rank 0 may write into d below: all have read it
     if (done != Done::no) {
       if (lead) std::printf("tow: %s already %s\n", r.id.c_str(), st.c_str());
       if (lead) progress.done(i);
-      if (done == Done::failed) code = 5;
-      continue;
+      return done == Done::failed ? 5 : 0;
     }
     const bool resume = fs::exists(d / "checkpoints") && !fs::is_empty(d / "checkpoints");
     together();
     if (lead) {
       fs::create_directories(d);
-      write_if_changed(d / "case.yaml", s.texts[i]);
+      write_if_changed(d / "case.yaml", text);
       std::printf("tow: %s %s (%s)\n", resume ? "resuming" : "running", r.id.c_str(), d.c_str());
       std::fflush(stdout);
     }
@@ -336,12 +372,12 @@ int run_tow(const TowOptions& o) {
     ro.output_dir = d.string();
     ro.threads = o.threads;
     ro.resume = resume;
-    ro.source = {(d / "case.yaml").string(), s.texts[i], {}};
+    ro.source = {(d / "case.yaml").string(), text, {}};
     ro.stop_requested = o.stop_requested;
     ro.comm = o.comm;
     if (lead) progress.begin(i, r.id, end_time(s.c, r));
     ro.on_step = [&](double t) { if (lead) progress.update(t); };
-    const CaseConfig cc = parse_case(s.texts[i], ro.source.file);
+    const CaseConfig cc = parse_case(text, ro.source.file);
     const RunReport rep = run_case(cc, ro);
     if (lead) {
       progress.finish_line();
@@ -356,7 +392,30 @@ int run_tow(const TowOptions& o) {
       return 3;
     }
     if (rep.status == RunStatus::output_failed) return 4;
-    if (rep.status == RunStatus::unstable) code = 5;
+    return rep.status == RunStatus::unstable ? 5 : 0;
+  };
+  int code = 0;
+  for (std::size_t i = 0; i < s.runs.size(); ++i) {
+    const TowRun& r = s.runs[i];
+    const bool search = r.kind == TowRunKind::resistance && s.c.hull.mode == HullMode::equilibrium;
+    if (!search) {
+      const int c = execute(r, s.texts[i], i);
+      if (c == 3 || c == 4) return c;
+      code = std::max(code, c);
+      continue;
+    }
+    // The equilibrium search: captive runs until it converges (tow_equilibrium.hpp).
+    for (;;) {
+      const std::vector<ResistanceResult> done =
+          equilibrium_history(s.c, s.hull, s.tank, r, (s.dir / "runs").string(), nullptr);
+      std::vector<EquilibriumPoint> points;
+      for (const auto& x : done) points.push_back(equilibrium_point(s.c, s.hull, s.tank, x));
+      if (equilibrium_done(s.c, points)) break;
+      const TowRun it = equilibrium_run(r, int(done.size()), next_attitude(s.c, s.hull, s.tank, r, points));
+      const int c = execute(it, tank_case_text(s.c, s.hull, s.tank, it, kHullPath), i);
+      if (c == 3 || c == 4) return c;
+      if (c == 5) { code = 5; break; } // an unstable captive run ends this search
+    }
   }
   if (lead) {
     write_results(s, o);

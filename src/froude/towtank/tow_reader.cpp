@@ -99,6 +99,33 @@ TowHull read_hull(YamlFields& f, const std::string& file) {
     h.deadrise = d * kDeg;
   }
   if (f.has("beam")) h.beam = f.positive("beam", 1);
+  const std::string mode = f.choice("mode", "free", {"free", "captive", "equilibrium"});
+  h.mode = mode == "captive" ? HullMode::captive : mode == "equilibrium" ? HullMode::equilibrium : HullMode::free;
+  if (h.mode == HullMode::equilibrium) {
+    const double n = f.positive("max_iterations", h.max_iterations);
+    if (n < 3 || n != std::floor(n)) f.fail("max_iterations", "a whole number of captive runs, at least 3");
+    h.max_iterations = int(n);
+  } else if (f.has("max_iterations")) {
+    f.fail("max_iterations", "the equilibrium search's limit: set mode: equilibrium with it");
+  }
+  const bool given = f.has("trim_deg") || f.has("heave_m");
+  if (h.mode != HullMode::captive && (given || f.has("attitude")))
+    f.fail(f.has("attitude") ? "attitude" : given && f.has("trim_deg") ? "trim_deg" : "heave_m",
+           "a captive hull's attitude: set mode: captive with it");
+  if (h.mode == HullMode::captive) {
+    h.captive_savitsky = f.choice("attitude", "given", {"given", "savitsky"}) == "savitsky";
+    if (h.captive_savitsky && given)
+      f.fail("attitude", "either attitude: savitsky or trim_deg and heave_m, not both");
+    if (!h.captive_savitsky && !(f.has("trim_deg") && f.has("heave_m")))
+      f.fail(f.has("trim_deg") ? "heave_m" : "trim_deg",
+             "a captive hull's trim_deg (deg, bow up) and heave_m (m, CoG above its static float), or attitude: savitsky");
+    if (!h.captive_savitsky) {
+      const double trim = f.number("trim_deg", 0);
+      if (!(std::fabs(trim) < 30)) f.fail("trim_deg", "a trim between -30 and 30 degrees");
+      h.captive_trim = trim * kDeg;
+      h.captive_heave = f.number("heave_m", 0);
+    }
+  }
   f.reject_unknown();
   return h;
 }
@@ -135,6 +162,9 @@ TowTime read_time(YamlFields& f) {
   t.hydrostatic_average_from = f.non_negative("hydrostatic_average_from", t.hydrostatic_average_from);
   t.hold = f.non_negative("hold", t.hold);
   t.release_ramp = f.non_negative("release_ramp", t.release_ramp);
+  t.start_attitude = f.choice("start_attitude", "savitsky", {"savitsky", "static"}) == "savitsky"
+                         ? StartAttitude::savitsky
+                         : StartAttitude::static_float;
   t.output_interval = f.non_negative("output_interval", t.output_interval);
   t.snapshot_near_hull = f.choice("snapshot_region", "whole", {"whole", "hull"}) == "hull";
   t.body_output_interval = f.positive("body_output_interval", t.body_output_interval);
@@ -174,8 +204,11 @@ TowConfig parse_root(const YAML::Node& root, const std::string& file) {
     c.physics = f.child("physics");
     if (!c.physics.IsMap() && !c.physics.IsNull()) f.fail("physics", "a map of case physics keys (docs/case-format.md)");
   }
-  const std::string model = f.choice("resistance_model", "sph", {"sph", "pressure_plus_ittc57"});
-  c.resistance_model = model == "sph" ? ResistanceModel::sph : ResistanceModel::pressure_plus_ittc57;
+  const std::string model = f.choice("resistance_model", resistance_model_name(c.resistance_model),
+                                     {resistance_model_name(ResistanceModel::sph),
+                                      resistance_model_name(ResistanceModel::pressure_plus_ittc57)});
+  c.resistance_model = model == resistance_model_name(ResistanceModel::sph) ? ResistanceModel::sph
+                                                                             : ResistanceModel::pressure_plus_ittc57;
   c.nu = f.positive("nu", c.nu);
   f.reject_unknown();
   return c;

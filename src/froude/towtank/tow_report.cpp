@@ -6,6 +6,8 @@
 #include <cmath>
 #include <map>
 
+#include "froude/towtank/tow_equilibrium.hpp"
+
 namespace froude {
 namespace {
 
@@ -24,6 +26,63 @@ double quantity(const ResistanceResult& r, const std::string& q) {
   if (q == "resistance_N") return r.resistance.mean;
   if (q == "trim_deg") return r.trim_deg.mean;
   return r.heave_m;
+}
+
+// Captive runs: the fluid's forces and moments at the held attitude, the residuals of equilibrium.
+std::string captive_section(const TowConfig& c, const TowHullModel& hull, const TowResults& t) {
+  if (c.hull.mode == HullMode::free) return "";
+  const bool search = c.hull.mode == HullMode::equilibrium;
+  const double weight = c.hull.mass * gravity_of(c);
+  std::string s = search ? "\n## Equilibrium search (captive runs until lift = weight and no moment about the towing point; "
+                           "each run in equilibrium.csv)\n\n"
+                         : "\n## Captive runs (held at the attitude; the fluid's forces and moments)\n\n";
+  s += "| V (m/s) | dp (m) | attitude | trim (deg) | heave (mm) | drag (N) | lift (N) | lift - weight (N) | "
+       "pitch moment about the CoG (N m) | about the towing point (N m) | runs |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : t.resistance) {
+    if (r.status != "finished") continue;
+    const std::string runs = search ? fmt::format("{} ({})", r.equilibrium_runs,
+                                                  r.equilibrium_converged ? "converged" : "NOT converged")
+                                    : "1";
+    s += fmt::format("| {:.4g} | {} | {} | {:.3f} | {:+.2f} | {:.4g} | {:.4g} | {:+.4g} | {:+.4g} | {:+.4g} | {} |\n",
+                     r.run.speed, num(r.run.dp), r.start_attitude, r.trim_deg.mean, 1000 * r.heave_m, r.reported_resistance,
+                     r.lift.mean, r.lift.mean - weight, r.pitch_moment_cog.mean, r.pitch_moment_towing_point.mean, runs);
+  }
+  s += fmt::format("\nDrag by the resistance model; moments bow up positive (the fluid's; the weight's about the towing point "
+                   "is added in the search's residual). Where lift = weight and the moment about the towing point is zero, "
+                   "the captive attitude is the free running attitude{}.\n",
+                   search ? fmt::format(": the search stops within {:.3g} N and {:.3g} N m ({:g} % of the weight, {:g} % "
+                                        "of weight x L_OA)", kEquilibriumLift * weight, kEquilibriumMoment * weight * hull.loa,
+                                        100 * kEquilibriumLift, 100 * kEquilibriumMoment)
+                          : "");
+  return s;
+}
+
+// The pressure check and ITTC-57 on the footprint, and which model gave the headline number.
+std::string friction_section(const TowResults& t) {
+  if (t.resistance.empty()) return "";
+  const ResistanceModel m = t.resistance.front().model;
+  std::string s = "\n## Resistance models: pressure check and friction on the wetted footprint\n\n";
+  s += m == ResistanceModel::sph
+           ? "Headline resistance (R above, `reported_resistance_N`): `sph`, the rig's reaction: the particles' pressure "
+             "and viscous forces. Their viscous part is the artificial viscosity's, not the boundary layer's (which no "
+             "workstation resolution resolves), so `pressure_plus_ittc57` is beside it.\n\n"
+           : "Headline resistance (`reported_resistance_N`): `pressure_plus_ittc57`, the particles' pressure resistance plus "
+             "ITTC-57 friction on the wetted footprint (its horizontal part): the SPH viscous force is the artificial "
+             "viscosity's, not the boundary layer's, which no workstation resolution resolves. R above is the rig's "
+             "reaction, for comparison.\n\n";
+  s += "| V (m/s) | dp (m) | pressure drag: particles / surface (N) | lift: particles / surface / viscous (N) | footprint (m2) | "
+       "L_m (m) | Re | C_F | ITTC-57 (N) | pressure + ITTC-57 (N) | SPH total (N) | Savitsky (N) |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : t.resistance) {
+    if (r.status != "finished") continue;
+    s += fmt::format("| {:.4g} | {} | {:.4g} / {:.4g} | {:.4g} / {:.4g} / {:.3g} | {:.4g} | {:.4g} | {:.3g} | {:.4g} | {:.4g} | {:.4g} | "
+                     "{:.4g} | {:.4g} |\n", r.run.speed, num(r.run.dp), r.pressure.mean, r.surface_pressure.mean,
+                     r.pressure_lift.mean, r.surface_lift.mean, r.viscous_lift.mean, r.wetted_area.mean, r.friction_length, r.reynolds, r.ittc57_cf,
+                     r.ittc57_friction, r.pressure_plus_ittc57(), r.resistance.mean, r.savitsky_resistance);
+  }
+  s += "\nL_m: the mean wetted length lambda b = S cos(beta) / b of the footprint S (Savitsky's S = lambda b^2 / cos beta); ITTC-57 "
+       "friction 0.5 rho V^2 S C_F, C_F = 0.075 / (log10 Re - 2)^2, its horizontal part (cos trim) in the sum.\n";
+  return s;
 }
 
 } // namespace
@@ -49,7 +108,9 @@ std::string results_csv(const TowResults& t) {
                   "keel_wetted_length_m,chine_wetted_length_m,lambda,stagnation_angle_deg,whisker_spray_area_m2,"
                   "spray_mass_kg,spray_mass_flux_kgps,main_spray_height_m,main_spray_reach_m,"
                   "savitsky_keel_wetted_length_m,savitsky_chine_wetted_length_m,savitsky_lambda,savitsky_lk_minus_lc_m,"
-                  "savitsky_stagnation_angle_deg\n";
+                  "savitsky_stagnation_angle_deg,surface_pressure_resistance_N,pressure_lift_N,surface_pressure_lift_N,"
+                  "friction_length_m,resistance_model,settling_time_s,settled,start_trim_deg,viscous_lift_N,mode,lift_N,"
+                  "pitch_moment_cog_Nm,pitch_moment_towing_point_Nm,equilibrium_runs,equilibrium_converged\n";
   for (const auto& r : t.resistance) {
     const SurfaceResult& f = r.surface;
     const double nan = std::nan("");
@@ -60,23 +121,31 @@ std::string results_csv(const TowResults& t) {
                      num(r.trim_change_deg), num(r.heave_m), num(r.heave.std), r.steady ? "true" : "false",
                      num(r.savitsky_resistance), num(r.savitsky_spray), num(r.savitsky_trim_deg), num(r.pressure.mean),
                      num(r.viscous.mean), num(r.wetted_area.mean), num(r.wetted_length.mean), num(r.ittc57_friction),
-                     num(r.pressure.mean + r.ittc57_friction), num(r.reported_resistance), num(r.particles), num(r.steps));
-    s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", sv(f.mean.keel), sv(f.mean.chine), sv(f.mean.lambda),
+                     num(r.pressure_plus_ittc57()), num(r.reported_resistance), num(r.particles), num(r.steps));
+    s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},", sv(f.mean.keel), sv(f.mean.chine), sv(f.mean.lambda),
                      sv(f.mean.stagnation_angle_deg), sv(f.mean.whisker_area), sv(f.spray_mass.mean), sv(f.spray_flux.mean),
                      sv(f.spray_height), sv(f.spray_reach), num(r.savitsky_keel_length), num(r.savitsky_chine_length),
                      num(r.savitsky_lambda), num(f.savitsky_lk_minus_lc), num(f.savitsky_stagnation_angle_deg));
+    s += fmt::format("{},{},{},{},{},{},{},{},{}\n", num(r.surface_pressure.mean), num(r.pressure_lift.mean),
+                     num(r.surface_lift.mean), num(r.friction_length), resistance_model_name(r.model),
+                     num(r.settling_time_s), r.settled ? "true" : "false", num(r.start_trim_deg), num(r.viscous_lift.mean));
+    s.pop_back(); // the row's newline: the fluid wrench follows
+    s += fmt::format(",{},{},{},{},{},{}\n", hull_mode_name(r.mode), num(r.lift.mean), num(r.pitch_moment_cog.mean),
+                     num(r.pitch_moment_towing_point.mean), r.equilibrium_runs,
+                     r.equilibrium_converged ? "true" : "false");
   }
   return s;
 }
 
 std::string hydrostatic_csv(const TowResults& t) {
   std::string s = "dp_m,sinkage_m,sinkage_std_m,trim_deg,trim_std_deg,trim_offset_deg,net_vertical_force_N,"
-                  "net_vertical_force_std_N,weight_N,wetted_area_m2,mesh_wetted_surface_m2,mesh_trim_deg\n";
+                  "net_vertical_force_std_N,weight_N,wetted_area_m2,mesh_wetted_surface_m2,mesh_trim_deg,pressure_lift_N,"
+                  "surface_pressure_lift_N\n";
   for (const auto& h : t.hydrostatic)
-    s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", num(h.dp), num(h.sinkage.mean), num(h.sinkage.std),
+    s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", num(h.dp), num(h.sinkage.mean), num(h.sinkage.std),
                      num(h.trim_deg.mean), num(h.trim_deg.std), num(h.trim_deg.mean - h.mesh_trim_deg),
                      num(h.net_force.mean), num(h.net_force.std), num(h.weight), num(h.wetted_area.mean),
-                     num(h.mesh_wetted_surface), num(h.mesh_trim_deg));
+                     num(h.mesh_wetted_surface), num(h.mesh_trim_deg), num(h.pressure_lift.mean), num(h.surface_lift.mean));
   return s;
 }
 
@@ -180,27 +249,36 @@ std::string report_markdown(const TowConfig& c, const TowHullModel& hull, const 
   s += fmt::format("\nAverages over {:.4g}-{:.4g} s (resistance runs) and {:.4g}-{:.4g} s (hydrostatic test).\n",
                    c.time.average_from, c.time.end, c.time.hydrostatic_average_from, c.time.hydrostatic_end);
   s += "\n## SPH hydrostatic test (against the mesh hydrostatics)\n\n"
-       "| dp (m) | sinkage (mm) | static trim (deg) | trim offset (deg) | net vertical force (N) | / weight | wetted area (m2) | mesh (m2) |\n"
-       "|---|---|---|---|---|---|---|---|\n";
+       "| dp (m) | sinkage (mm) | static trim (deg) | trim offset (deg) | net vertical force (N) | / weight | wetted area (m2) | mesh (m2) | lift: particles / surface pressure (N) |\n"
+       "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& h : t.hydrostatic)
-    s += fmt::format("| {} | {:.3f} | {:.3f} | {:+.3f} | {:.4g} | {:+.2f} % | {:.4g} | {:.4g} |\n", num(h.dp),
+    s += fmt::format("| {} | {:.3f} | {:.3f} | {:+.3f} | {:.4g} | {:+.2f} % | {:.4g} | {:.4g} | {:.4g} / {:.4g} |\n", num(h.dp),
                      1000 * h.sinkage.mean, h.trim_deg.mean, h.trim_deg.mean - h.mesh_trim_deg, h.net_force.mean,
-                     100 * h.net_force.mean / h.weight, h.wetted_area.mean, h.mesh_wetted_surface);
+                     100 * h.net_force.mean / h.weight, h.wetted_area.mean, h.mesh_wetted_surface, h.pressure_lift.mean,
+                     h.surface_lift.mean);
+  s += "\nWetted area: the footprint, surface samples on which the fluid carries pressure. Lift from the particles "
+       "(the pair forces on the hull's particles) and from the surface pressure (-sum p n dA over the footprint): where "
+       "they differ, the particle force is not the pressure at the hull's surface (docs/validation.md).\n";
   s += "\n## Resistance, trim and heave\n\n"
-       "| V (m/s) | Fr | dp (m) | R (N) | std | steady | trim (deg) | trim change (deg) | heave (mm) | R Savitsky (N) | trim Savitsky (deg) | pressure / viscous (N) | wetted (m2) | ITTC-57 (N) |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "| V (m/s) | Fr | dp (m) | R (N) | std | steady | settled at (s) | trim (deg) | trim change (deg) | heave (mm) | R Savitsky (N) | trim Savitsky (deg) | pressure / viscous (N) | wetted (m2) | ITTC-57 (N) |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : t.resistance) {
     if (r.status != "finished") {
-      s += fmt::format("| {:.4g} | {:.3f} | {} | run {} | | | | | | {:.4g} | {:.3g} | | | |\n", r.run.speed, r.froude_number,
+      s += fmt::format("| {:.4g} | {:.3f} | {} | run {} | | | | | | | {:.4g} | {:.3g} | | | |\n", r.run.speed, r.froude_number,
                        num(r.run.dp), r.status.empty() ? "missing" : r.status, r.savitsky_resistance, r.savitsky_trim_deg);
       continue;
     }
-    s += fmt::format("| {:.4g} | {:.3f} | {} | {:.4g} | {:.3g} | {} | {:.3f} | {:+.3f} | {:+.2f} | {:.4g} | {:.3g} | {:.4g} / {:.4g} | {:.4g} | {:.4g} |\n",
+    s += fmt::format("| {:.4g} | {:.3f} | {} | {:.4g} | {:.3g} | {} | {} | {:.3f} | {:+.3f} | {:+.2f} | {:.4g} | {:.3g} | {:.4g} / {:.4g} | {:.4g} | {:.4g} |\n",
                      r.run.speed, r.froude_number, num(r.run.dp), r.resistance.mean, r.resistance.std,
-                     r.steady ? "yes" : fmt::format("no ({:+.1f} %)", 100 * r.resistance.drift), r.trim_deg.mean,
+                     r.steady ? "yes" : fmt::format("no ({:+.1f} %)", 100 * r.resistance.drift),
+                     r.settled ? fmt::format("{:.2f}", r.settling_time_s)
+                               : fmt::format("{:.2f}: NOT SETTLED before the window", r.settling_time_s),
+                     r.trim_deg.mean,
                      r.trim_change_deg, 1000 * r.heave_m, r.savitsky_resistance, r.savitsky_trim_deg, r.pressure.mean,
                      r.viscous.mean, r.wetted_area.mean, r.ittc57_friction);
   }
+  s += friction_section(t);
+  s += captive_section(c, hull, t);
   s += "\n## Wetted surface and spray (from the snapshots of the averaging window)\n\n"
        "| V (m/s) | dp (m) | L_K (m) | L_C (m) | lambda | Savitsky lambda | L_K - L_C | Savitsky at this trim | "
        "stagnation angle (deg) | Savitsky at this trim | whisker spray area (m2) | spray mass flux (kg/s) |\n"
@@ -223,7 +301,17 @@ std::string report_markdown(const TowConfig& c, const TowHullModel& hull, const 
        "Maps: runs/<id>/hull_surface.csv, stagnation.csv, spray.csv, planing.csv.\n";
   s += "\nR: the rig's horizontal reaction, drag positive. Trim: the hull's keel line to the calm water, bow up positive; "
        "trim change and heave (CoG, positive up) relative to the SPH hydrostatic test at the same dp (seed section 5.1). "
-       "Steady: the mean resistance of the window's two halves differs by at most 2 %.\n";
+       "Steady: the mean resistance of the window's two halves differs by at most 2 %. Settled at: when 0.25 s block "
+       "means of resistance, trim and heave came and stayed within 5 %, 0.2 deg and 0.2 dp of the window's second-half "
+       "means; a run settled after the window's start averages part of its transient (lengthen time.end and "
+       "average_from).\n";
+  if (!t.resistance.empty())
+    s += fmt::format("\nStart: each run starts from {} (time.start_attitude), held {:.3g} s and released over {:.3g} s.\n",
+                     c.time.start_attitude == StartAttitude::savitsky
+                         ? "Savitsky's running trim and wetted keel length at its speed where his method applies, the "
+                           "static float elsewhere (each run's case.yaml says which)"
+                         : "the static float",
+                     c.time.hold, c.time.release_ramp);
   if (!t.convergence.empty()) {
     s += "\n## Grid convergence (ITTC 7.5-03-01-01; Roache's GCI)\n\n"
          "| V (m/s) | quantity | kind | R_G | p_G | C_G | delta_RE | U_G | U_G (% S1) | GCI fine (%) |\n|---|---|---|---|---|---|---|---|---|---|\n";

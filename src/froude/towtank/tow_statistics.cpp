@@ -70,6 +70,26 @@ WindowStats window_stats(const std::vector<double>& t, const std::vector<double>
   return s;
 }
 
+double settling_time(const std::vector<double>& t, const std::vector<double>& v, double reference, double band) {
+  const std::size_t n = std::min(t.size(), v.size());
+  if (n == 0) return kNaN;
+  double settled = t.front(), block_start = t.front(), sum = 0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i <= n; ++i) {
+    if (i == n || t[i] >= block_start + kSettleBlock) {
+      const bool in_band = count == 0 || std::fabs(sum / double(count) - reference) <= band;
+      if (!in_band) settled = i < n ? t[i] : t[n - 1]; // this block is out: settled from the next one at best
+      if (i == n) break;
+      block_start = t[i];
+      sum = 0;
+      count = 0;
+    }
+    sum += v[i];
+    ++count;
+  }
+  return settled;
+}
+
 const char* convergence_name(ConvergenceKind k) {
   switch (k) {
   case ConvergenceKind::monotonic: return "monotonic";

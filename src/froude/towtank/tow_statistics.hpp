@@ -21,6 +21,13 @@ struct WindowStats {
 constexpr double kSteadyDrift = 0.02;
 inline bool is_steady(const WindowStats& s) { return s.drift == s.drift && (s.drift < 0 ? -s.drift : s.drift) <= kSteadyDrift; }
 
+// When a series has settled: its block means (kSettleBlock s each, from the start) compared with
+// `reference` (the window's second-half mean); the start of the first block from which every
+// later block lies within `band` of it. The series' last time when even the last block is out
+// (still moving at the end), its first when every block is in.
+constexpr double kSettleBlock = 0.25;
+double settling_time(const std::vector<double>& t, const std::vector<double>& v, double reference, double band);
+
 // Over the samples with t0 <= t <= t1 (t sorted). NaN fields when the window is empty.
 WindowStats window_stats(const std::vector<double>& t, const std::vector<double>& v, double t0, double t1);
 

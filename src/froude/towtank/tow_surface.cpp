@@ -15,6 +15,7 @@
 #include "froude/neighbours/cell_grid.hpp"
 #include "froude/solver/body_loads.hpp"
 #include "froude/sph/kernels.hpp"
+#include "froude/sph/mdbc_terms.hpp"
 #include "froude/towtank/tank_case.hpp"
 #include "froude/towtank/tow_analysis.hpp"
 
@@ -266,9 +267,10 @@ SurfaceResult analyse_surface(const TowConfig& c, const TowHullModel& hull, cons
   const std::string bf = (fs::path(dir) / "bodies/hull.csv").string();
   const CsvTable poses = read_csv_table(bf);
   const sph::WendlandKernel kern = sph::WendlandKernel::make(3, float(h));
-  const double wet_radius = wet_radius_over_dp(tow_boundary(c)) * dp, calm = tank.depth;
+  const double calm = tank.depth;
   std::vector<double> wet_sum(ns, 0), p_sum(ns, 0), pd_sum(ns, 0);
   const double g = gravity_of(c);
+  const float gvec[3] = {0.f, 0.f, -float(g)};
   std::vector<double> t_series, keel_s, chine_s, lambda_s, angle_s, whisker_s, mass_s, flux_s;
   std::map<long, double> edge;
   std::string spray_rows;
@@ -285,16 +287,15 @@ SurfaceResult analyse_surface(const TowConfig& c, const TowHullModel& hull, cons
       pl.to_world(bottom.samples[i].p.data(), q);
       for (int a = 0; a < 3; ++a) q[a] -= pl.cog[a];
       for (int a = 0; a < 3; ++a) w[a] = pose.x[a] + pose.R[a][0] * q[0] + pose.R[a][1] * q[1] + pose.R[a][2] * q[2];
-      double wsum = 0, psum = 0;
-      bool wet = false;
+      // The footprint's criterion and surface pressure, as the run's loads read them (body_loads.hpp).
+      FootprintSum sum;
       for_fluid_near(f, w, support, [&](std::size_t j, double dist) {
-        wet = wet || dist <= wet_radius;
-        const double wv = double(kern.w(float(dist))) * m / double(f.rho[j]);
-        wsum += wv;
-        psum += wv * double(f.p[j]);
+        const float d[3] = {float(w[0] - f.x[j]), float(w[1] - f.y[j]), float(w[2] - f.z[j])};
+        sum.add(double(kern.w(float(dist))) * m / double(f.rho[j]), sph::carried_pressure(f.p[j], f.rho[j], gvec, d));
       });
+      const bool wet = sum.wet();
       st.wet[i] = wet ? 1 : 0;
-      total[i] = wet && wsum > 0 ? psum / wsum : 0;
+      total[i] = wet ? sum.pressure() : 0;
       // The hydrodynamic part (the hydrostatic head of the sample's depth below the calm water
       // removed): the stagnation line is its ridge, also where the hull's depth dominates the total.
       st.pressure[i] = wet ? total[i] - rho0 * g * (calm - w[2]) : 0;

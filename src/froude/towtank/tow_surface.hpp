@@ -1,8 +1,8 @@
 #pragma once
 // The hull's wetted surface and the spray of a tow run (issue 15, docs/towing-tank.md), from the
 // run's particle snapshots in the averaging window: the hull's surface samples (dp/2 apart) placed
-// at the body's pose of each snapshot, each wetted when fluid lies within 1.25 dp (DBC; 1.0 dp mDBC) and given the
-// Shepard pressure of the fluid in its kernel support; on the bottom, the keel and chine wetted
+// at the body's pose of each snapshot, each wetted and given its pressure by the footprint's
+// criterion (solver/body_loads.hpp: where the fluid carries pressure onto it); on the bottom, the keel and chine wetted
 // lengths, lambda, the stagnation line (the ridge of the hydrodynamic pressure)
 // and its angle to the keel; the spray: fluid above the calm level ahead of the stagnation line
 // (whisker spray) or outboard of the chine aft of where the stagnation line meets it (main

@@ -1,0 +1,135 @@
+#include "froude/towtank/tow_equilibrium.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "froude/io/atomic_file.hpp"
+
+namespace froude {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = M_PI / 180;
+
+struct Tolerance {
+  double lift, moment;
+};
+Tolerance tolerance(const TowConfig& c, const TowHullModel& hull) {
+  const double w = c.hull.mass * gravity_of(c);
+  return {kEquilibriumLift * w, kEquilibriumMoment * w * hull.loa};
+}
+
+// The CoG's height of a placement (world z).
+double cog_height(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank, const TowRun& r) {
+  return place_hull(c, hull, tank, r).cog[2];
+}
+
+} // namespace
+
+EquilibriumPoint equilibrium_point(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank,
+                                   const ResistanceResult& r) {
+  EquilibriumPoint p;
+  p.heave = r.run.heave;
+  p.trim = r.run.trim;
+  const double w = c.hull.mass * gravity_of(c);
+  const HullPlacement pl = place_hull(c, hull, tank, r.run);
+  p.lift_residual = r.lift.mean - w;
+  // The weight at the CoG about the towing point: (r_cog - r_tp) x (0, 0, -W), y component.
+  p.moment_residual = r.pitch_moment_towing_point.mean + (pl.cog[0] - pl.towing_point[0]) * w;
+  const Tolerance tol = tolerance(c, hull);
+  p.converged = std::fabs(p.lift_residual) <= tol.lift && std::fabs(p.moment_residual) <= tol.moment;
+  return p;
+}
+
+std::array<double, 2> next_attitude(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank,
+                                    const TowRun& base, const std::vector<EquilibriumPoint>& h) {
+  if (h.empty()) {
+    // Savitsky's running attitude (or the static float): the placement of an unheld run.
+    TowRun still = base; // held at the static float: the CoG's height heave is measured from
+    still.held = true;
+    still.trim = hull.hydro.trim;
+    still.heave = 0;
+    const double z0 = cog_height(c, hull, tank, still);
+    TowRun start = base;
+    start.held = false;
+    const HullPlacement pl = place_hull(c, hull, tank, start);
+    return {pl.cog[2] - z0, pl.trim};
+  }
+  const double dh = kProbeHeaveDp * base.dp, dt = kProbeTrimDeg * kDeg;
+  if (h.size() == 1) return {h[0].heave + dh, h[0].trim};
+  if (h.size() == 2) return {h[0].heave, h[0].trim + dt};
+  // The finite-difference Jacobian of the first three points, then Broyden's update along the path.
+  double J[2][2] = {{(h[1].lift_residual - h[0].lift_residual) / (h[1].heave - h[0].heave),
+                     (h[2].lift_residual - h[0].lift_residual) / (h[2].trim - h[0].trim)},
+                    {(h[1].moment_residual - h[0].moment_residual) / (h[1].heave - h[0].heave),
+                     (h[2].moment_residual - h[0].moment_residual) / (h[2].trim - h[0].trim)}};
+  // Unknowns scaled to comparable sizes (heave in dp, trim in degrees) for Broyden's norm.
+  const double sx[2] = {base.dp, kDeg};
+  for (std::size_t i = 3; i < h.size(); ++i) {
+    const double d[2] = {(h[i].heave - h[i - 1].heave) / sx[0], (h[i].trim - h[i - 1].trim) / sx[1]};
+    const double dr[2] = {h[i].lift_residual - h[i - 1].lift_residual, h[i].moment_residual - h[i - 1].moment_residual};
+    const double nn = d[0] * d[0] + d[1] * d[1];
+    if (!(nn > 0)) continue;
+    for (int a = 0; a < 2; ++a) {
+      const double pred = J[a][0] * sx[0] * d[0] + J[a][1] * sx[1] * d[1];
+      for (int b = 0; b < 2; ++b) J[a][b] += (dr[a] - pred) * d[b] / nn / sx[b];
+    }
+  }
+  // Newton from the point with the smallest scaled residual (the last one after the probes).
+  const Tolerance tol = tolerance(c, hull);
+  std::size_t from = h.size() - 1;
+  if (h.size() == 3)
+    for (std::size_t i = 0; i < 3; ++i) {
+      auto size = [&](const EquilibriumPoint& q) {
+        return std::hypot(q.lift_residual / tol.lift, q.moment_residual / tol.moment);
+      };
+      if (size(h[i]) < size(h[from])) from = i;
+    }
+  const EquilibriumPoint& x = h[from];
+  const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+  if (!(std::fabs(det) > 0)) return {x.heave + dh, x.trim + dt}; // no information: probe again
+  double step_h = -(J[1][1] * x.lift_residual - J[0][1] * x.moment_residual) / det;
+  double step_t = -(-J[1][0] * x.lift_residual + J[0][0] * x.moment_residual) / det;
+  step_h = std::clamp(step_h, -base.dp, base.dp);
+  step_t = std::clamp(step_t, -2 * kDeg, 2 * kDeg);
+  return {x.heave + step_h, x.trim + step_t};
+}
+
+TowRun equilibrium_run(const TowRun& base, int k, const std::array<double, 2>& attitude) {
+  TowRun r = base;
+  r.held = true;
+  r.heave = attitude[0];
+  r.trim = attitude[1];
+  r.iteration = k;
+  r.id = fmt::format("{}-eq{}", base.id, k);
+  return r;
+}
+
+std::vector<ResistanceResult> equilibrium_history(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank,
+                                                  const TowRun& base, const std::string& runs_dir,
+                                                  const HydrostaticResult* still, std::string* status) {
+  std::vector<ResistanceResult> out;
+  std::vector<EquilibriumPoint> points;
+  if (status) status->clear();
+  while (!equilibrium_done(c, points)) {
+    const TowRun r = equilibrium_run(base, int(out.size()), next_attitude(c, hull, tank, base, points));
+    const fs::path d = fs::path(runs_dir) / r.id;
+    const std::string st = summary_text(io::read_file_or_empty((d / "summary.json").string()), "status");
+    if (st != "finished") {
+      if (status) *status = st.empty() ? "missing" : st;
+      break;
+    }
+    out.push_back(analyse_resistance(c, hull, tank, r, d.string(), still));
+    points.push_back(equilibrium_point(c, hull, tank, out.back()));
+  }
+  return out;
+}
+
+bool equilibrium_done(const TowConfig& c, const std::vector<EquilibriumPoint>& h) {
+  return (!h.empty() && h.back().converged) || int(h.size()) >= c.hull.max_iterations;
+}
+
+} // namespace froude

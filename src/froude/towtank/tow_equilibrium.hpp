@@ -1,0 +1,54 @@
+#pragma once
+// The equilibrium search (hull.mode: equilibrium): the running attitude of a towed hull found
+// from captive runs, as a captive model test finds it, instead of waiting for a free hull to settle
+// through its heave and pitch periods. Two unknowns, the CoG's rise above its static float and the
+// trim; two residuals, lift - weight and the moment about the towing point (fluid plus weight,
+// bow up positive; zero where the rig's hinge would carry none). The first run holds the hull at
+// Savitsky's running attitude (the static float where his method does not apply), the next two
+// move heave and trim by a probe each, which gives a finite-difference Jacobian; from then on
+// Newton steps with Broyden's update of the Jacobian (the "good" form), each step limited to a dp
+// of heave and 2 deg of trim. Each run is an ordinary captive run of its own folder (ID-eqK), so a
+// stopped search continues where it stopped: the history is read back from the run folders.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "froude/towtank/tank_case.hpp"
+#include "froude/towtank/tow_analysis.hpp"
+
+namespace froude {
+
+// Converged when |lift - weight| <= 1 % of the weight and |moment| <= 0.5 % of weight x L_OA.
+constexpr double kEquilibriumLift = 0.01, kEquilibriumMoment = 0.005;
+// The probes of the first Jacobian: a quarter of a dp of heave, half a degree of trim.
+constexpr double kProbeHeaveDp = 0.25, kProbeTrimDeg = 0.5;
+
+struct EquilibriumPoint {
+  double heave = 0, trim = 0;             // the held attitude (m, rad)
+  double lift_residual = 0;               // N: lift - weight
+  double moment_residual = 0;             // N m: about the towing point, fluid plus weight
+  bool converged = false;
+};
+
+// One captive run's point of the search, from its analysis.
+EquilibriumPoint equilibrium_point(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank,
+                                   const ResistanceResult& r);
+
+// The attitude of the search's k-th run (k = history.size()) from the points so far.
+std::array<double, 2> next_attitude(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank,
+                                    const TowRun& base, const std::vector<EquilibriumPoint>& history);
+
+// The k-th captive run of the search from a speed x dp run of the sweep.
+TowRun equilibrium_run(const TowRun& base, int k, const std::array<double, 2>& attitude);
+
+// The search so far from the run folders under runs_dir (finished runs, in order); stops at the
+// first missing or unfinished one. `status` gets that run's status ("" when none is missing).
+std::vector<ResistanceResult> equilibrium_history(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank,
+                                                  const TowRun& base, const std::string& runs_dir,
+                                                  const HydrostaticResult* still, std::string* status = nullptr);
+
+// Whether the search is over: converged, or max_iterations runs made.
+bool equilibrium_done(const TowConfig& c, const std::vector<EquilibriumPoint>& history);
+
+} // namespace froude
