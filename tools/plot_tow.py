@@ -127,7 +127,7 @@ def convergence(rows, out):
         return
     fig, ax = plt.subplots(figsize=(6, 4))
     for v in speeds:
-        pts = sorted((num(r, "dp_m"), num(r, "resistance_N")) for r in rs if num(r, "speed_mps") == v)
+        pts = sorted((num(r, "dp_m"), num(r, "reported_resistance_N")) for r in rs if num(r, "speed_mps") == v)
         ax.plot([p for p, _ in pts], [x for _, x in pts], "o-", label=f"V = {v:.3g} m/s")
     ax.set_xlabel("dp (m)")
     ax.set_ylabel("resistance (N)")
@@ -241,7 +241,8 @@ def main():
     with open(os.path.join(d, "results.json")) as f:
         info = json.load(f)
     if rows:
-        against_fr(rows, os.path.join(p, "resistance.png"), "resistance_N", "savitsky_resistance_N", "resistance (N)")
+        against_fr(rows, os.path.join(p, "resistance.png"), "reported_resistance_N", "savitsky_resistance_N",
+                   "resistance (N), by the resistance model")
         against_fr(rows, os.path.join(p, "trim.png"), "trim_deg", "savitsky_trim_deg", "running trim (deg)")
         against_fr(rows, os.path.join(p, "heave.png"), "heave_m", None, "CoG heave (mm)", 1000.0)
         convergence(rows, os.path.join(p, "convergence.png"))

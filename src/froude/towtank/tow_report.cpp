@@ -23,7 +23,7 @@ std::string quote(const std::string& s) {
 }
 
 double quantity(const ResistanceResult& r, const std::string& q) {
-  if (q == "resistance_N") return r.resistance.mean;
+  if (q == "resistance_N") return r.reported_resistance; // the headline number, by the resistance model
   if (q == "trim_deg") return r.trim_deg.mean;
   return r.heave_m;
 }
@@ -260,16 +260,16 @@ std::string report_markdown(const TowConfig& c, const TowHullModel& hull, const 
        "(the pair forces on the hull's particles) and from the surface pressure (-sum p n dA over the footprint): where "
        "they differ, the particle force is not the pressure at the hull's surface (docs/validation.md).\n";
   s += "\n## Resistance, trim and heave\n\n"
-       "| V (m/s) | Fr | dp (m) | R (N) | std | steady | settled at (s) | trim (deg) | trim change (deg) | heave (mm) | R Savitsky (N) | trim Savitsky (deg) | pressure / viscous (N) | wetted (m2) | ITTC-57 (N) |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "| V (m/s) | Fr | dp (m) | R headline (N) | R rig reaction (N) | std | steady | settled at (s) | trim (deg) | trim change (deg) | heave (mm) | R Savitsky (N) | trim Savitsky (deg) | pressure / viscous (N) | wetted (m2) | ITTC-57 (N) |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : t.resistance) {
     if (r.status != "finished") {
-      s += fmt::format("| {:.4g} | {:.3f} | {} | run {} | | | | | | | {:.4g} | {:.3g} | | | |\n", r.run.speed, r.froude_number,
+      s += fmt::format("| {:.4g} | {:.3f} | {} | run {} | | | | | | | | {:.4g} | {:.3g} | | | |\n", r.run.speed, r.froude_number,
                        num(r.run.dp), r.status.empty() ? "missing" : r.status, r.savitsky_resistance, r.savitsky_trim_deg);
       continue;
     }
-    s += fmt::format("| {:.4g} | {:.3f} | {} | {:.4g} | {:.3g} | {} | {} | {:.3f} | {:+.3f} | {:+.2f} | {:.4g} | {:.3g} | {:.4g} / {:.4g} | {:.4g} | {:.4g} |\n",
-                     r.run.speed, r.froude_number, num(r.run.dp), r.resistance.mean, r.resistance.std,
+    s += fmt::format("| {:.4g} | {:.3f} | {} | {:.4g} | {:.4g} | {:.3g} | {} | {} | {:.3f} | {:+.3f} | {:+.2f} | {:.4g} | {:.3g} | {:.4g} / {:.4g} | {:.4g} | {:.4g} |\n",
+                     r.run.speed, r.froude_number, num(r.run.dp), r.reported_resistance, r.resistance.mean, r.resistance.std,
                      r.steady ? "yes" : fmt::format("no ({:+.1f} %)", 100 * r.resistance.drift),
                      r.settled ? fmt::format("{:.2f}", r.settling_time_s)
                                : fmt::format("{:.2f}: NOT SETTLED before the window", r.settling_time_s),
@@ -299,7 +299,7 @@ std::string report_markdown(const TowConfig& c, const TowHullModel& hull, const 
        "lambda = (L_K + L_C) / 2b. Savitsky's L_K - L_C = b tan(beta) / (pi tan(tau)) and stagnation angle "
        "atan(pi tan(tau) / (2 tan(beta))) at the run's own trim; his lambda at his own trim. "
        "Maps: runs/<id>/hull_surface.csv, stagnation.csv, spray.csv, planing.csv.\n";
-  s += "\nR: the rig's horizontal reaction, drag positive. Trim: the hull's keel line to the calm water, bow up positive; "
+  s += "\nR headline: by the tow's resistance model (next section). R rig reaction: the rig's horizontal reaction, drag positive (std, steady: its window statistics). Trim: the hull's keel line to the calm water, bow up positive; "
        "trim change and heave (CoG, positive up) relative to the SPH hydrostatic test at the same dp (seed section 5.1). "
        "Steady: the mean resistance of the window's two halves differs by at most 2 %. Settled at: when 0.25 s block "
        "means of resistance, trim and heave came and stayed within 5 %, 0.2 deg and 0.2 dp of the window's second-half "
