@@ -139,10 +139,11 @@ ResistanceResult analyse_resistance(const TowConfig& c, const TowHullModel& hull
   const std::vector<double> drag = captive ? b.column("fx_N", bf) : minus(j.column("fx_N", jf), -1);
   const std::vector<double>& td = captive ? tb : j.column("time_s", jf);
   r.resistance = window_stats(td, drag, t0, t1);
+  // The start attitude: pitch is the rotation from it (bodies/hull.csv), trim the keel's to the calm water.
+  const HullPlacement start = place_hull(c, hull, tank, run);
   {
     // M about the towing point = M about the CoG + (r_cog - r_tp) x F, y component (the start's lever).
-    const HullPlacement pl = place_hull(c, hull, tank, run);
-    const double lx = pl.cog[0] - pl.towing_point[0], lz = pl.cog[2] - pl.towing_point[2];
+    const double lx = start.cog[0] - start.towing_point[0], lz = start.cog[2] - start.towing_point[2];
     const auto& fx = b.column("fx_N", bf);
     const auto& fz = b.column("fz_N", bf);
     const auto& my = b.column("my_Nm", bf);
@@ -152,25 +153,21 @@ ResistanceResult analyse_resistance(const TowConfig& c, const TowHullModel& hull
     r.pitch_moment_cog = window_stats(tb, my, t0, t1);
     r.pitch_moment_towing_point = window_stats(tb, mtp, t0, t1);
   }
-  // Pitch is the rotation from the start attitude (bodies/hull.csv), trim the keel's to the calm water.
-  const HullPlacement start = place_hull(c, hull, tank, run);
   r.start_trim_deg = start.trim / kDeg;
   r.start_attitude = start.attitude;
-  r.trim_deg = window_stats(tb, minus(b.column("pitch_deg", bf), 1, start.trim / kDeg), t0, t1);
+  const std::vector<double> trim = minus(b.column("pitch_deg", bf), 1, start.trim / kDeg);
+  r.trim_deg = window_stats(tb, trim, t0, t1);
   const double z_still = still ? still->cog_z : b.column("z_m", bf).front();
-  r.heave = window_stats(tb, minus(b.column("z_m", bf), 1, -z_still), t0, t1);
+  const std::vector<double> heave = minus(b.column("z_m", bf), 1, -z_still);
+  r.heave = window_stats(tb, heave, t0, t1);
   r.heave_m = r.heave.mean;
   r.trim_change_deg = r.trim_deg.mean - (still ? still->trim_deg.mean : hull.hydro.trim / kDeg);
   r.steady = is_steady(r.resistance);
-  {
-    const std::vector<double> trim = minus(b.column("pitch_deg", bf), 1, start.trim / kDeg);
-    const std::vector<double> heave = minus(b.column("z_m", bf), 1, -z_still);
-    r.settling_time_s = std::max({settling_time(td, drag, r.resistance.second_half_mean,
-                                                kSettleResistance * std::fabs(r.resistance.mean)),
-                                  settling_time(tb, trim, r.trim_deg.second_half_mean, kSettleTrimDeg),
-                                  settling_time(tb, heave, r.heave.second_half_mean, kSettleHeaveDp * run.dp)});
-    r.settled = r.settling_time_s <= c.time.average_from + 1e-9;
-  }
+  r.settling_time_s = std::max({settling_time(td, drag, r.resistance.second_half_mean,
+                                              kSettleResistance * std::fabs(r.resistance.mean)),
+                                settling_time(tb, trim, r.trim_deg.second_half_mean, kSettleTrimDeg),
+                                settling_time(tb, heave, r.heave.second_half_mean, kSettleHeaveDp * run.dp)});
+  r.settled = r.settling_time_s <= c.time.average_from + 1e-9;
   const auto& tl = l.column("time_s", lf);
   r.pressure = window_stats(tl, l.column("pressure_fx_N", lf), t0, t1);
   r.viscous = window_stats(tl, l.column("viscous_fx_N", lf), t0, t1);
