@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(build-essential cmake libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
-          libhdf5-dev libcgal-dev libdart-dev libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy
+          libhdf5-dev libcgal-dev libdart-dev libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy python3-scipy
           libthrust-dev libcub-dev libopenmpi-dev openmpi-bin) # Thrust: the device backend's OpenMP build (CUDA's own copy is used when present)
 
 missing=()

@@ -56,6 +56,10 @@ froude_test(test_floating_bodies validation test_floating_bodies.cpp)
 froude_test(test_symmetry_runs validation test_symmetry_runs.cpp)
 add_dependencies(test_floating_bodies froude)
 
+# The 2-D planing plate's reference (tools/planing_theory.py) against its closed-form limits.
+add_test(NAME planing_theory_limits COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/planing_theory.py --check)
+set_tests_properties(planing_theory_limits PROPERTIES LABELS unit)
+
 # Smoke run of the benchmark harness (issue 3): it must run and print its table; no timing check.
 add_test(NAME bench_smoke COMMAND froude bench ${PROJECT_SOURCE_DIR}/cases/bench/dambreak-2d-dsph.yaml --steps 5)
 set_tests_properties(bench_smoke PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "particle-steps/s")
