@@ -4,6 +4,7 @@
                                   [--froude 1] [--still] [--reference-speed U]
     froude run OUT_DIR/case.yaml -o OUT_DIR
     planing_plate.py analyse OUT_DIR [OUT_DIR ...] > results.csv
+    planing_plate.py table results.csv                   (the markdown table of docs/validation.md)
     planing_plate.py plot results.csv IMG_DIR [--profiles OUT_DIR ...]
 
 A flat plate held still at trim tau in a stream U = F sqrt(g l) (F = 1 by default) over deep water (half the plate's
@@ -268,6 +269,27 @@ def cmd_analyse(a):
         wr.writerow({k: (f"{v:.5g}" if isinstance(v, float) else v) for k, v in r.items()})
 
 
+def cmd_table(a):
+    """The markdown table of docs/validation.md "The 2-D planing plate" from results.csv."""
+    rows = list(csv.DictReader(open(a.results)))
+    rows.sort(key=lambda r: (float(r["speed_mps"]) == 0, float(r["froude"]), float(r["per_draft"]), r["boundary"], r["slip"]))
+    print("| trim | particles in the draft (dp mm) | U / sqrt(g l) (U m/s) | boundary | N / theory (+- the mean's standard error) | unsteadiness | centre of pressure / theory | wetted length / l | C_N on its wetted length / theory | stand-off (dp) | dropped particles | wall time |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    def v(r, k):
+        return float(r[k])
+    for r in rows:
+        still = v(r, "speed_mps") == 0
+        dash = "-"
+        cells = [f"{v(r,'trim_deg'):g}", "%g (%.2f)" % (v(r,'per_draft'), 1000*v(r,'dp_m')),
+                 "still water" if still else "%g (%.2f)" % (v(r,'froude'), v(r,'speed_mps')), MODELS[(r['boundary'], r['slip'])][0],
+                 dash if still else "%.2f +- %.2f" % (v(r,'force_ratio'), v(r,'force_ratio') * v(r,'force_mean_error')), dash if still else "%.0f %%" % (100*v(r,'force_unsteadiness')),
+                 dash if still else "%.2f" % (v(r,'cp_m')/v(r,'cp_theory_m')),
+                 dash if still else "%.2f" % (v(r,'wetted_length_m')/v(r,'wetted_length_theory_m')),
+                 dash if still else "%.2f" % v(r,'c_n_ratio_at_wetted_length'), "%.2f" % v(r,'standoff_dp'), r['excluded'],
+                 "%.0f s" % v(r,'wall_time_s')]
+        print("| " + " | ".join(cells) + " |")
+
+
 MODELS = {("dbc", ""): ("DBC", "tab:red", "o"), ("mdbc", "free_slip"): ("mDBC free slip", "tab:blue", "s"),
           ("mdbc", "no_slip"): ("mDBC no slip", "tab:green", "^")}
 
@@ -360,6 +382,9 @@ def main():
     an = sub.add_parser("analyse")
     an.add_argument("runs", nargs="+")
     an.set_defaults(func=cmd_analyse)
+    tb = sub.add_parser("table")
+    tb.add_argument("results")
+    tb.set_defaults(func=cmd_table)
     pl = sub.add_parser("plot")
     pl.add_argument("results")
     pl.add_argument("img")

@@ -2,7 +2,7 @@
 # The 2-D planing plate against the linear planing theory (docs/validation.md "The 2-D planing
 # plate"): DBC and mDBC at 2, 3 and 5 particles in the trailing edge's draft (10 deg), the stand-off
 # against the stream speed (2 particles, U / sqrt(g l) 0.8 to 1.25), still water at 2 and 3, 4 deg at 2 particles; the table
-# (RUNS_DIR/results.csv) and the plots.
+# (RUNS_DIR/results.csv, results.md) and the plots.
 #   tools/run_planing_plate.sh [RUNS_DIR]   (default runs/planing-plate; about 90 minutes on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,5 +20,6 @@ for F in 0.8 1.25; do for m in "dbc free_slip" "mdbc free_slip"; do one 10 2 $m 
 for n in 2 3; do for m in "dbc free_slip" "mdbc free_slip"; do one 10 $n $m 1 --still; done; done
 for m in "dbc free_slip" "mdbc free_slip"; do one 10 5 $m 1; one 4 2 $m 1; done
 $py tools/planing_plate.py analyse "$runs"/t*/ > "$runs/results.csv"
+$py tools/planing_plate.py table "$runs/results.csv" > "$runs/results.md"
 MPLBACKEND=Agg $py tools/planing_plate.py plot "$runs/results.csv" docs/img \
   --profiles "$runs"/t10-n[35]-{dbc,mdbc}-free_slip-F1
