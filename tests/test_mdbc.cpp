@@ -65,6 +65,22 @@ TEST(MdbcTerms, PressureCloneIsHydrostaticAndFloored) {
 // Along the normal the boundary moves with the wall in every mode. No slip: the tangential mean of
 // the ghost's and the boundary's velocity is the wall's. Free slip: the tangential velocity is the
 // ghost's.
+TEST(MdbcTerms, BodyPointAccelerationIsTheRigidMotions) {
+  // a + alpha x r + omega x (omega x r), r = (0.5, 0, 0) from the CoG: alpha = 3 about y gives
+  // (0, 0, -1.5), omega = 2 about y the centripetal -omega^2 r = (-2, 0, 0) (hand-worked, exact).
+  MdbcBodyFrame f;
+  f.cog[0] = 1.0;
+  f.accel[0] = 1.0; f.accel[2] = 2.0;
+  f.alpha[1] = 3.0;
+  f.omega[1] = 2.0;
+  const double p[3] = {1.5, 0.0, 0.0};
+  double a[3];
+  f.point_acceleration(p, a);
+  EXPECT_DOUBLE_EQ(a[0], -1.0);
+  EXPECT_DOUBLE_EQ(a[1], 0.0);
+  EXPECT_DOUBLE_EQ(a[2], 0.5);
+}
+
 TEST(MdbcTerms, SlipModesMirrorTheGhostVelocity) {
   const float vg[3] = {2.f, 0.5f, -0.3f}, vw[3] = {0.1f, 0.f, 0.2f}, n[3] = {0.f, 0.f, 1.f};
   float out[3];
@@ -226,7 +242,14 @@ TEST(Mdbc, FloatingBodyContinuesBitForBit) {
                                       "    density: 500\n",
                                       "box.yaml"));
   Simulation a(b.physics, b.particles, b.domain, {}, &b.bodies);
-  for (int k = 0; k < 40; ++k) a.step();
+  for (int k = 0; k < 39; ++k) a.step();
+  // The box is still falling into the water: its acceleration (in the pressure clone, and
+  // checkpointed with its state) is its velocity's change over the last step.
+  const double v0 = a.bodies()->state(0).v[2];
+  a.step();
+  const double az = a.bodies()->acceleration(0).linear[2];
+  EXPECT_NEAR(az, (a.bodies()->state(0).v[2] - v0) / a.last_dt(), 1e-9 * std::fabs(az));
+  EXPECT_GT(std::fabs(az), 0.1);
   Simulation c(b.physics, a.particles(), b.domain, a.clock(), a.verlet_history(), {}, &b.bodies,
                a.bodies()->saved_state());
   for (int k = 0; k < 40; ++k) {

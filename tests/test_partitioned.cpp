@@ -168,6 +168,48 @@ TEST(Partitioned, MirrorPlaneOnTheFirstSlab) {
                        100, true);
 }
 
+// mDBC (issue 23): every boundary particle's ghost node reads the fluid a few dp into the flow, so
+// the slabs' halo widens to cover it (halo_columns_for) and each rank sends the walls it set to
+// the ranks whose halo holds them. The same bit-for-bit comparison as above.
+TEST(Partitioned, MdbcFloatingBoxAcrossTheCuts) {
+  // The body's particles change owner as it moves; the cuts move half way; the body's
+  // accelerations (in the pressure clone) travel with its state.
+  expect_same_as_whole("cases/floating-box-2d.yaml", {"dp=0.025", "physics.boundary=mdbc"}, 300, true);
+}
+
+TEST(Partitioned, MdbcChannelWithOpenBoundariesAndAMovingFloor) {
+  const std::uint64_t migrants =
+      expect_same_as_whole("cases/channel-2d.yaml", {"dp=0.04", "physics.boundary=mdbc"}, 400);
+  if (g_comm->size() > 1) {
+    EXPECT_GT(migrants, 50u) << "the current carries particles across the cuts";
+  }
+}
+
+TEST(Partitioned, MdbcPeriodicPoiseuilleAcrossTheSeam) {
+  // Ghost nodes of the walls near the seam sample the fluid on the far side of the domain.
+  expect_same_as_whole("cases/poiseuille-2d.yaml",
+                       {"physics.boundary=mdbc", "physics.wall_slip=no_slip",
+                        "domain={min: [0, -0.0003], max: [0.002, 0.0013]}",
+                        "geometry=[{wall: {min: [0, 0], max: [0.002, 0.001], faces: [bottom, top], layers: 4}}, "
+                        "{fluid: {min: [0, 0], max: [0.002, 0.001]}}]"},
+                       100);
+}
+
+TEST(Partitioned, MdbcHaloIsWiderThanOneColumn) {
+  // The walls' three layers put the deepest ghost nodes 5 dp from their particles (the interface
+  // dp/2 outside the outermost layer), beyond one column of cells: DBC keeps its one column.
+  for (const char* model : {"dbc", "mdbc"}) {
+    const BuiltCase b = build_case(test::load_case("cases/floating-box-2d.yaml", {"dp=0.025",
+                                                   std::string("physics.boundary=") + model}));
+    parallel::PartitionedSimulation part(*g_comm, b.physics, b.particles, b.domain, &b.bodies, {});
+    if (std::string(model) == "dbc") {
+      EXPECT_EQ(part.slabs().halo, 1);
+    } else {
+      EXPECT_GE(part.slabs().halo, 2);
+    }
+  }
+}
+
 } // namespace
 } // namespace froude
 

@@ -1,5 +1,6 @@
 // The decomposition into slabs (issue 17): cuts that balance the load as whole columns allow, the
-// halo columns of each slab (across the periodic seam too), and the imbalance measure. Reference:
+// halo columns of each slab (across the periodic seam too; one column, or mDBC's wider halo), and
+// the imbalance measure. Reference:
 // hand-worked cuts of small load profiles (exact).
 #include <gtest/gtest.h>
 
@@ -56,6 +57,31 @@ TEST(Slabs, OneColumnSlabIsAHaloOfBothNeighboursOnce) {
   s.cut = {0, 2, 3}; // two slabs, periodic: column 2 borders slab 0 on both sides
   s.periodic = true;
   EXPECT_EQ(s.ghost_ranks(2), (std::vector<int>{0}));
+}
+
+TEST(Slabs, WiderHaloReachesTheSlabsSeveralColumnsAway) {
+  // mDBC's halo: two columns on each side of a slab.
+  Slabs s;
+  s.cut = {0, 4, 5, 9};
+  s.halo = 2;
+  EXPECT_EQ(s.ghost_ranks(3), (std::vector<int>{1, 2}));    // one column from slab 1, two from slab 2
+  EXPECT_EQ(s.ghost_ranks(2), (std::vector<int>{1}));       // two columns from slab 1
+  EXPECT_TRUE(s.ghost_ranks(1).empty());
+  EXPECT_EQ(s.ghost_ranks(4), (std::vector<int>{2, 0}));    // the one-column slab: both neighbours
+  EXPECT_EQ(s.ghost_ranks(6), (std::vector<int>{1}));       // two columns from slab 1's only one
+  s.periodic = true;
+  EXPECT_EQ(s.ghost_ranks(0), (std::vector<int>{2}));       // across the seam, two deep
+  EXPECT_EQ(s.ghost_ranks(1), (std::vector<int>{2}));
+  EXPECT_EQ(s.ghost_ranks(8), (std::vector<int>{0}));
+}
+
+TEST(Slabs, HaloForMdbcCoversTheGhostNodesSupport) {
+  // support 0.048, cells 0.05 wide: one column for DBC; with ghost nodes up to 0.07 from their
+  // particles mDBC needs ceil((0.07 + 0.048) / 0.05) = 3.
+  EXPECT_EQ(halo_columns_for(false, 0.07, 0.048, 0.05), 1);
+  EXPECT_EQ(halo_columns_for(true, 0.07, 0.048, 0.05), 3);
+  EXPECT_EQ(halo_columns_for(true, 0.0, 0.048, 0.05), 1);
+  EXPECT_EQ(halo_columns_for(true, 0.052, 0.048, 0.05), 2); // exactly two cells
 }
 
 TEST(Slabs, ImbalanceIsLargestOverMean) {

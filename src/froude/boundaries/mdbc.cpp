@@ -28,7 +28,22 @@ void into_domain(const CellGrid& g, double p[3], bool flip[3]) {
   }
 }
 
+void cross(const double a[3], const double b[3], double out[3]) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
 } // namespace
+
+void MdbcBodyFrame::point_acceleration(const double p[3], double out[3]) const {
+  const double r[3] = {p[0] - cog[0], p[1] - cog[1], p[2] - cog[2]};
+  double ar[3], wr[3], wwr[3];
+  cross(alpha, r, ar);
+  cross(omega, r, wr);
+  cross(omega, wr, wwr);
+  for (int a = 0; a < 3; ++a) out[a] = accel[a] + ar[a] + wwr[a];
+}
 
 double MdbcBoundaries::bytes() const {
   auto b = [](const auto& v) { return double(v.capacity() * sizeof(v[0])); };
@@ -104,8 +119,12 @@ MdbcCounts MdbcBoundaries::apply(cpu::Isa isa, const PhysicsParams& prm, Particl
     rho.first_order ? ++first : ++shep;
     const int body = s.has_bodies() ? int(s.body[i]) - 1 : -1;
     float g_minus_a[3] = {prm.gravity[0], prm.gravity[1], prm.gravity[2]};
-    if (body >= 0)
-      for (int a = 0; a < 3; ++a) g_minus_a[a] -= bodies[std::size_t(body)].accel[a];
+    if (body >= 0) {
+      const double p[3] = {s.x[i], three ? s.y[i] : 0.0, s.z[i]};
+      double acc[3];
+      bodies[std::size_t(body)].point_acceleration(p, acc);
+      for (int a = 0; a < 3; ++a) g_minus_a[a] -= float(acc[a]);
+    }
     const float sv[3] = {sx_[i], sy_[i], sz_[i]};
     const float rb_minus_rg[3] = {-2.f * sv[0], -2.f * sv[1], -2.f * sv[2]};
     s.rho[i] = sph::mdbc_boundary_density(eos, float(double(rho_ref) + rho.value), g_minus_a, rb_minus_rg);

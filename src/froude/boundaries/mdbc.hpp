@@ -26,13 +26,17 @@ constexpr double kMdbcDetThreshold = 1e-3;
 constexpr double kMdbcWetKernelSum = 0.1;
 
 // A floating body as mDBC sees it: the rotation from body axes (world axes at t = 0, in which the
-// body particles' normals are stored) to world axes, and the acceleration its particles share in
-// the pressure clone (the CoG's; rotation ignored). The Simulation passes zero for now: a floating
-// body's acceleration is not part of its checkpointed state, and taking it from the last step
-// would break the bit-for-bit resume.
+// body particles' normals are stored) to world axes, and its rigid motion for the acceleration of
+// each of its particles in the pressure clone, a + alpha x r + omega x (omega x r) with r from the
+// CoG (the Simulation passes the body's mean accelerations over the last step, checkpointed).
 struct MdbcBodyFrame {
   double R[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  float accel[3] = {0, 0, 0};
+  double cog[3] = {0, 0, 0};
+  double accel[3] = {0, 0, 0};   // of the CoG
+  double alpha[3] = {0, 0, 0};   // angular acceleration
+  double omega[3] = {0, 0, 0};   // angular velocity
+  // The acceleration of the body point at world position p.
+  void point_acceleration(const double p[3], double out[3]) const;
 };
 
 // Per boundary particle: the velocity the fluid's continuity and viscous terms see.

@@ -26,6 +26,13 @@ SimulationClock share_of(const SimulationClock& c, int rank) {
   return s;
 }
 
+// mDBC's ghost nodes lie up to twice the largest interface distance from their particles.
+int halo_of(Comm& comm, const PhysicsParams& prm, const ParticleStore& s, const CellGrid& grid) {
+  double reach = 0;
+  for (std::size_t i = 0; i < s.wall_dist.size(); ++i) reach = std::max(reach, 2.0 * std::fabs(double(s.wall_dist[i])));
+  return halo_columns_for(prm.boundary == BoundaryModel::mdbc, comm.max(reach), prm.support(), grid.cell[0]);
+}
+
 } // namespace
 
 PartitionedSimulation::PartitionedSimulation(Comm& comm, const PhysicsParams& prm, const ParticleStore& whole,
@@ -36,8 +43,9 @@ PartitionedSimulation::PartitionedSimulation(Comm& comm, const PhysicsParams& pr
   grid_ = grid_of(prm, domain);
   if (bodies) bodies_ = *bodies;
   set_zones(std::move(zones), prm);
-  const Slabs s = slabs ? *slabs
-                        : balance_slabs(column_loads(whole, grid_), comm.size(), grid_.periodic[0], keep_whole_);
+  halo_ = halo_of(comm, prm, whole, grid_);
+  const Slabs s = with_halo(
+      slabs ? *slabs : balance_slabs(column_loads(whole, grid_), comm.size(), grid_.periodic[0], keep_whole_));
   SimulationClock c = state.clock;
   if (c.steps == 0 && c.open_boundaries.next_id == 0) c.open_boundaries.next_id = whole.size();
   build(prm, cut_store(whole, state.history, s, grid_, comm.rank()), domain, c, state.body_state, s);
@@ -52,9 +60,10 @@ PartitionedSimulation PartitionedSimulation::from_parts(Comm& comm, const Physic
   p.grid_ = grid_of(prm, domain);
   if (bodies) p.bodies_ = *bodies;
   p.set_zones(std::move(zones), prm);
+  p.halo_ = halo_of(comm, prm, mine, p.grid_);
   std::vector<double> load = column_loads(mine, p.grid_);
   comm.sum(load);
-  const Slabs s = balance_slabs(load, comm.size(), p.grid_.periodic[0], p.keep_whole_);
+  const Slabs s = p.with_halo(balance_slabs(load, comm.size(), p.grid_.periodic[0], p.keep_whole_));
   p.build(prm, distribute(comm, mine, state.history, s, p.grid_), domain, state.clock, state.body_state, s);
   return p;
 }
@@ -73,11 +82,6 @@ void PartitionedSimulation::build(const PhysicsParams& prm, ParticleSet part, co
 // velocity smoothing) inside: its buffer (at most a support or `layers` dp deep), the ghost nodes
 // mirrored into the fluid and the fluid around them, and the line its level is measured on.
 void PartitionedSimulation::set_zones(std::vector<OpenBoundarySpec> zones, const PhysicsParams& prm) {
-  // Checked here, where every constructor passes before it cuts anything: a boundary particle's
-  // ghost node reads fluid up to several supports away, beyond a slab's one column of halo.
-  if (prm.boundary == BoundaryModel::mdbc)
-    throw std::invalid_argument("physics.boundary: mdbc runs on one rank only for now (its ghost nodes read "
-                                "fluid beyond a slab's halo)");
   zones_ = std::move(zones);
   keep_whole_.clear();
   for (const OpenBoundarySpec& z : zones_) {
@@ -128,7 +132,13 @@ void PartitionedSimulation::balance_if_due() {
   repartition(balance_slabs(load, comm_->size(), grid_.periodic[0], keep_whole_));
 }
 
-void PartitionedSimulation::repartition(const Slabs& slabs) {
+Slabs PartitionedSimulation::with_halo(Slabs s) const {
+  s.halo = std::max(s.halo, halo_);
+  return s;
+}
+
+void PartitionedSimulation::repartition(const Slabs& given) {
+  const Slabs slabs = with_halo(given);
   const SimulationClock clock = global_clock();
   const ParticleSet mine = owned();
   const PhysicsParams prm = sim_->params();

@@ -79,6 +79,7 @@ private:
   void build(const PhysicsParams& prm, ParticleSet part, const Domain& domain, const SimulationClock& clock,
              const std::vector<double>& body_state, const Slabs& slabs);
   void balance_if_due();
+  Slabs with_halo(Slabs s) const; // at least the halo this run needs
 
   Comm* comm_;
   BalancePolicy policy_;
@@ -86,6 +87,7 @@ private:
   BodySystemSpec bodies_; // the case's floating bodies (none: empty)
   std::vector<OpenBoundarySpec> zones_;
   std::vector<std::pair<int, int>> keep_whole_; // column ranges of the zones, never cut
+  int halo_ = 1; // halo columns the boundary model needs (halo_columns_for)
   void set_zones(std::vector<OpenBoundarySpec> zones, const PhysicsParams& prm);
   std::unique_ptr<SlabLink> link_;
   std::unique_ptr<Simulation> sim_;

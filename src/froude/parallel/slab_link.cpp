@@ -50,15 +50,42 @@ std::vector<std::vector<double>> SlabLink::all_gather(const std::vector<double>&
   return out;
 }
 
-void SlabLink::put_wall_densities(const ParticleStore& s, std::vector<Bytes>& out) const {
+void SlabLink::put_wall_densities(const ParticleStore& s, std::vector<Bytes>& out, const WallVelocities* v) const {
   for (std::size_t r = 0; r < out.size(); ++r)
-    for (std::uint32_t i : wall_send_[r]) { put(out[r], s.id[i]); put(out[r], s.rho[i]); }
+    for (std::uint32_t i : wall_send_[r]) {
+      put(out[r], s.id[i]);
+      put(out[r], s.rho[i]);
+      if (v)
+        for (const float* c : *v) put(out[r], c[i]);
+    }
 }
 
-void SlabLink::take_wall_densities(const Bytes& b, std::size_t& at, std::uint64_t count, ParticleStore& s) const {
+void SlabLink::take_wall_densities(const Bytes& b, std::size_t& at, std::uint64_t count, ParticleStore& s,
+                                   const WallVelocities* v) const {
   for (std::uint64_t k = 0; k < count; ++k) {
-    const auto id = get<std::uint32_t>(b, at);
-    s.rho[slot_of(wall_slot_, id)] = get<float>(b, at);
+    const std::uint32_t i = slot_of(wall_slot_, get<std::uint32_t>(b, at));
+    s.rho[i] = get<float>(b, at);
+    if (v)
+      for (float* c : *v) c[i] = get<float>(b, at);
+  }
+}
+
+void SlabLink::refresh_walls(ParticleStore& s, const WallVelocities& v) {
+  const std::size_t P = send_.size();
+  std::vector<Bytes> out(P);
+  std::vector<Bytes> walls(P);
+  put_wall_densities(s, walls, &v);
+  for (std::size_t r = 0; r < P; ++r) {
+    if (int(r) == me_ || wall_send_[r].empty()) continue;
+    put(out[r], std::uint64_t(wall_send_[r].size()));
+    out[r].insert(out[r].end(), walls[r].begin(), walls[r].end());
+  }
+  const std::vector<Bytes> in = comm_.exchange(out);
+  for (std::size_t r = 0; r < P; ++r) {
+    if (int(r) == me_ || in[r].empty()) continue;
+    std::size_t at = 0;
+    const auto nw = get<std::uint64_t>(in[r], at);
+    take_wall_densities(in[r], at, nw, s, &v);
   }
 }
 

@@ -31,6 +31,7 @@ public:
   void exchange(ParticleStore& s, std::vector<std::uint8_t>& flags, std::uint8_t handed_off,
                 const CarriedState& carried) override;
   void sorted(const ParticleStore& s) override;
+  void refresh_walls(ParticleStore& s, const WallVelocities& v) override;
   const std::vector<std::uint8_t>& ghost_columns() const override { return ghost_columns_; }
   std::vector<std::vector<double>> all_gather(const std::vector<double>& mine) override;
 
@@ -43,8 +44,11 @@ private:
   // The walls' send lists and ghost slots; with `mark`, first the ghost marks of every wall from
   // its cell column (floating bodies' particles change owner as their body moves).
   void index_walls(ParticleStore& s, bool mark);
-  void put_wall_densities(const ParticleStore& s, std::vector<Bytes>& out) const;
-  void take_wall_densities(const Bytes& b, std::size_t& at, std::uint64_t count, ParticleStore& s) const;
+  // The owned walls' densities (and with `v` their pair-term velocities) for the ranks whose halo
+  // holds them, and the ghost walls' from their owners.
+  void put_wall_densities(const ParticleStore& s, std::vector<Bytes>& out, const WallVelocities* v = nullptr) const;
+  void take_wall_densities(const Bytes& b, std::size_t& at, std::uint64_t count, ParticleStore& s,
+                           const WallVelocities* v = nullptr) const;
 
   Comm& comm_;
   Slabs slabs_;

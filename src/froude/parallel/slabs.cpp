@@ -16,16 +16,22 @@ int Slabs::owner(int column) const {
 std::vector<int> Slabs::ghost_ranks(int column) const {
   std::vector<int> out;
   const int n = columns(), me = owner(column);
-  for (int side : {-1, +1}) {
-    int c = column - side; // the column is a halo of the slab on its other side
-    if (c < 0 || c >= n) {
-      if (!periodic) continue;
-      c = (c + n) % n;
+  for (int d = 1; d <= halo; ++d)
+    for (int side : {-1, +1}) {
+      int c = column - side * d; // the column is a halo of the slab d columns on its other side
+      if (c < 0 || c >= n) {
+        if (!periodic) continue;
+        c = ((c % n) + n) % n;
+      }
+      const int r = owner(c);
+      if (r != me && std::find(out.begin(), out.end(), r) == out.end()) out.push_back(r);
     }
-    const int r = owner(c);
-    if (r != me && std::find(out.begin(), out.end(), r) == out.end()) out.push_back(r);
-  }
   return out;
+}
+
+int halo_columns_for(bool mdbc, double ghost_reach, double support, double cell_side) {
+  if (!mdbc) return 1;
+  return std::max(1, int(std::ceil((ghost_reach + support) / cell_side - 1e-9)));
 }
 
 std::vector<std::vector<int>> Slabs::ghost_table() const {

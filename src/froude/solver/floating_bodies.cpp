@@ -58,6 +58,7 @@ FloatingBodies::FloatingBodies(const BodySystemSpec& spec, int dim, const float 
   sys->build(dim, dynamic, joints, g);
   integrator_ = std::make_unique<bodies::BodyIntegrator>(std::move(sys), spec_.hold, spec_.ramp);
   fluid_.assign(spec_.bodies.size(), Wrench{});
+  accel_.assign(spec_.bodies.size(), Acceleration{});
   for (const SpringSpec& sp : spec_.springs) {
     std::array<double, 3> a{}, b{};
     for (int k = 0; k < 3; ++k) {
@@ -198,8 +199,25 @@ void FloatingBodies::move_particles(ParticleStore& s) const {
   }
 }
 
+void FloatingBodies::start_step() {
+  start_.resize(size());
+  for (std::size_t b = 0; b < size(); ++b) start_[b] = state(b);
+}
+
+void FloatingBodies::end_step(double dt) {
+  if (start_.size() != size() || !(dt > 0)) return;
+  for (std::size_t b = 0; b < size(); ++b) {
+    const BodyState now = state(b);
+    for (std::size_t a = 0; a < 3; ++a) {
+      accel_[b].linear[a] = (now.v[a] - start_[b].v[a]) / dt;
+      accel_[b].angular[a] = (now.w[a] - start_[b].w[a]) / dt;
+    }
+  }
+}
+
 void FloatingBodies::predictor(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az,
                                const CellRanges& walls) {
+  start_step();
   measure(s, ax, ay, az, walls);
   integrator_->predictor(t, dt, dynamic_wrenches());
   imposed_x0_ = imposed_x_;
@@ -214,14 +232,17 @@ void FloatingBodies::corrector(double t, double dt, ParticleStore& s, const floa
   imposed_x_ = imposed_x0_;
   advance_imposed(t, t + dt);
   move_particles(s);
+  end_step(dt);
 }
 
 void FloatingBodies::full_step(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az,
                                const CellRanges& walls) {
+  start_step();
   measure(s, ax, ay, az, walls);
   integrator_->full_step(t, dt, dynamic_wrenches());
   advance_imposed(t, t + dt);
   move_particles(s);
+  end_step(dt);
 }
 
 void FloatingBodies::advance_imposed(double t0, double t1) {
@@ -251,17 +272,30 @@ std::vector<double> FloatingBodies::saved_state() const {
   const std::vector<double> v = integrator_->system().velocities();
   out.insert(out.end(), v.begin(), v.end());
   for (const auto& x : imposed_x_) out.insert(out.end(), x.begin(), x.end());
+  for (const Acceleration& a : accel_) {
+    out.insert(out.end(), a.linear.begin(), a.linear.end());
+    out.insert(out.end(), a.angular.begin(), a.angular.end());
+  }
   return out;
 }
 
 void FloatingBodies::restore_state(const std::vector<double>& q, double time) {
   imposed_t_ = time;
   const std::size_t nd = integrator_->system().positions().size();
-  if (q.size() != 2 * nd + 3 * size()) throw std::invalid_argument("the checkpoint's body state does not match the case");
+  const std::size_t base = 2 * nd + 3 * size();
+  if (q.size() != base && q.size() != base + 6 * size())
+    throw std::invalid_argument("the checkpoint's body state does not match the case");
   integrator_->restore({q.begin(), q.begin() + long(nd)}, {q.begin() + long(nd), q.begin() + long(2 * nd)});
   for (std::size_t b = 0; b < size(); ++b)
     for (int a = 0; a < 3; ++a) imposed_x_[b][std::size_t(a)] = q[2 * nd + 3 * b + std::size_t(a)];
   imposed_x0_ = imposed_x_;
+  accel_.assign(size(), Acceleration{});
+  if (q.size() > base)
+    for (std::size_t b = 0; b < size(); ++b)
+      for (std::size_t a = 0; a < 3; ++a) {
+        accel_[b].linear[a] = q[base + 6 * b + a];
+        accel_[b].angular[a] = q[base + 6 * b + 3 + a];
+      }
 }
 
 } // namespace froude

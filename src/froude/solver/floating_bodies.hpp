@@ -116,11 +116,18 @@ public:
   void set_gather(CellLoadGather g) { gather_ = std::move(g); }
 
   bodies::BodyState state(std::size_t b) const;
+  // The body's mean acceleration over the last step, (v(t + dt) - v(t)) / dt, of its CoG and of
+  // its rotation (world axes; zero before the first step). Checkpointed with the state.
+  struct Acceleration {
+    std::array<double, 3> linear{0, 0, 0}, angular{0, 0, 0};
+  };
+  const Acceleration& acceleration(std::size_t b) const { return accel_[b]; }
   const bodies::Wrench& fluid_wrench(std::size_t b) const { return fluid_[b]; } // of the last force pass
   std::vector<bodies::Wrench> reactions() const; // per joint, of the last force pass
   float max_particle_speed(const ParticleStore& s) const;
 
-  // Checkpoint: the generalised coordinates and velocities, and the imposed bodies' positions.
+  // Checkpoint: the generalised coordinates and velocities, the imposed bodies' positions and the
+  // bodies' last accelerations (a state without them, an older checkpoint's, restores them as 0).
   std::vector<double> saved_state() const;
   void restore_state(const std::vector<double>& q, double time);
 
@@ -130,6 +137,8 @@ private:
   std::vector<bodies::Wrench> dynamic_wrenches() const;
   void add_spring_wrenches(std::vector<bodies::Wrench>& per_body) const;
   void advance_imposed(double t0, double t1); // imposed bodies from imposed_x_ at t0 to t1
+  void start_step();                          // the start-of-step velocities, for accel_
+  void end_step(double dt);                   // accel_ from them
 
   BodySystemSpec spec_;
   int dim_;
@@ -139,6 +148,8 @@ private:
   std::vector<std::array<double, 3>> imposed_x_, imposed_x0_; // CoG of imposed bodies (now, start of step)
   double imposed_t_ = 0;                                       // the time imposed_x_ belongs to
   std::vector<bodies::Wrench> fluid_;
+  std::vector<bodies::BodyState> start_;      // per body, at the start of the step
+  std::vector<Acceleration> accel_;
   // Springs' end points in their bodies' axes relative to the CoG (or world points), and rest lengths.
   std::vector<std::array<double, 3>> spring_a_, spring_b_;
   std::vector<double> spring_rest_;

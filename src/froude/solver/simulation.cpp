@@ -92,8 +92,8 @@ Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Doma
     throw std::invalid_argument("a partitioned run does not take the device backend yet");
   if (link_ && store_.ghost.size() != store_.size())
     throw std::invalid_argument("a sub-domain's store must mark its ghosts");
-  if (prm_.boundary == BoundaryModel::mdbc && (link_ || prm_.backend == BackendKind::device))
-    throw std::invalid_argument("modified dynamic boundaries (mDBC) run on the CPU backend of one rank only");
+  if (prm_.boundary == BoundaryModel::mdbc && prm_.backend == BackendKind::device)
+    throw std::invalid_argument("modified dynamic boundaries (mDBC) run on the CPU backend only");
   const bool fresh = clock_in.steps == 0 && clock_in.open_boundaries.next_id == 0;
   const SimulationClock clock = fresh ? fresh_clock(store_) : clock_in;
   if (store_.has_bodies() != (bodies != nullptr && !bodies->bodies.empty()))
@@ -403,12 +403,21 @@ void Simulation::correct_boundaries() {
   if (bodies_)
     for (std::size_t b = 0; b < bodies_->size(); ++b) {
       const bodies::BodyState st = bodies_->state(b);
+      const FloatingBodies::Acceleration& acc = bodies_->acceleration(b);
       MdbcBodyFrame f;
-      for (int r = 0; r < 3; ++r)
+      for (int r = 0; r < 3; ++r) {
         for (int c = 0; c < 3; ++c) f.R[r][c] = st.R[r][c];
+        f.cog[r] = st.x[r];
+        f.omega[r] = st.w[r];
+        f.accel[r] = acc.linear[std::size_t(r)];
+        f.alpha[r] = acc.angular[std::size_t(r)];
+      }
       frames.push_back(f);
     }
   mdbc_counts_ = mdbc_.apply(isa_, prm_, store_, grid_, fluid_cells_, frames, wall_v_);
+  // Each sub-domain set its own walls (its halo holds their ghost nodes' fluid); the walls of its
+  // halo come from their owners.
+  if (link_) link_->refresh_walls(store_, {wall_v_.vx.data(), wall_v_.vy.data(), wall_v_.vz.data()});
   phase_.forces += seconds_since(t0);
 }
 

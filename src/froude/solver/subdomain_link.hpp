@@ -3,6 +3,7 @@
 // Simulation without a link is the whole domain. Ghosts (ParticleStore::ghost) are copies of
 // particles another sub-domain owns that lie within reach of this one: neighbours here, never
 // integrated here (the owner's values overwrite them before every force pass).
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -17,6 +18,9 @@ struct CarriedState {
   std::vector<std::vector<double>*> doubles;
   std::vector<std::vector<float>*> floats;
 };
+
+// Per boundary particle, in wall order: the x, y, z components of a velocity (mDBC's pair-term one).
+using WallVelocities = std::array<float*, 3>;
 
 class SubdomainLink {
 public:
@@ -33,6 +37,9 @@ public:
   // (zeros for ghosts); refreshes the wall ghosts.
   virtual void exchange(ParticleStore& s, std::vector<std::uint8_t>& flags, std::uint8_t handed_off,
                         const CarriedState& carried) = 0;
+  // mDBC, once the owners have set their walls from the ghost nodes: wall ghosts take their
+  // owners' density and pair-term velocity `v`.
+  virtual void refresh_walls(ParticleStore& s, const WallVelocities& v) = 0;
   // After the re-sort: the link learns where the particles it exchanges now lie.
   virtual void sorted(const ParticleStore& s) = 0;
   // Per cell column along x: 1 where the cells hold only ghosts (the pair pass skips them as
