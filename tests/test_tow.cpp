@@ -204,6 +204,13 @@ TEST(TankLayout, WholeNumbersOfEveryDpAndTheHullAtItsWaterline) {
   const std::string roi = tank_case_text(parse_tow(kTow, "t.yaml", {"time.snapshot_region=hull"}), hull, tank, run, "hull.stl");
   EXPECT_NE(roi.find("output: {mirror: true, region: {min: ["), std::string::npos) << roi;
   EXPECT_EQ(half.find("region"), std::string::npos);
+  // The guard: spray torn in tension is dropped and counted by default; `stop` ends the run.
+  EXPECT_NE(half.find("guard: {density_outside_limits: exclude, dt_below_min: stop}"), std::string::npos);
+  const std::string stop = tank_case_text(parse_tow(kTow, "t.yaml", {"guard.density_outside_limits=stop"}), hull, tank,
+                                          run, "hull.stl");
+  EXPECT_NE(stop.find("guard: {density_outside_limits: stop, dt_below_min: stop}"), std::string::npos);
+  EXPECT_THROW(parse_tow(kTow, "t.yaml", {"guard.density_outside_limits=ignore"}), InputError);
+  EXPECT_THROW(parse_tow(kTow, "t.yaml", {"guard.splash=drop"}), InputError);
 }
 
 // The start attitude (time.start_attitude: savitsky, the default): the hull at Savitsky's running

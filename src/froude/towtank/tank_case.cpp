@@ -288,6 +288,8 @@ std::string tank_case_text(const TowConfig& c, const TowHullModel& hull, const T
   }
   if (!output.empty()) s += "output: {" + output + "}\n";
   s += fmt::format("physics: {}\n", physics_text(c, V));
+  s += fmt::format("guard: {{density_outside_limits: {}, dt_below_min: {}}}\n",
+                   c.guard.exclude_density_outliers ? "exclude" : "stop", c.guard.clamp_dt ? "clamp" : "stop");
   s += fmt::format("checkpoints: {{every: {:.10g}, every_wall_minutes: 10}}\n", c.time.checkpoint_every);
   const double floor_v = still || !c.tank.floor_moving ? 0.0 : V;
   s += "geometry:\n";

@@ -117,6 +117,7 @@ ResistanceResult analyse_resistance(const TowConfig& c, const TowHullModel& hull
   r.status = summary_text(summary, "status");
   r.particles = summary_number(summary, "particles");
   r.steps = summary_number(summary, "steps");
+  r.excluded = summary_number(summary, "excluded_particles");
   r.wall_time_s = summary_number(summary, "wall_time_s");
   r.particle_steps_per_s = summary_number(summary, "particle_steps_per_s");
   // Savitsky beside, whatever became of the run.

@@ -70,6 +70,7 @@ struct ResistanceResult {
   double reported_resistance = 0; // by the tow's resistance_model
   double pressure_plus_ittc57() const;
   double particles = 0, steps = 0, wall_time_s = 0, particle_steps_per_s = 0;
+  double excluded = 0; // fluid particles the guard dropped (density outside its limits, lost)
 };
 
 // A number or string field of a flat summary.json (NaN / "" when absent).

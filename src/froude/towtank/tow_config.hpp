@@ -79,6 +79,16 @@ struct TowTime {
   double checkpoint_every = 0.5;                   // simulated seconds between checkpoints
 };
 
+// The instability guard of every run (the case's `guard`, docs/case-format.md). A towing tank
+// throws spray: a droplet torn off the hull in tension (mDBC's suction at a ventilating transom or
+// chine: the Fridsma hull at 5.99 m/s, dp 0.019 m, stopped at 0.76 s on one particle at 17 m/s and
+// 689 kg/m3) is dropped and counted (excluded_particles in results.csv), as DualSPHysics does,
+// rather than end the run; `stop` keeps the case's default.
+struct TowGuard {
+  bool exclude_density_outliers = true;
+  bool clamp_dt = false;
+};
+
 // What the tow reports as its resistance: the rig's reaction (the SPH total, pressure and the
 // particles' viscous force) or the SPH pressure resistance plus ITTC-57 friction on the wetted footprint.
 enum class ResistanceModel { sph, pressure_plus_ittc57 };
@@ -96,6 +106,7 @@ struct TowConfig {
   TowTank tank;
   TowTime time;
   YAML::Node physics;                  // overrides of the generated cases' physics keys (a map)
+  TowGuard guard;
   // The pressure resistance plus ITTC-57 on the footprint came within 9-34 % of Savitsky's on the
   // Fridsma hull at dp 0.04 m, the rig's reaction 19-83 % below (docs/validation.md): the default.
   ResistanceModel resistance_model = ResistanceModel::pressure_plus_ittc57;

@@ -176,6 +176,14 @@ TowTime read_time(YamlFields& f) {
   return t;
 }
 
+TowGuard read_guard(YamlFields& f) {
+  TowGuard g;
+  g.exclude_density_outliers = f.choice("density_outside_limits", "exclude", {"stop", "exclude"}) == "exclude";
+  g.clamp_dt = f.choice("dt_below_min", "stop", {"stop", "clamp"}) == "clamp";
+  f.reject_unknown();
+  return g;
+}
+
 TowConfig parse_root(const YAML::Node& root, const std::string& file) {
   TowConfig c;
   c.file = file;
@@ -199,6 +207,10 @@ TowConfig parse_root(const YAML::Node& root, const std::string& file) {
   if (f.has("time")) {
     YamlFields t(f.child("time"), "time", file);
     c.time = read_time(t);
+  }
+  if (f.has("guard")) {
+    YamlFields g(f.child("guard"), "guard", file);
+    c.guard = read_guard(g);
   }
   if (f.has("physics")) {
     c.physics = f.child("physics");

@@ -110,7 +110,7 @@ std::string results_csv(const TowResults& t) {
                   "savitsky_keel_wetted_length_m,savitsky_chine_wetted_length_m,savitsky_lambda,savitsky_lk_minus_lc_m,"
                   "savitsky_stagnation_angle_deg,surface_pressure_resistance_N,pressure_lift_N,surface_pressure_lift_N,"
                   "friction_length_m,resistance_model,settling_time_s,settled,start_trim_deg,viscous_lift_N,mode,lift_N,"
-                  "pitch_moment_cog_Nm,pitch_moment_towing_point_Nm,equilibrium_runs,equilibrium_converged\n";
+                  "pitch_moment_cog_Nm,pitch_moment_towing_point_Nm,equilibrium_runs,equilibrium_converged,excluded_particles\n";
   for (const auto& r : t.resistance) {
     const SurfaceResult& f = r.surface;
     const double nan = std::nan("");
@@ -130,9 +130,9 @@ std::string results_csv(const TowResults& t) {
                      num(r.surface_lift.mean), num(r.friction_length), resistance_model_name(r.model),
                      num(r.settling_time_s), r.settled ? "true" : "false", num(r.start_trim_deg), num(r.viscous_lift.mean));
     s.pop_back(); // the row's newline: the fluid wrench follows
-    s += fmt::format(",{},{},{},{},{},{}\n", hull_mode_name(r.mode), num(r.lift.mean), num(r.pitch_moment_cog.mean),
+    s += fmt::format(",{},{},{},{},{},{},{}\n", hull_mode_name(r.mode), num(r.lift.mean), num(r.pitch_moment_cog.mean),
                      num(r.pitch_moment_towing_point.mean), r.equilibrium_runs,
-                     r.equilibrium_converged ? "true" : "false");
+                     r.equilibrium_converged ? "true" : "false", num(r.excluded));
   }
   return s;
 }
@@ -192,7 +192,7 @@ std::string results_json(const TowConfig& c, const TowHullModel& hull, const Tan
                      "\"heave_m\": {}, \"heave_std_m\": {}, \"heave_period_s\": {}, \"steady\": {}, "
                      "\"pressure_resistance_N\": {}, \"viscous_resistance_N\": {}, \"wetted_area_m2\": {}, "
                      "\"ittc57_friction_N\": {}, \"reynolds\": {}, \"savitsky_resistance_N\": {}, \"savitsky_spray_N\": {}, "
-                     "\"savitsky_trim_deg\": {}, \"savitsky_warning\": {}, \"particles\": {}, \"steps\": {}, "
+                     "\"savitsky_trim_deg\": {}, \"savitsky_warning\": {}, \"particles\": {}, \"steps\": {}, \"excluded_particles\": {}, "
                      "\"wall_time_s\": {}, \"particle_steps_per_s\": {}}}",
                      i ? "," : "", quote(r.run.id), quote(r.status), jnum(r.run.speed), jnum(r.froude_number),
                      jnum(r.run.dp), jnum(r.resistance.mean), jnum(r.resistance.std), jnum(r.resistance.drift),
@@ -201,7 +201,7 @@ std::string results_json(const TowConfig& c, const TowHullModel& hull, const Tan
                      r.steady ? "true" : "false", jnum(r.pressure.mean), jnum(r.viscous.mean), jnum(r.wetted_area.mean),
                      jnum(r.ittc57_friction), jnum(r.reynolds), jnum(r.savitsky_resistance), jnum(r.savitsky_spray),
                      jnum(r.savitsky_trim_deg), quote(r.savitsky_warning), jnum(r.particles), jnum(r.steps),
-                     jnum(r.wall_time_s), jnum(r.particle_steps_per_s));
+                     jnum(r.excluded), jnum(r.wall_time_s), jnum(r.particle_steps_per_s));
     const SurfaceResult& f = r.surface;
     if (f.available) {
       s.pop_back(); // the run's closing brace: the planing numbers go inside
@@ -277,6 +277,10 @@ std::string report_markdown(const TowConfig& c, const TowHullModel& hull, const 
                      r.trim_change_deg, 1000 * r.heave_m, r.savitsky_resistance, r.savitsky_trim_deg, r.pressure.mean,
                      r.viscous.mean, r.wetted_area.mean, r.ittc57_friction);
   }
+  for (const auto& r : t.resistance)
+    if (r.excluded > 0)
+      s += fmt::format("\nRun {}: {} fluid particles dropped by the guard (density outside its limits: spray torn in "
+                       "tension; guard.density_outside_limits).\n", r.run.id, num(r.excluded));
   s += friction_section(t);
   s += captive_section(c, hull, t);
   s += "\n## Wetted surface and spray (from the snapshots of the averaging window)\n\n"
