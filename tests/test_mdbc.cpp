@@ -136,8 +136,10 @@ TEST(MdbcGenerator, BoxWallsCarryInterfaceVectors) {
 // its own position, within 0.2 % of the bottom pressure (the corrected interpolation is exact for
 // the linear field; the rest is the Tait law's curvature and float round-off). The fluid at rest
 // in x at 0.5 m/s: no slip mirrors it to -0.5 m/s, free slip keeps it.
+// The gradient clone (physics.mdbc_clone: gradient) extrapolates the measured density gradient,
+// which the hydrostatic field also satisfies: the same tolerance.
 TEST(Mdbc, HydrostaticTankGivesHydrostaticBoundaries) {
-  for (const std::string slip : {"no_slip", "free_slip"}) {
+  for (const std::string slip : {"no_slip", "free_slip", "free_slip, mdbc_clone: gradient"}) {
     BuiltCase b = build_case(parse_case(tank_text(", wall_slip: " + slip), "tank.yaml"));
     ParticleStore s = b.particles;
     for (std::size_t i = s.fluid_begin(); i < s.size(); ++i) s.vx[i] = 0.5f;
@@ -196,6 +198,8 @@ TEST(Mdbc, BadInputIsRefused) {
   const std::string base = "dp: 0.02\ngeometry:\n  - fluid: {min: [0, 0], max: [0.4, 0.3]}\n";
   EXPECT_THROW(parse_case("physics: {wall_slip: free_slip}\n" + base, "a.yaml"), InputError);
   EXPECT_THROW(parse_case("physics: {boundary: mdb}\n" + base, "a.yaml"), InputError);
+  EXPECT_THROW(parse_case("physics: {mdbc_clone: gradient}\n" + base, "a.yaml"), InputError);
+  EXPECT_THROW(parse_case("physics: {boundary: mdbc, mdbc_clone: linear}\n" + base, "a.yaml"), InputError);
   EXPECT_THROW(parse_case("backend: device\nphysics: {boundary: mdbc}\n" + base, "a.yaml"), InputError);
   try {
     parse_case("physics: {boundary: mdbc, wall_slip: sideways}\n" + base, "a.yaml");

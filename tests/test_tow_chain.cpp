@@ -7,6 +7,7 @@
 #include <csignal>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -114,6 +115,22 @@ TEST(TowChain, TinyTowRunsReportsAndResumes) {
   EXPECT_EQ(read_file((killed / "runs/V2.0000-dp0.04/loads/hull.csv").string()),
             read_file((out / "runs/V2.0000-dp0.04/loads/hull.csv").string()));
   fs::remove_all(killed);
+  // The same outputs with the hull's CoG put below the tank floor (z < 0) in one row of its series:
+  // re-read, the run is marked diverged (status and a line in the report), not reported as a result.
+  {
+    const fs::path hf = out / "runs/V2.0000-dp0.04/bodies/hull.csv";
+    std::string body = read_file(hf.string());
+    const std::size_t last = body.rfind('\n', body.size() - 2) + 1; // the last row
+    std::size_t a = last;
+    for (int k = 0; k < 3; ++k) a = body.find(',', a) + 1;              // time_s, x_m, y_m, then z_m
+    const std::size_t b = body.find(',', a);
+    body.replace(a, b - a, "-0.01");
+    { std::ofstream(hf) << body; }
+    const auto dived = run_process(tow_args(out));
+    ASSERT_EQ(dived.exit_code, 0) << dived.err;
+    EXPECT_EQ(first_row(read_file((out / "results.csv").string()))["status"], "diverged");
+    EXPECT_NE(read_file((out / "report.md").string()).find("DIVERGED"), std::string::npos);
+  }
   fs::remove_all(out);
 }
 

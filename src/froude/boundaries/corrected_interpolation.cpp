@@ -113,6 +113,8 @@ CorrectedValue corrected_density(const sph::KernelMoments& m, int dim, double de
   const double det = int(m.count) > dim ? solve<4>(a, b, n) : 0.0;
   out.first_order = std::fabs(det) >= det_threshold;
   out.value = out.first_order ? b[0][0] : double(m.rho_w) / double(m.w);
+  if (out.first_order)
+    for (int p = 0; p < dim; ++p) out.gradient[axes[p]] = b[0][1 + p];
   return out;
 }
 

@@ -40,6 +40,7 @@ GhostSample corrected_interpolation(const ParticleStore& s, const CellGrid& grid
 // its departure from rho0): the same solve, Shepard's value where |det| < det_threshold.
 struct CorrectedValue {
   double value = 0;
+  double gradient[3] = {0, 0, 0}; // world axes; zero when not first order
   bool first_order = false;
 };
 CorrectedValue corrected_density(const sph::KernelMoments& m, int dim, double det_threshold);

@@ -127,7 +127,13 @@ MdbcCounts MdbcBoundaries::apply(cpu::Isa isa, const PhysicsParams& prm, Particl
     }
     const float sv[3] = {sx_[i], sy_[i], sz_[i]};
     const float rb_minus_rg[3] = {-2.f * sv[0], -2.f * sv[1], -2.f * sv[2]};
-    s.rho[i] = sph::mdbc_boundary_density(eos, float(double(rho_ref) + rho.value), g_minus_a, rb_minus_rg);
+    if (prm.mdbc_clone == MdbcClone::gradient && rho.first_order) {
+      double rb = double(rho_ref) + rho.value;
+      for (int a = 0; a < 3; ++a) rb += rho.gradient[a] * double(rb_minus_rg[a]);
+      s.rho[i] = sph::mdbc_floored_density(eos, float(rb));
+    } else {
+      s.rho[i] = sph::mdbc_boundary_density(eos, float(double(rho_ref) + rho.value), g_minus_a, rb_minus_rg);
+    }
     float vg[3];
     for (int a = 0; a < 3; ++a) vg[a] = m->v_w[a] / m->w * ((flip_[i] >> a) & 1 ? -1.f : 1.f);
     if (!three) vg[1] = 0.f;

@@ -101,6 +101,7 @@ struct CaseConfig {
   double wall_viscosity_factor = 1.0;
   BoundaryModel boundary = BoundaryModel::dbc; // physics.boundary: dbc | mdbc
   WallSlip wall_slip = WallSlip::free_slip;    // physics.wall_slip (mDBC): free_slip | no_slip | own
+  MdbcClone mdbc_clone = MdbcClone::hydrostatic; // physics.mdbc_clone (mDBC): hydrostatic | gradient
   bool morris_no_slip = true;    // physics.wall_no_slip: morris | dbc
   bool wall_viscosity_normal_only = false; // physics.wall_viscosity: full | normal
   DiffusionType diffusion = DiffusionType::fourtakas;

@@ -206,6 +206,9 @@ void read_physics(CaseConfig& c, const YAML::Node& node) {
   if (f.has("wall_slip") && c.boundary != BoundaryModel::mdbc) f.fail("wall_slip", "no wall_slip without boundary: mdbc");
   const std::string slip = f.choice("wall_slip", "free_slip", {"free_slip", "no_slip", "own"});
   c.wall_slip = slip == "no_slip" ? WallSlip::no_slip : slip == "free_slip" ? WallSlip::free_slip : WallSlip::own;
+  if (f.has("mdbc_clone") && c.boundary != BoundaryModel::mdbc) f.fail("mdbc_clone", "no mdbc_clone without boundary: mdbc");
+  c.mdbc_clone = f.choice("mdbc_clone", "hydrostatic", {"hydrostatic", "gradient"}) == "gradient" ? MdbcClone::gradient
+                                                                                                  : MdbcClone::hydrostatic;
   c.morris_no_slip = f.choice("wall_no_slip", "morris", {"morris", "dbc"}) == "morris";
   c.wall_viscosity_normal_only = f.choice("wall_viscosity", "full", {"full", "normal"}) == "normal";
   const std::string ddt = f.choice("density_diffusion", "fourtakas", {"fourtakas", "molteni-colagrossi", "none"});

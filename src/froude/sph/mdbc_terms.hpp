@@ -44,6 +44,12 @@ FROUDE_HD float mdbc_boundary_density(const TaitEos& e, float rho_g, const float
   return float(e.density(double(p)));
 }
 
+// A boundary density extrapolated some other way (the gradient clone), with the same floor.
+FROUDE_HD float mdbc_floored_density(const TaitEos& e, float rho_b) {
+  const float floor = mdbc_pressure_floor(e);
+  return e.pressure(rho_b) > floor ? rho_b : float(e.density(double(floor)));
+}
+
 // The boundary velocity the fluid's continuity and viscous terms see (v_g: the fluid's velocity at
 // the ghost, v_w: the wall's own, n: unit normal into the fluid). Along the normal it is always the
 // wall's own: mirroring the normal part too (2 v_w - v_g) doubles the normal relative velocity in

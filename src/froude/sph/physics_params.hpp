@@ -19,6 +19,11 @@ enum class BoundaryModel { dbc, mdbc };
 // (as DBC), no-slip (2 v_wall - v_ghost) or free slip (the ghost's tangential part, the normal part
 // mirrored).
 enum class WallSlip { own, no_slip, free_slip };
+// How mDBC carries the ghost node's value to its boundary particle: the pressure along the
+// hydrostatic (and body-acceleration) balance (DualSPHysics 5.4), or the density along its
+// first-order corrected gradient at the ghost (English et al. 2022; the hydrostatic carry where the
+// ghost has no gradient, Shepard's fallback).
+enum class MdbcClone { hydrostatic, gradient };
 
 struct PhysicsParams {
   int dim = 2;
@@ -36,6 +41,7 @@ struct PhysicsParams {
   float wall_viscosity_factor = 1.f; // scales viscous terms between fluid and walls
   BoundaryModel boundary = BoundaryModel::dbc;
   WallSlip wall_slip = WallSlip::free_slip; // mDBC only
+  MdbcClone mdbc_clone = MdbcClone::hydrostatic; // mDBC only
   float eta2 = 0.f;               // 0.01 h^2
   // Laminar viscosity against walls: extrapolate the wall velocity behind the surface (Morris,
   // Fox and Zhu 1997) instead of using the wall particle's own velocity (plain DBC).

@@ -162,6 +162,15 @@ ResistanceResult analyse_resistance(const TowConfig& c, const TowHullModel& hull
   const std::vector<double> heave = minus(b.column("z_m", bf), 1, -z_still);
   r.heave = window_stats(tb, heave, t0, t1);
   r.heave_m = r.heave.mean;
+  // A hull whose CoG went below the tank floor (z = 0) has no resistance to report (under mDBC at
+  // 5.99 m/s, dp 0.019 m, the Fridsma hull pitched bow down from its release and fell through the
+  // floor at 2.7 s): the run is marked diverged, its numbers kept for the record.
+  const auto& zc = b.column("z_m", bf);
+  for (std::size_t i = 0; i < zc.size() && r.status == "finished"; ++i)
+    if (zc[i] < 0.0) {
+      r.status = "diverged";
+      r.diverged_at_s = tb[i];
+    }
   r.trim_change_deg = r.trim_deg.mean - (still ? still->trim_deg.mean : hull.hydro.trim / kDeg);
   r.steady = is_steady(r.resistance);
   r.settling_time_s = std::max({settling_time(td, drag, r.resistance.second_half_mean,

@@ -71,6 +71,7 @@ struct ResistanceResult {
   double pressure_plus_ittc57() const;
   double particles = 0, steps = 0, wall_time_s = 0, particle_steps_per_s = 0;
   double excluded = 0; // fluid particles the guard dropped (density outside its limits, lost)
+  double diverged_at_s = 0; // status "diverged": when the hull's CoG went below the tank floor
 };
 
 // A number or string field of a flat summary.json (NaN / "" when absent).

@@ -278,6 +278,10 @@ std::string report_markdown(const TowConfig& c, const TowHullModel& hull, const 
                      r.viscous.mean, r.wetted_area.mean, r.ittc57_friction);
   }
   for (const auto& r : t.resistance)
+    if (r.status == "diverged")
+      s += fmt::format("\nRun {}: DIVERGED, the hull's CoG went below the tank floor at t = {:.3g} s (its numbers in "
+                       "results.csv are kept for the record, not results).\n", r.run.id, r.diverged_at_s);
+  for (const auto& r : t.resistance)
     if (r.excluded > 0)
       s += fmt::format("\nRun {}: {} fluid particles dropped by the guard (density outside its limits: spray torn in "
                        "tension; guard.density_outside_limits).\n", r.run.id, num(r.excluded));
