@@ -210,6 +210,13 @@ TEST(TankLayout, WholeNumbersOfEveryDpAndTheHullAtItsWaterline) {
                                           run, "hull.stl");
   EXPECT_NE(stop.find("guard: {density_outside_limits: stop, dt_below_min: stop}"), std::string::npos);
   EXPECT_THROW(parse_tow(kTow, "t.yaml", {"guard.density_outside_limits=ignore"}), InputError);
+  // Under mDBC the tow's clone is the gradient one unless the tow file says otherwise; none under DBC.
+  EXPECT_EQ(half.find("mdbc_clone"), std::string::npos);
+  const std::string mdbc = tank_case_text(parse_tow(kTow, "t.yaml", {"physics.boundary=mdbc"}), hull, tank, run, "hull.stl");
+  EXPECT_NE(mdbc.find("mdbc_clone: gradient"), std::string::npos) << mdbc;
+  const std::string hydro = tank_case_text(parse_tow(kTow, "t.yaml", {"physics.boundary=mdbc", "physics.mdbc_clone=hydrostatic"}),
+                                           hull, tank, run, "hull.stl");
+  EXPECT_NE(hydro.find("mdbc_clone: hydrostatic"), std::string::npos) << hydro;
   EXPECT_THROW(parse_tow(kTow, "t.yaml", {"guard.splash=drop"}), InputError);
 }
 

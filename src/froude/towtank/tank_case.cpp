@@ -55,6 +55,13 @@ std::string physics_text(const TowConfig& c, double speed) {
       if (k == "coefh") p.remove("h_over_dp");
       p[k] = kv.second;
     }
+  // Under mDBC the tow clones the ghost's density along its measured gradient: on the Fridsma hull
+  // at 4.49 m/s, dp 0.019 m, the hydrostatic clone's particles carried 66 N of lift where the
+  // fluid's pressure at the surface said 90 N, and the hull trimmed 1.26 deg under Savitsky's; the
+  // gradient clone brought the two within 16 % and the trim to 0.90 deg under (docs/validation.md).
+  const YAML::Node& given = p; // reads that add no keys
+  if (given["boundary"] && given["boundary"].as<std::string>() == "mdbc" && !given["mdbc_clone"])
+    p["mdbc_clone"] = "gradient";
   YAML::Emitter e;
   e.SetDoublePrecision(10);
   e << YAML::Flow << p;
