@@ -28,6 +28,8 @@ add_library(froude_core
   froude/run/run_report.cpp
   froude/run/run_output.cpp
   froude/run/checkpoint.cpp
+  froude/run/continued_flow.cpp
+  froude/run/continued_start.cpp
   froude/run/partitioned_checkpoint.cpp
   froude/run/across_ranks.cpp
   froude/setup/yaml_fields.cpp

@@ -24,6 +24,7 @@ endfunction()
 
 froude_test(test_kernels unit test_kernels.cpp)
 froude_test(test_mdbc unit test_mdbc.cpp)
+froude_test(test_continued_flow unit test_continued_flow.cpp)
 froude_test(test_footprint unit test_footprint.cpp)
 froude_test(test_eos_and_pairs unit test_eos_and_pairs.cpp)
 froude_test(test_interaction_paths unit test_interaction_paths.cpp)

@@ -341,3 +341,37 @@ TEST(MeshObstacle, BrokenMeshInACaseNamesKeyAndCheck) {
   EXPECT_EQ(message("  - obstacle: {mesh: box.stl, fill: solid}\n"), "");
   fs::remove_all(dir);
 }
+
+// Any point's inside test (MeshSolid::contains, for fluid carried over from another run): agrees
+// with the lattice columns' test at every site near a sphere, and with the exact sphere for random
+// points off the polyhedron's skin (its faces lie within 1e-3 m of the sphere of radius 0.3 m).
+TEST(MeshSolid, ContainsAnyPoint) {
+  const TriangleMesh s = sphere_mesh({0.01, -0.02, 0.03}, 0.3, 4);
+  const ParticleLattice L = lattice(0.02);
+  const MeshSolid solid(s, L, 3 * L.dp);
+  std::size_t sites = 0, in = 0;
+  for (long k = solid.index_lo()[2]; k <= solid.index_hi()[2]; ++k)
+    for (long j = solid.index_lo()[1]; j <= solid.index_hi()[1]; ++j)
+      for (long i = solid.index_lo()[0]; i <= solid.index_hi()[0]; ++i) {
+        const double p[3] = {L.coord(0, i), L.coord(1, j), L.coord(2, k)};
+        ASSERT_EQ(solid.contains(p), solid.inside(i, j, p[2])) << p[0] << " " << p[1] << " " << p[2];
+        ++sites;
+        in += solid.inside(i, j, p[2]) ? 1 : 0;
+      }
+  EXPECT_GT(sites, 30000u);
+  EXPECT_GT(in, 10000u);
+  std::uint64_t seed = 12345;
+  auto uniform = [&](double lo, double hi) {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * double(seed >> 11) / double(1ULL << 53);
+  };
+  int checked = 0;
+  for (int n = 0; n < 20000; ++n) {
+    const double p[3] = {uniform(-0.5, 0.5), uniform(-0.5, 0.5), uniform(-0.5, 0.5)};
+    const double r = std::sqrt(std::pow(p[0] - 0.01, 2) + std::pow(p[1] + 0.02, 2) + std::pow(p[2] - 0.03, 2));
+    if (std::fabs(r - 0.3) < 2e-3) continue;
+    ASSERT_EQ(solid.contains(p), r < 0.3) << p[0] << " " << p[1] << " " << p[2];
+    ++checked;
+  }
+  EXPECT_GT(checked, 19000);
+}

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -100,12 +101,17 @@ TEST(PartitionedCli, CheckpointOnTwoRanksResumesOnThree) {
   EXPECT_TRUE(parts) << "no checkpoint parts";
   r = run_process(froude_run(3, split, 0.02, true));
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  // It did resume (a run that found no checkpoint would start again from t = 0 and end the same).
+  const std::string log = read_file(split + "/run.log");
+  EXPECT_NE(log.find("resumed from"), std::string::npos) << log;
+  EXPECT_EQ(log.find("skipping checkpoint"), std::string::npos) << log;
   for (const char* g : {"h_x0496", "h_x2638", "P1"})
     EXPECT_EQ(read_file(one + "/gauges/" + g + ".csv"), read_file(split + "/gauges/" + g + ".csv")) << "gauge " << g;
   EXPECT_EQ(last_snapshot(one), last_snapshot(split));
   // And back on one rank: the three parts merge.
   r = run_process(froude_run(0, split, 0.025, true));
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(split + "/run.log").find("skipping checkpoint"), std::string::npos);
   fs::remove_all(dir);
 }
 
@@ -146,6 +152,47 @@ TEST(PartitionedCli, FloatingBoxOnThreeRanksMovesAsOnOne) {
     for (std::size_t k = 0; k < l1[i].size(); ++k)
       EXPECT_NEAR(l1[i][k], l3[i][k], 1e-9 * (1 + std::fabs(l1[i][k]))) << "row " << i << " column " << k;
   }
+  fs::remove_all(dir);
+}
+
+// A run continuing another's flow with its held box moved one dp down (continue_from, what an
+// equilibrium search's later runs do): on three ranks from the one-rank run's checkpoint (every
+// rank reads it whole) and from a two-rank run's (each rank takes its share of the parts, the
+// box joins on rank 0), the box's loads and the gauge are those of the one-rank run, byte for byte.
+TEST(PartitionedCli, ContinuedFlowOnThreeRanksAsOnOne) {
+  const std::string dir = work_dir();
+  auto box_case = [](double bottom, double end, const std::string& from) {
+    return "name: held-box\ndimensions: 2\ndp: 0.02\nend_time: " + std::to_string(end) +
+           "\noutput_interval: 0\nphysics: {coefsound: 20, boundary: mdbc, hydrostatic_walls: true}\n"
+           "geometry:\n  - wall: {min: [0, 0], max: [2.0, 1.0], faces: [left, right, bottom], layers: 3}\n"
+           "  - fluid: {min: [0, 0], max: [2.0, 0.6]}\n"
+           "bodies:\n  - name: box\n    box: {min: [0.8, " + std::to_string(bottom) + "], max: [1.2, " +
+           std::to_string(bottom + 0.2) + "]}\n    density: 500\nfloating: {hold: 100, output_interval: 0.002}\n"
+           "gauges:\n  - {name: level_left, type: level, position: [0.4], interval: 0.002}\n" +
+           (from.empty() ? "" : "continue_from: ../" + from + "\n");
+  };
+  auto run = [&](int ranks, const std::string& name, const std::string& text) {
+    fs::create_directories(dir + "/" + name);
+    const std::string file = dir + "/" + name + "/case.yaml";
+    std::ofstream(file) << text;
+    return run_process(froude_on(ranks, {"run", file, "-o", dir + "/" + name}));
+  };
+  ASSERT_EQ(run(0, "a1", box_case(0.56, 0.05, "")).exit_code, 0);
+  auto r = run(2, "a2", box_case(0.56, 0.05, ""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(run(0, "b1", box_case(0.54, 0.1, "a1")).exit_code, 0);
+  r = run(3, "b3", box_case(0.54, 0.1, "a1"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run(3, "b3parts", box_case(0.54, 0.1, "a2"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string b1 = read_file(dir + "/b1/bodies/box.csv");
+  EXPECT_GT(b1.size(), 1000u);
+  for (const char* other : {"b3", "b3parts"}) {
+    EXPECT_EQ(read_file(dir + "/" + other + "/bodies/box.csv"), b1) << other;
+    EXPECT_EQ(read_file(dir + "/" + other + "/gauges/level_left.csv"), read_file(dir + "/b1/gauges/level_left.csv"))
+        << other;
+  }
+  EXPECT_NE(read_file(dir + "/b3parts/run.log").find("continues the flow of"), std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -272,7 +272,8 @@ TEST(TankLayout, CaptiveHullIsHeldAtItsAttitude) {
 }
 
 // The equilibrium search's steps on residuals linear in heave and trim: the start at Savitsky's
-// attitude, the two probes, then Newton on the finite-difference Jacobian lands on the root.
+// attitude, the two probes (one dp of heave up, the lift exceeding the weight; one degree of
+// trim), then Newton on the finite-difference Jacobian lands on the root.
 TEST(Equilibrium, NewtonOnTheProbesJacobianFindsALinearRoot) {
   const TowConfig c = parse_tow(kTow, "t.yaml", {"hull.mode=equilibrium"});
   const TowHullModel hull = make_tow_hull(c);
@@ -301,8 +302,37 @@ TEST(Equilibrium, NewtonOnTheProbesJacobianFindsALinearRoot) {
   const auto x3 = next_attitude(c, hull, tank, base, h);
   EXPECT_NEAR(x3[0], root[0], 1e-9);
   EXPECT_NEAR(x3[1], root[1], 1e-9);
-  EXPECT_EQ(equilibrium_run(base, 3, x3).id, base.id + "-eq3");
-  EXPECT_TRUE(equilibrium_run(base, 3, x3).held);
+  // A step that made things worse is halved back towards the best point (here the Newton point
+  // x3 itself, its residual zero, and a fourth point 2 dp off it with a large residual).
+  {
+    std::vector<EquilibriumPoint> worse = h;
+    worse.push_back(point(x3));
+    EquilibriumPoint bad = point({x3[0] + 2 * base.dp, x3[1]});
+    bad.lift_residual = 1e4;
+    worse.push_back(bad);
+    const auto back = next_attitude(c, hull, tank, base, worse);
+    EXPECT_NEAR(back[0], x3[0] + base.dp, 1e-12);
+    EXPECT_NEAR(back[1], x3[1], 1e-12);
+  }
+  const TowRun r3 = equilibrium_run(c, base, 3, x3);
+  EXPECT_EQ(r3.id, base.id + "-eq3");
+  EXPECT_TRUE(r3.held);
+  // Continued from the previous run's flow (hull.continue_flow, the default): the first run from
+  // rest for time.end, each later one time.continued_length on from where the previous ended.
+  EXPECT_TRUE(equilibrium_run(c, base, 0, x0).continue_from.empty());
+  EXPECT_EQ(r3.continue_from, base.id + "-eq2");
+  EXPECT_NEAR(r3.start_time, c.time.end + 2 * c.time.continued_length, 1e-12);
+  EXPECT_NEAR(run_end_time(c, r3), c.time.end + 3 * c.time.continued_length, 1e-12);
+  const auto window = averaging_window(c, r3);
+  EXPECT_NEAR(window[0], r3.start_time + c.time.continued_average_from, 1e-12);
+  const std::string text = tank_case_text(c, hull, tank, r3, "hull.stl");
+  EXPECT_NE(text.find("continue_from: ../" + base.id + "-eq2\n"), std::string::npos) << text;
+  EXPECT_NE(text.find(fmt::format("end_time: {:.10g}", run_end_time(c, r3))), std::string::npos) << text;
+  const TowConfig fresh = parse_tow(kTow, "t.yaml", {"hull.mode=equilibrium", "hull.continue_flow=false"});
+  EXPECT_TRUE(equilibrium_run(fresh, base, 3, x3).continue_from.empty());
+  EXPECT_THROW(parse_tow(kTow, "t.yaml", {"hull.continue_flow=false"}), InputError); // not a search
+  EXPECT_THROW(parse_tow(kTow, "t.yaml", {"hull.mode=equilibrium", "time.continued_average_from=2",
+                                          "time.continued_length=1"}), InputError);
 }
 
 TEST(TowHull, DeadriseRule) {

@@ -4,6 +4,8 @@
 // refused, resume after a kill giving the same results.csv byte for byte, --plan, and bad tow files refused with exit code 2 before anything is written.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <csignal>
 #include <chrono>
 #include <filesystem>
@@ -135,11 +137,13 @@ TEST(TowChain, TinyTowRunsReportsAndResumes) {
 }
 
 // The equilibrium search end to end (three captive runs: the start at Savitsky's attitude and the
-// two probes): each run held still, the probes dp/4 of heave and 0.5 deg of trim off the start,
+// two probes): each run held still, the probes one dp of heave and one degree of trim off the start,
+// each after the first continuing the previous one's flow for time.continued_length (0.1 s here),
 // equilibrium.csv and the results row of the last run; a second call redoes nothing.
 TEST(TowChain, EquilibriumSearchRunsHeldCaptiveRuns) {
   const fs::path out = test_dir("equilibrium");
-  const std::vector<std::string> set = {"--set", "hull.mode=equilibrium", "--set", "hull.max_iterations=3"};
+  const std::vector<std::string> set = {"--set", "hull.mode=equilibrium", "--set", "hull.max_iterations=3",
+                                        "--set", "time.continued_length=0.1", "--set", "time.continued_average_from=0.05"};
   const auto r = run_process(tow_args(out, set));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string eq = read_file((out / "equilibrium.csv").string());
@@ -151,8 +155,10 @@ TEST(TowChain, EquilibriumSearchRunsHeldCaptiveRuns) {
     while (std::getline(in, line)) rows.push_back(first_row(header + "\n" + line + "\n"));
   }
   ASSERT_EQ(rows.size(), 3u) << eq;
-  EXPECT_NEAR(std::stod(rows[1]["heave_m"]) - std::stod(rows[0]["heave_m"]), 0.25 * 0.04, 1e-6);
-  EXPECT_NEAR(std::stod(rows[2]["trim_deg"]) - std::stod(rows[0]["trim_deg"]), 0.5, 1e-4);
+  // The heave probe one dp, up where the lift exceeds the weight; the trim probe one degree.
+  const double lift0 = std::stod(rows[0]["lift_minus_weight_N"]);
+  EXPECT_NEAR(std::stod(rows[1]["heave_m"]) - std::stod(rows[0]["heave_m"]), (lift0 >= 0 ? 1 : -1) * 0.04, 1e-6);
+  EXPECT_NEAR(std::stod(rows[2]["trim_deg"]) - std::stod(rows[0]["trim_deg"]), 1.0, 1e-4);
   for (auto& row : rows) EXPECT_TRUE(std::isfinite(std::stod(row["lift_minus_weight_N"])));
   // Held: the CoG never moves in a captive run.
   const std::string body = read_file((out / "runs/V2.0000-dp0.04-eq1/bodies/hull.csv").string());
@@ -167,6 +173,17 @@ TEST(TowChain, EquilibriumSearchRunsHeldCaptiveRuns) {
       if (k == 3) z.insert(cell);
   }
   EXPECT_EQ(z.size(), 1u);
+  // eq1 continues eq0's flow from its end (0.3 s) to 0.4 s, eq2 eq1's to 0.5 s.
+  for (int k = 1; k <= 2; ++k) {
+    const std::string run = fmt::format("runs/V2.0000-dp0.04-eq{}/", k);
+    EXPECT_NE(read_file((out / run / "case.yaml").string()).find(fmt::format("continue_from: ../V2.0000-dp0.04-eq{}\n", k - 1)),
+              std::string::npos);
+    const std::string f = (out / run / "bodies/hull.csv").string();
+    const auto t = froude::read_csv_table(f).column("time_s", f);
+    EXPECT_NEAR(t.front(), 0.2 + 0.1 * k, 0.005) << run;
+    EXPECT_NEAR(t.back(), 0.3 + 0.1 * k, 0.005) << run;
+    EXPECT_NE(read_file((out / run / "run.log").string()).find("continues the flow of"), std::string::npos);
+  }
   auto row = first_row(read_file((out / "results.csv").string()));
   EXPECT_EQ(row["mode"], "equilibrium");
   EXPECT_EQ(row["equilibrium_runs"], "3");

@@ -57,6 +57,30 @@ bool top_left(const double* p, const double* q) {
   return dy < 0 || (dy == 0 && dx < 0);
 }
 
+// The triangle's vertices counter-clockwise seen from +z; false for a vertical triangle.
+bool counter_clockwise(const double (&v)[3][3], const double* ring[3]) {
+  ring[0] = v[0];
+  ring[1] = v[1];
+  ring[2] = v[2];
+  const double area2 = edge_function(ring[0], ring[1], ring[2][0], ring[2][1]);
+  if (area2 < 0) std::swap(ring[1], ring[2]);
+  return area2 != 0;
+}
+
+// Where the vertical line through (x, y) crosses the counter-clockwise triangle `ring` (z), if it
+// does; a line through an edge or vertex crosses exactly one of the triangles sharing it.
+bool crossing(const double* const ring[3], double x, double y, double& z) {
+  double w[3];
+  for (int e = 0; e < 3; ++e) {
+    const double* p = ring[(e + 1) % 3];
+    const double* q = ring[(e + 2) % 3];
+    w[e] = edge_function(p, q, x, y); // weight of vertex e
+    if (!(w[e] > 0 || (w[e] == 0 && top_left(p, q)))) return false;
+  }
+  z = (w[0] * ring[0][2] + w[1] * ring[1][2] + w[2] * ring[2][2]) / (w[0] + w[1] + w[2]);
+  return true;
+}
+
 } // namespace
 
 MeshSolid::MeshSolid(const TriangleMesh& mesh, const ParticleLattice& lattice, double reach)
@@ -99,13 +123,9 @@ void MeshSolid::build_columns() {
   columns_.assign(std::size_t(nx * ny), {});
   const double dp = lattice_.dp;
   for (const Triangle& t : tris_) {
-    const double* a = t.v[0];
-    const double* b = t.v[1];
-    const double* c = t.v[2];
-    const double area2 = edge_function(a, b, c[0], c[1]);
-    if (area2 == 0) continue; // vertical: the ray along z never crosses it alone
-    if (area2 < 0) std::swap(b, c);
-    const double* ring[3] = {a, b, c};
+    const double* ring[3];
+    if (!counter_clockwise(t.v, ring)) continue; // vertical: the ray along z never crosses it alone
+    const double *a = ring[0], *b = ring[1], *c = ring[2];
     long i0, i1, j0 = 0, j1 = 0;
     const double xlo = std::min({a[0], b[0], c[0]}), xhi = std::max({a[0], b[0], c[0]});
     i0 = std::max(lo_[0], long(std::floor((xlo - lattice_.origin[0]) / dp - lattice_.shift)));
@@ -119,18 +139,8 @@ void MeshSolid::build_columns() {
       const double y = lattice_.dim == 3 ? lattice_.coord(1, j) : 0.0;
       for (long i = i0; i <= i1; ++i) {
         const double x = lattice_.coord(0, i);
-        double w[3];
-        bool in = true;
-        for (int e = 0; e < 3 && in; ++e) {
-          const double* p = ring[(e + 1) % 3];
-          const double* q = ring[(e + 2) % 3];
-          w[e] = edge_function(p, q, x, y); // weight of vertex e
-          in = w[e] > 0 || (w[e] == 0 && top_left(p, q));
-        }
-        if (!in) continue;
-        const double sum = w[0] + w[1] + w[2];
-        const double z = (w[0] * ring[0][2] + w[1] * ring[1][2] + w[2] * ring[2][2]) / sum;
-        columns_[std::size_t((i - lo_[0]) + (j - lo_[1]) * nx)].push_back(z);
+        double z;
+        if (crossing(ring, x, y, z)) columns_[std::size_t((i - lo_[0]) + (j - lo_[1]) * nx)].push_back(z);
       }
     }
   }
@@ -157,6 +167,31 @@ bool MeshSolid::inside(long i, long j, double z) const {
   if (i < lo_[0] || i > hi_[0] || j < lo_[1] || j > hi_[1]) return false;
   const auto& col = columns_[std::size_t((i - lo_[0]) + (j - lo_[1]) * (hi_[0] - lo_[0] + 1))];
   const auto below = std::lower_bound(col.begin(), col.end(), z) - col.begin();
+  return below % 2 == 1;
+}
+
+bool MeshSolid::contains(const double p[3]) const {
+  // The buckets of p's column hold every triangle whose bounding box (grown by the reach) it meets.
+  const double y = lattice_.dim == 3 ? p[1] : 0.0, q[2] = {p[0], y};
+  long b[2];
+  for (int a = 0; a < 2; ++a) {
+    const double f = std::floor((q[a] - bucket_lo_[a]) / bucket_side_);
+    if (f < 0 || f >= double(nb_[a])) return false;
+    b[a] = long(f);
+  }
+  std::vector<std::uint32_t> near;
+  for (long k = 0; k < nb_[2]; ++k) {
+    const auto& bucket = buckets_[std::size_t(b[0] + nb_[0] * (b[1] + nb_[1] * k))];
+    near.insert(near.end(), bucket.begin(), bucket.end());
+  }
+  std::sort(near.begin(), near.end());
+  near.erase(std::unique(near.begin(), near.end()), near.end());
+  std::size_t below = 0;
+  for (std::uint32_t n : near) {
+    const double* ring[3];
+    double z;
+    if (counter_clockwise(tris_[n].v, ring) && crossing(ring, p[0], y, z) && z < p[2]) ++below;
+  }
   return below % 2 == 1;
 }
 

@@ -32,6 +32,9 @@ public:
   const long* index_hi() const { return hi_; }
 
   bool inside(long i, long j, double z) const;
+  // Any point (not only a lattice site): inside when an odd number of the surface's crossings of
+  // the vertical line through it lie below it (the same rule as a column's, found from the buckets).
+  bool contains(const double p[3]) const;
   // Nearest surface point when closer than `reach`; false otherwise.
   bool nearest(const double p[3], NearestPoint& out) const;
 

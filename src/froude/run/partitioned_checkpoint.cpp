@@ -71,10 +71,16 @@ std::string write_partitioned_checkpoint(const CheckpointFolder& folder, paralle
   agree_on_output(comm, [&] {
     std::error_code ec;
     fs::create_directories(parts_dir(index), ec);
+    // A part carries no output schedule: the index holds the run's (rank 0's: the CSVs are its
+    // files; another rank's lists no CSV lengths, and its part did not read back).
+    CheckpointData p;
+    p.source = d.source;
+    p.clock = d.clock;
+    p.body_state = d.body_state;
     parallel::ParticleSet mine = part.owned();
-    d.particles = std::move(mine.store);
-    d.history = std::move(mine.history);
-    write_checkpoint(part_path(index, comm.rank()), d);
+    p.particles = std::move(mine.store);
+    p.history = std::move(mine.history);
+    write_checkpoint(part_path(index, comm.rank()), p);
   });
   // Every part is on disk: the index makes the checkpoint exist.
   agree_on_output(comm, [&] {
@@ -90,7 +96,7 @@ std::string write_partitioned_checkpoint(const CheckpointFolder& folder, paralle
 }
 
 std::optional<LoadedCheckpoint> load_newest_checkpoint(const CheckpointFolder& folder, parallel::Comm& comm,
-                                                       std::vector<std::string>& warnings) {
+                                                       std::vector<std::string>& warnings, bool rename_corrupt) {
   const auto all = folder.list();
   for (auto it = all.rbegin(); it != all.rend(); ++it) {
     LoadedCheckpoint out;
@@ -108,13 +114,14 @@ std::optional<LoadedCheckpoint> load_newest_checkpoint(const CheckpointFolder& f
     if (comm.max(error.empty() ? 0.0 : 1.0) == 0) return out;
     if (error.empty()) error = fmt::format("{}: a part did not read back on another rank", *it);
     comm.barrier();
-    if (comm.rank() == 0) {
+    if (comm.rank() == 0 && rename_corrupt) {
       // Renamed, not deleted: kept for inspection, no longer counted among the newest.
       std::error_code ec;
       fs::rename(*it, *it + ".corrupt", ec);
     }
-    warnings.push_back(fmt::format("skipping checkpoint {} (renamed to {}.corrupt)", error,
-                                   fs::path(*it).filename().string()));
+    warnings.push_back(rename_corrupt ? fmt::format("skipping checkpoint {} (renamed to {}.corrupt)", error,
+                                                    fs::path(*it).filename().string())
+                                      : fmt::format("skipping checkpoint {}", error));
   }
   return std::nullopt;
 }

@@ -26,10 +26,10 @@ struct LoadedCheckpoint {
   bool share = false;
 };
 
-// The newest checkpoint that reads back whole on every rank (collective); one that does not is
-// renamed NAME.h5.corrupt by rank 0 and adds a line to `warnings`. On one rank the parts of a
-// partitioned checkpoint are merged.
+// The newest checkpoint that reads back whole on every rank (collective); one that does not adds
+// a line to `warnings` and, with rename_corrupt (a run's own folder), is renamed NAME.h5.corrupt
+// by rank 0. On one rank the parts of a partitioned checkpoint are merged.
 std::optional<LoadedCheckpoint> load_newest_checkpoint(const CheckpointFolder& folder, parallel::Comm& comm,
-                                                       std::vector<std::string>& warnings);
+                                                       std::vector<std::string>& warnings, bool rename_corrupt = true);
 
 } // namespace froude

@@ -14,6 +14,7 @@
 #include "froude/parallel/partitioned_simulation.hpp"
 #include "froude/parallel/serial_comm.hpp"
 #include "froude/run/across_ranks.hpp"
+#include "froude/run/continued_start.hpp"
 #include "froude/run/partitioned_checkpoint.hpp"
 #include "froude/solver/body_loads.hpp"
 #include "froude/solver/body_output.hpp"
@@ -75,7 +76,8 @@ private:
   // The simulation of this rank (its sub-domain in a partitioned run; rebuilt when the cuts move).
   Simulation& sim() { return part_ ? part_->sim() : *sim_; }
   bool partitioned() const { return comm_->size() > 1; }
-  void start_partitioned(const BuiltCase& built, std::optional<LoadedCheckpoint>& ck);
+  void start_partitioned(const BuiltCase& built, std::optional<LoadedCheckpoint>& ck,
+                         std::optional<ContinuedStart>& continued);
   void write_snapshot();
   void gather_instability();
   void report_ranks();
@@ -133,13 +135,24 @@ void Runner::start() {
     if (o_.resume) {
       loaded = load_newest_checkpoint(*checkpoints_, *comm_, warnings);
       if (loaded) check_same_case(o_.source, loaded->data); // may throw InputError: nothing is changed yet
-      else warnings.push_back(fmt::format("no valid checkpoint in {}: starting from t = 0", checkpoints_->dir()));
+      else if (c_.continue_from.empty())
+        warnings.push_back(fmt::format("no valid checkpoint in {}: starting from t = 0", checkpoints_->dir()));
     }
+  }
+  std::optional<ContinuedStart> continued; // continue_from: the other run's flow (not on a resume)
+  if (!loaded && !c_.continue_from.empty()) {
+    continued = start_continued_flow(c_, built.particles, *comm_, warnings); // may throw InputError
+    notes_.push_back(continued->note);
   }
   bodies_ = built.bodies;
   const BodySystemSpec* bodies = bodies_.bodies.empty() ? nullptr : &bodies_;
   if (partitioned()) {
-    start_partitioned(built, loaded);
+    start_partitioned(built, loaded, continued);
+  } else if (continued) {
+    ContinuedFlow& f = continued->flow;
+    sim_ = std::make_unique<Simulation>(physics_, std::move(f.particles), built.domain, f.clock, VerletHistory{},
+                                        built.open_boundaries, bodies);
+    schedule_.next_sample.assign(csv_files().size(), 0.0);
   } else if (loaded) {
     CheckpointData* ck = &loaded->data;
     sim_ = std::make_unique<Simulation>(physics_, std::move(ck->particles), built.domain, ck->clock,
@@ -159,11 +172,21 @@ void Runner::start() {
 }
 
 // Every rank builds the case (or reads its share of a checkpoint) and keeps its slab.
-void Runner::start_partitioned(const BuiltCase& built, std::optional<LoadedCheckpoint>& ck) {
+void Runner::start_partitioned(const BuiltCase& built, std::optional<LoadedCheckpoint>& ck,
+                               std::optional<ContinuedStart>& continued) {
   using parallel::PartitionedSimulation;
   const BodySystemSpec* bodies = bodies_.bodies.empty() ? nullptr : &bodies_;
   try {
-    if (ck) {
+    if (continued) {
+      // A share: the bodies' particles joined on rank 0 and go to their slabs with the rest.
+      const parallel::RunState state{continued->flow.clock, {}, {}};
+      const ParticleStore& mine = continued->flow.particles;
+      part_ = continued->share
+                  ? std::make_unique<PartitionedSimulation>(PartitionedSimulation::from_parts(
+                        *comm_, physics_, mine, built.domain, bodies, built.open_boundaries, state))
+                  : std::make_unique<PartitionedSimulation>(*comm_, physics_, mine, built.domain, bodies,
+                                                            built.open_boundaries, state);
+    } else if (ck) {
       const parallel::RunState state{ck->data.clock, ck->data.history, ck->data.body_state};
       part_ = ck->share ? std::make_unique<PartitionedSimulation>(PartitionedSimulation::from_parts(
                               *comm_, physics_, ck->data.particles, built.domain, bodies, built.open_boundaries, state))

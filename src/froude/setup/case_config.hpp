@@ -128,6 +128,9 @@ struct CaseConfig {
   std::vector<JointCase> joints;
   std::vector<SpringSpec> springs;
   double body_hold = 0, body_ramp = 0, body_output_interval = 0; // key `floating`
+  // Key `continue_from`: a run folder whose newest checkpoint's flow this run starts from, with
+  // its own bodies (run/continued_flow.hpp); relative to the case file's folder. Empty: none.
+  std::string continue_from;
 };
 
 } // namespace froude

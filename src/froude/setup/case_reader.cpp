@@ -443,6 +443,11 @@ CaseConfig parse_root(const YAML::Node& root, const std::string& file) {
                       "them yet)");
   if (c.backend == BackendKind::device && c.boundary == BoundaryModel::mdbc)
     f.fail("backend", "cpu for a case with physics.boundary: mdbc (the device backend does not run mDBC yet)");
+  if (f.has("continue_from")) {
+    std::filesystem::path from(f.required_text("continue_from"));
+    if (from.is_relative()) from = std::filesystem::path(c.file).parent_path() / from;
+    c.continue_from = from.lexically_normal().string();
+  }
   std::set<std::string> names;
   const YAML::Node gauges = f.child("gauges");
   if (gauges) {

@@ -205,6 +205,17 @@ std::array<double, 2> transom_keel(const TowHullModel& hull) {
 
 } // namespace
 
+double run_end_time(const TowConfig& c, const TowRun& r) {
+  if (r.kind == TowRunKind::hydrostatic) return c.time.hydrostatic_end;
+  return r.continue_from.empty() ? c.time.end : r.start_time + c.time.continued_length;
+}
+
+std::array<double, 2> averaging_window(const TowConfig& c, const TowRun& r) {
+  if (r.kind == TowRunKind::hydrostatic) return {c.time.hydrostatic_average_from, c.time.hydrostatic_end};
+  if (r.continue_from.empty()) return {c.time.average_from, c.time.end};
+  return {r.start_time + c.time.continued_average_from, run_end_time(c, r)};
+}
+
 HullPlacement place_hull(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank, const TowRun& run) {
   HullPlacement p;
   p.trim = hull.hydro.trim;
@@ -275,7 +286,7 @@ std::string tank_case_text(const TowConfig& c, const TowHullModel& hull, const T
   s += fmt::format("# Hull: {}; bow towards the inlet (-x), static trim {:.6g} deg, draft {:.6g} m; starts at {}.\n",
                    hull.description, hull.hydro.trim / kDeg, hull.hydro.draft, pl.attitude);
   s += fmt::format("name: {}-{}\ndimensions: 3\ndp: {:.10g}\nend_time: {:.10g}\noutput_interval: {:.10g}\n", c.name, run.id,
-                   dp, still ? c.time.hydrostatic_end : c.time.end, c.time.output_interval);
+                   dp, run_end_time(c, run), c.time.output_interval);
   // Symmetry: the half y >= W/2, mirrored at the centre plane and at the side wall (for a
   // symmetric flow the same as the periodic side walls of the whole tank); the hull is given whole.
   const bool half = c.tank.symmetry;
@@ -314,7 +325,9 @@ std::string tank_case_text(const TowConfig& c, const TowHullModel& hull, const T
   // A captive hull is held for the whole run (and beyond its end: never released).
   const bool captive = hull_held(c.hull.mode, run);
   s += fmt::format("floating: {{hold: {:.10g}, ramp: {:.10g}, output_interval: {:.10g}}}\n",
-                   captive ? 2 * c.time.end : c.time.hold, c.time.release_ramp, c.time.body_output_interval);
+                   captive ? 2 * run_end_time(c, run) : c.time.hold, c.time.release_ramp, c.time.body_output_interval);
+  // An equilibrium search's later run: the previous run's flow, the hull at this run's attitude.
+  if (!run.continue_from.empty()) s += fmt::format("continue_from: ../{}\n", run.continue_from);
   if (still) return s;
   s += "open_boundaries:\n";
   s += fmt::format("  - {{name: inlet, point: [0, 0, 0], direction: [1, 0, 0], velocity: {{type: fixed, value: {:.10g}, "

@@ -5,6 +5,7 @@
 // its static waterline and trim), on a slider-plus-hinge rig at the towing point; and the SPH hydrostatic test (seed 5.1): still water, periodic in x and y, the
 // hull in the middle. Each run is written as an ordinary case file, so any run can be rerun or
 // inspected with `froude run` / `froude check`.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,17 @@ struct TowRun {
   bool held = false;
   double trim = 0, heave = 0;
   int iteration = -1; // an equilibrium search's captive run (0, 1, ...)
+  // A run that continues another run's flow (an equilibrium search's later runs: the id of the
+  // previous run's folder) from start_time (s); empty: a run from rest at t = 0.
+  std::string continue_from = {};
+  double start_time = 0;
 };
+
+// The run's end and averaging window (s): time.end and average_from (the hydrostatic test's own),
+// or for a run that continues another's flow start_time + time.continued_length and
+// start_time + time.continued_average_from.
+double run_end_time(const TowConfig& c, const TowRun& r);
+std::array<double, 2> averaging_window(const TowConfig& c, const TowRun& r);
 
 // Whether the run holds the hull for its whole length (captive, or an equilibrium search's run).
 inline bool hull_held(HullMode mode, const TowRun& r) {

@@ -129,7 +129,7 @@ ResistanceResult analyse_resistance(const TowConfig& c, const TowHullModel& hull
   r.savitsky_keel_length = sp.keel_length;
   r.savitsky_chine_length = sp.chine_length;
   r.savitsky_warning = sp.warning;
-  const double t0 = c.time.average_from, t1 = c.time.end;
+  const auto [t0, t1] = averaging_window(c, run);
   const std::string bf = (fs::path(dir) / "bodies/hull.csv").string(), jf = (fs::path(dir) / "joints/rig.csv").string();
   const std::string lf = (fs::path(dir) / "loads/hull.csv").string();
   const CsvTable b = read_csv_table(bf), j = read_csv_table(jf), l = read_csv_table(lf);
@@ -177,7 +177,7 @@ ResistanceResult analyse_resistance(const TowConfig& c, const TowHullModel& hull
                                               kSettleResistance * std::fabs(r.resistance.mean)),
                                 settling_time(tb, trim, r.trim_deg.second_half_mean, kSettleTrimDeg),
                                 settling_time(tb, heave, r.heave.second_half_mean, kSettleHeaveDp * run.dp)});
-  r.settled = r.settling_time_s <= c.time.average_from + 1e-9;
+  r.settled = r.settling_time_s <= t0 + 1e-9;
   const auto& tl = l.column("time_s", lf);
   r.pressure = window_stats(tl, l.column("pressure_fx_N", lf), t0, t1);
   r.viscous = window_stats(tl, l.column("viscous_fx_N", lf), t0, t1);

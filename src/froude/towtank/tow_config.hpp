@@ -45,6 +45,9 @@ struct TowHull {
   double captive_trim = 0, captive_heave = 0;
   bool captive_savitsky = false;
   int max_iterations = 8; // equilibrium: captive runs at most per speed x dp
+  // equilibrium: each run after the first continues the previous run's flow (its final
+  // checkpoint) with the hull moved to the next attitude, for time.continued_length seconds.
+  bool continue_flow = true;
 };
 
 // The tank in hull dimensions (seed section 4); an absolute value in metres replaces a ratio.
@@ -77,6 +80,9 @@ struct TowTime {
   bool snapshot_near_hull = false;                 // snapshot_region: hull (only the particles near the hull)
   double body_output_interval = 0.005;             // bodies/, joints/, loads/ rows (s)
   double checkpoint_every = 0.5;                   // simulated seconds between checkpoints
+  // An equilibrium search's continued runs: their length and the start of their averaging window,
+  // from the continued run's start (s).
+  double continued_length = 1.0, continued_average_from = 0.5;
 };
 
 // The instability guard of every run (the case's `guard`, docs/case-format.md). A towing tank

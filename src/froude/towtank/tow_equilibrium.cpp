@@ -58,7 +58,8 @@ std::array<double, 2> next_attitude(const TowConfig& c, const TowHullModel& hull
     const HullPlacement pl = place_hull(c, hull, tank, start);
     return {pl.cog[2] - z0, pl.trim};
   }
-  const double dh = kProbeHeaveDp * base.dp, dt = kProbeTrimDeg * kDeg;
+  // The heave probe goes the way the lift asks (up with lift to spare).
+  const double dh = (h[0].lift_residual >= 0 ? 1 : -1) * kProbeHeaveDp * base.dp, dt = kProbeTrimDeg * kDeg;
   if (h.size() == 1) return {h[0].heave + dh, h[0].trim};
   if (h.size() == 2) return {h[0].heave, h[0].trim + dt};
   // The finite-difference Jacobian of the first three points, then Broyden's update along the path.
@@ -78,17 +79,19 @@ std::array<double, 2> next_attitude(const TowConfig& c, const TowHullModel& hull
       for (int b = 0; b < 2; ++b) J[a][b] += (dr[a] - pred) * d[b] / nn / sx[b];
     }
   }
-  // Newton from the point with the smallest scaled residual (the last one after the probes).
+  // From the point with the smallest scaled residual so far. A step that made things worse (the
+  // last point is not the best) is halved back towards the best point instead: the residuals are
+  // far from linear over a dp (measured on the Fridsma under mDBC: the lift flat over the first
+  // quarter dp of heave, then falling 2 N per mm), and a full Newton step from a worse point
+  // walked the search into trims where the captive flow does not settle.
   const Tolerance tol = tolerance(c, hull);
-  std::size_t from = h.size() - 1;
-  if (h.size() == 3)
-    for (std::size_t i = 0; i < 3; ++i) {
-      auto size = [&](const EquilibriumPoint& q) {
-        return std::hypot(q.lift_residual / tol.lift, q.moment_residual / tol.moment);
-      };
-      if (size(h[i]) < size(h[from])) from = i;
-    }
+  auto size = [&](const EquilibriumPoint& q) { return std::hypot(q.lift_residual / tol.lift, q.moment_residual / tol.moment); };
+  std::size_t from = 0;
+  for (std::size_t i = 1; i < h.size(); ++i)
+    if (size(h[i]) < size(h[from])) from = i;
   const EquilibriumPoint& x = h[from];
+  if (h.size() > 3 && from != h.size() - 1)
+    return {0.5 * (x.heave + h.back().heave), 0.5 * (x.trim + h.back().trim)};
   const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
   if (!(std::fabs(det) > 0)) return {x.heave + dh, x.trim + dt}; // no information: probe again
   double step_h = -(J[1][1] * x.lift_residual - J[0][1] * x.moment_residual) / det;
@@ -98,13 +101,17 @@ std::array<double, 2> next_attitude(const TowConfig& c, const TowHullModel& hull
   return {x.heave + step_h, x.trim + step_t};
 }
 
-TowRun equilibrium_run(const TowRun& base, int k, const std::array<double, 2>& attitude) {
+TowRun equilibrium_run(const TowConfig& c, const TowRun& base, int k, const std::array<double, 2>& attitude) {
   TowRun r = base;
   r.held = true;
   r.heave = attitude[0];
   r.trim = attitude[1];
   r.iteration = k;
   r.id = fmt::format("{}-eq{}", base.id, k);
+  if (c.hull.continue_flow && k > 0) {
+    r.continue_from = fmt::format("{}-eq{}", base.id, k - 1);
+    r.start_time = c.time.end + (k - 1) * c.time.continued_length;
+  }
   return r;
 }
 
@@ -115,7 +122,7 @@ std::vector<ResistanceResult> equilibrium_history(const TowConfig& c, const TowH
   std::vector<EquilibriumPoint> points;
   if (status) status->clear();
   while (!equilibrium_done(c, points)) {
-    const TowRun r = equilibrium_run(base, int(out.size()), next_attitude(c, hull, tank, base, points));
+    const TowRun r = equilibrium_run(c, base, int(out.size()), next_attitude(c, hull, tank, base, points));
     const fs::path d = fs::path(runs_dir) / r.id;
     const std::string st = summary_text(io::read_file_or_empty((d / "summary.json").string()), "status");
     if (st != "finished") {

@@ -6,9 +6,13 @@
 // bow up positive; zero where the rig's hinge would carry none). The first run holds the hull at
 // Savitsky's running attitude (the static float where his method does not apply), the next two
 // move heave and trim by a probe each, which gives a finite-difference Jacobian; from then on
-// Newton steps with Broyden's update of the Jacobian (the "good" form), each step limited to a dp
-// of heave and 2 deg of trim. Each run is an ordinary captive run of its own folder (ID-eqK), so a
-// stopped search continues where it stopped: the history is read back from the run folders.
+// Newton steps from the best point so far with Broyden's update of the Jacobian (the "good"
+// form), each step limited to a dp of heave and 2 deg of trim, and a step that made the residual
+// worse halved back towards the best point. Each run is an ordinary captive run of its own folder (ID-eqK), so a
+// stopped search continues where it stopped: the history is read back from the run folders. The
+// first run starts from rest and lasts time.end; the later ones continue the previous run's flow
+// (its final checkpoint, the hull moved to the new attitude: run/continued_flow.hpp) for
+// time.continued_length, so the current, the wake and the tank's waves need not be made again.
 #include <array>
 #include <optional>
 #include <string>
@@ -21,8 +25,10 @@ namespace froude {
 
 // Converged when |lift - weight| <= 1 % of the weight and |moment| <= 0.5 % of weight x L_OA.
 constexpr double kEquilibriumLift = 0.01, kEquilibriumMoment = 0.005;
-// The probes of the first Jacobian: a quarter of a dp of heave, half a degree of trim.
-constexpr double kProbeHeaveDp = 0.25, kProbeTrimDeg = 0.5;
+// The probes of the first Jacobian, as large as the steps that follow: one dp of heave (up when
+// the lift exceeds the weight), one degree of trim. (A quarter dp found the Fridsma's lift under
+// mDBC flat: 1.5 N less for 7 mm, against 29 N less for the next 14 mm.)
+constexpr double kProbeHeaveDp = 1.0, kProbeTrimDeg = 1.0;
 
 struct EquilibriumPoint {
   double heave = 0, trim = 0;             // the held attitude (m, rad)
@@ -39,8 +45,9 @@ EquilibriumPoint equilibrium_point(const TowConfig& c, const TowHullModel& hull,
 std::array<double, 2> next_attitude(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank,
                                     const TowRun& base, const std::vector<EquilibriumPoint>& history);
 
-// The k-th captive run of the search from a speed x dp run of the sweep.
-TowRun equilibrium_run(const TowRun& base, int k, const std::array<double, 2>& attitude);
+// The k-th captive run of the search from a speed x dp run of the sweep; with hull.continue_flow
+// the runs after the first continue the previous one's flow.
+TowRun equilibrium_run(const TowConfig& c, const TowRun& base, int k, const std::array<double, 2>& attitude);
 
 // The search so far from the run folders under runs_dir (finished runs, in order); stops at the
 // first missing or unfinished one. `status` gets that run's status ("" when none is missing).

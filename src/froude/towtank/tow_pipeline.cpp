@@ -90,9 +90,6 @@ Sweep prepare(const TowOptions& o) {
 
 // ---- the plan -----------------------------------------------------------------------------------
 
-double end_time(const TowConfig& c, const TowRun& r) {
-  return r.kind == TowRunKind::hydrostatic ? c.time.hydrostatic_end : c.time.end;
-}
 
 double estimated_particles(const Sweep& s, const TowRun& r) {
   const double dp = r.dp, L = r.kind == TowRunKind::hydrostatic ? s.tank.hydrostatic_length : s.tank.length + 14 * dp;
@@ -137,8 +134,8 @@ int print_plan(const Sweep& s, int threads) {
   for (const TowRun& r : s.runs) {
     const double n = estimated_particles(s, r) * n_b / est_b;
     const double dt = dt_b * (r.dp / b.dp) * (sound_speed(s, b) / sound_speed(s, r));
-    const double steps = end_time(s.c, r) / dt, wall = steps * n / pps;
-    const double snaps = s.c.time.output_interval > 0 ? end_time(s.c, r) / s.c.time.output_interval + 1 : 0;
+    const double steps = run_end_time(s.c, r) / dt, wall = steps * n / pps;
+    const double snaps = s.c.time.output_interval > 0 ? run_end_time(s.c, r) / s.c.time.output_interval + 1 : 0;
     // VTP ~45 B/particle per snapshot (twice with the mirror images), 3 checkpoints ~60 B/particle.
     double images = s.c.tank.symmetry && s.c.tank.mirror_output ? 2.0 : 1.0;
     if (s.c.time.snapshot_near_hull) // a box of half a hull length around the hull, of the whole tank
@@ -248,7 +245,8 @@ std::vector<std::string> make_plots(const fs::path& dir) {
 
 void write_results(const Sweep& s, const TowOptions& o) {
   TowResults res;
-  std::string eq_csv = "speed_mps,dp_m,run,trim_deg,heave_m,lift_minus_weight_N,moment_towing_point_Nm,resistance_N,converged\n";
+  std::string eq_csv =
+      "speed_mps,dp_m,run,trim_deg,heave_m,lift_minus_weight_N,moment_towing_point_Nm,resistance_N,converged,settled\n";
   std::vector<HydrostaticResult> still;
   for (double dp : s.c.resolutions) {
     const fs::path d = s.dir / "runs" / fmt::format("hydrostatic-dp{:.6g}", dp);
@@ -272,9 +270,10 @@ void write_results(const Sweep& s, const TowOptions& o) {
       for (std::size_t k = 0; k < hist.size(); ++k) {
         points.push_back(equilibrium_point(s.c, s.hull, s.tank, hist[k]));
         const EquilibriumPoint& q = points.back();
-        eq_csv += fmt::format("{:.6g},{:.6g},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", r.speed, r.dp, k, hist[k].trim_deg.mean,
-                              hist[k].heave_m, q.lift_residual, q.moment_residual, hist[k].reported_resistance,
-                              q.converged ? "true" : "false");
+        eq_csv += fmt::format("{:.6g},{:.6g},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{}\n", r.speed, r.dp, k,
+                              hist[k].trim_deg.mean, hist[k].heave_m, q.lift_residual, q.moment_residual,
+                              hist[k].reported_resistance, q.converged ? "true" : "false",
+                              hist[k].settled ? "true" : "false");
       }
       ResistanceResult last = hist.back();
       last.equilibrium_runs = int(hist.size());
@@ -339,7 +338,7 @@ int run_tow(const TowOptions& o) {
   }
   together(); // every rank's runs read hull.stl
   std::vector<double> work;
-  for (const TowRun& r : s.runs) work.push_back(end_time(s.c, r) * estimated_particles(s, r) / r.dp);
+  for (const TowRun& r : s.runs) work.push_back(run_end_time(s.c, r) * estimated_particles(s, r) / r.dp);
   SweepProgress progress(work);
   // One run: skipped when done, resumed from its checkpoint, or run. 0 or 5 (unstable) to go on;
   // 3 (interrupted) or 4 (output failed) to stop the sweep.
@@ -375,7 +374,7 @@ int run_tow(const TowOptions& o) {
     ro.source = {(d / "case.yaml").string(), text, {}};
     ro.stop_requested = o.stop_requested;
     ro.comm = o.comm;
-    if (lead) progress.begin(i, r.id, end_time(s.c, r));
+    if (lead) progress.begin(i, r.id, run_end_time(s.c, r));
     ro.on_step = [&](double t) { if (lead) progress.update(t); };
     const CaseConfig cc = parse_case(text, ro.source.file);
     const RunReport rep = run_case(cc, ro);
@@ -411,7 +410,7 @@ int run_tow(const TowOptions& o) {
       std::vector<EquilibriumPoint> points;
       for (const auto& x : done) points.push_back(equilibrium_point(s.c, s.hull, s.tank, x));
       if (equilibrium_done(s.c, points)) break;
-      const TowRun it = equilibrium_run(r, int(done.size()), next_attitude(s.c, s.hull, s.tank, r, points));
+      const TowRun it = equilibrium_run(s.c, r, int(done.size()), next_attitude(s.c, s.hull, s.tank, r, points));
       const int c = execute(it, tank_case_text(s.c, s.hull, s.tank, it, kHullPath), i);
       if (c == 3 || c == 4) return c;
       if (c == 5) { code = 5; break; } // an unstable captive run ends this search

@@ -105,8 +105,10 @@ TowHull read_hull(YamlFields& f, const std::string& file) {
     const double n = f.positive("max_iterations", h.max_iterations);
     if (n < 3 || n != std::floor(n)) f.fail("max_iterations", "a whole number of captive runs, at least 3");
     h.max_iterations = int(n);
-  } else if (f.has("max_iterations")) {
-    f.fail("max_iterations", "the equilibrium search's limit: set mode: equilibrium with it");
+    h.continue_flow = f.boolean("continue_flow", h.continue_flow);
+  } else if (f.has("max_iterations") || f.has("continue_flow")) {
+    f.fail(f.has("max_iterations") ? "max_iterations" : "continue_flow",
+           "a setting of the equilibrium search: set mode: equilibrium with it");
   }
   const bool given = f.has("trim_deg") || f.has("heave_m");
   if (h.mode != HullMode::captive && (given || f.has("attitude")))
@@ -169,6 +171,10 @@ TowTime read_time(YamlFields& f) {
   t.snapshot_near_hull = f.choice("snapshot_region", "whole", {"whole", "hull"}) == "hull";
   t.body_output_interval = f.positive("body_output_interval", t.body_output_interval);
   t.checkpoint_every = f.non_negative("checkpoint_every", t.checkpoint_every);
+  t.continued_length = f.positive("continued_length", t.continued_length);
+  t.continued_average_from = f.non_negative("continued_average_from", t.continued_average_from);
+  if (t.continued_average_from >= t.continued_length)
+    f.fail("continued_average_from", fmt::format("a start of the window before continued_length ({} s)", t.continued_length));
   if (t.average_from >= t.end) f.fail("average_from", fmt::format("a start of the averaging window before end ({} s)", t.end));
   if (t.hydrostatic_average_from >= t.hydrostatic_end)
     f.fail("hydrostatic_average_from", fmt::format("a start before hydrostatic_end ({} s)", t.hydrostatic_end));

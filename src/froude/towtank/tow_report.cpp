@@ -246,8 +246,13 @@ std::string report_markdown(const TowConfig& c, const TowHullModel& hull, const 
   s += fmt::format("| tank length x width x depth | {:.4g} x {:.4g} x {:.4g} m, bow {:.4g} m behind the inlet |\n",
                    tank.length, tank.width, tank.depth, tank.bow_x);
   for (const auto& n : tank.notes) s += fmt::format("| note | {} |\n", n);
-  s += fmt::format("\nAverages over {:.4g}-{:.4g} s (resistance runs) and {:.4g}-{:.4g} s (hydrostatic test).\n",
-                   c.time.average_from, c.time.end, c.time.hydrostatic_average_from, c.time.hydrostatic_end);
+  s += fmt::format("\nAverages over {:.4g}-{:.4g} s (resistance runs) and {:.4g}-{:.4g} s (hydrostatic test){}.\n",
+                   c.time.average_from, c.time.end, c.time.hydrostatic_average_from, c.time.hydrostatic_end,
+                   c.hull.mode == HullMode::equilibrium && c.hull.continue_flow
+                       ? fmt::format("; the equilibrium search's runs after the first continue the previous run's flow "
+                                     "for {:.4g} s each, averaged over their last {:.4g} s", c.time.continued_length,
+                                     c.time.continued_length - c.time.continued_average_from)
+                       : "");
   s += "\n## SPH hydrostatic test (against the mesh hydrostatics)\n\n"
        "| dp (m) | sinkage (mm) | static trim (deg) | trim offset (deg) | net vertical force (N) | / weight | wetted area (m2) | mesh (m2) | lift: particles / surface pressure (N) |\n"
        "|---|---|---|---|---|---|---|---|---|\n";

@@ -255,8 +255,9 @@ SurfaceResult analyse_surface(const TowConfig& c, const TowHullModel& hull, cons
   r.savitsky_stagnation_angle_deg = tau > 0 ? std::atan(M_PI * std::tan(tau) / (2 * std::tan(beta))) / kDeg : kNaN;
   const std::string pvd = (fs::path(dir) / "snapshots" / "particles.pvd").string();
   std::vector<std::pair<double, std::string>> snaps;
+  const auto [t0, t1] = averaging_window(c, run);
   for (const auto& [t, f] : snapshot_list(pvd))
-    if (t >= c.time.average_from - 1e-9 && t <= c.time.end + 1e-9) snaps.emplace_back(t, f);
+    if (t >= t0 - 1e-9 && t <= t1 + 1e-9) snaps.emplace_back(t, f);
   if (snaps.empty()) {
     r.note = "no snapshots in the averaging window (time.output_interval = 0?)";
     return r;
@@ -369,7 +370,6 @@ SurfaceResult analyse_surface(const TowConfig& c, const TowHullModel& hull, cons
     mean_total[i] = wet_sum[i] > 0 ? p_sum[i] / wet_sum[i] : 0;
   }
   r.mean = wetted_lengths(bottom, mean);
-  const double t0 = c.time.average_from, t1 = c.time.end;
   r.keel = window_stats(t_series, keel_s, t0, t1);
   r.chine = window_stats(t_series, chine_s, t0, t1);
   r.lambda = window_stats(t_series, lambda_s, t0, t1);
