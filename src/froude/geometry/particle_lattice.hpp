@@ -3,6 +3,7 @@
 // shift = 1/2 for the centred lattice and 0 for the nodes lattice; in 2-D only j = 0 (y = 0).
 // Boxes and meshes are both turned into particles on it, so they share sites exactly.
 #include <cmath>
+#include <cstdint>
 
 namespace froude {
 
@@ -23,5 +24,12 @@ struct ParticleLattice {
     i1 = long(std::floor((hi - origin[axis]) / dp - shift + (shift == 0 ? e : -e)));
   }
 };
+
+// One key per lattice index triple (or cell of side dp): 21 bits per axis, indices in
+// [-2^20, 2^20) (the generator refuses a geometry whose indices do not fit).
+inline std::uint64_t lattice_key(long i, long j, long k) {
+  const auto u = [](long v) { return std::uint64_t(v + (1L << 20)) & ((1ULL << 21) - 1); };
+  return u(i) | (u(j) << 21) | (u(k) << 42);
+}
 
 } // namespace froude

@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "froude/geometry/mesh_solid.hpp"
+#include "froude/geometry/particle_lattice.hpp"
 
 namespace froude {
 namespace {
@@ -25,7 +26,7 @@ public:
     for (long k = c[2] - 1; k <= c[2] + 1; ++k)
       for (long j = c[1] - 1; j <= c[1] + 1; ++j)
         for (long i = c[0] - 1; i <= c[0] + 1; ++i) {
-          const auto it = cells_.find(pack(i, j, k));
+          const auto it = cells_.find(lattice_key(i, j, k));
           if (it == cells_.end()) continue;
           for (const auto& q : it->second) {
             const double dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
@@ -37,11 +38,7 @@ public:
 
 private:
   long cell(double v) const { return long(std::floor(v / dp_)); }
-  static std::uint64_t pack(long i, long j, long k) {
-    const auto u = [](long v) { return std::uint64_t(v + (1L << 20)) & ((1ULL << 21) - 1); };
-    return u(i) | (u(j) << 21) | (u(k) << 42);
-  }
-  std::uint64_t key(double x, double y, double z) const { return pack(cell(x), cell(y), cell(z)); }
+  std::uint64_t key(double x, double y, double z) const { return lattice_key(cell(x), cell(y), cell(z)); }
   double dp_;
   std::unordered_map<std::uint64_t, std::vector<std::array<double, 3>>> cells_;
 };

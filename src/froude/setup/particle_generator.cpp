@@ -17,10 +17,6 @@
 namespace froude {
 namespace {
 
-std::uint64_t site_key(long i, long j, long k) {
-  const auto u = [](long v) { return std::uint64_t(v + (1L << 20)) & ((1ULL << 21) - 1); };
-  return u(i) | (u(j) << 21) | (u(k) << 42);
-}
 
 // Calls f(i, j, k, x, y, z) for every lattice site inside the box [lo, hi].
 template <class F>
@@ -159,7 +155,7 @@ double site_count(const CaseConfig& c, const Box& b, const double grow_lo[3], co
   return n;
 }
 
-// Every lattice index must fit the 21 bits per axis of site_key, and the particle count the
+// Every lattice index must fit the 21 bits per axis of lattice_key, and the particle count the
 // 32-bit ids and this machine's memory: refuse before allocating anything.
 void check_size(const CaseConfig& c) {
   constexpr double kMaxIndex = double(1L << 20) - 2;
@@ -278,7 +274,7 @@ void add_buffers(const CaseConfig& c, const ParticleLattice& L, const Solids& so
     for_sites(L, b.min, b.max, [&](long i, long j, long kk, double x, double y, double z) {
       const double s = (x - zn.point[0]) * zn.normal[0] + (y - zn.point[1]) * zn.normal[1] + (z - zn.point[2]) * zn.normal[2];
       if (!(s < 0 && s >= -T - tol)) return;
-      if (wall_sites.count(site_key(i, j, kk)) || is_image_site(c, x, y, z, tol)) return;
+      if (wall_sites.count(lattice_key(i, j, kk)) || is_image_site(c, x, y, z, tol)) return;
       if (solids.in_void(i, j, x, y, z) || solids.in_obstacle(i, j, x, y, z)) return;
       ParticleRecord r;
       r.x = x; r.y = y; r.z = z;
@@ -322,7 +318,7 @@ void add_mesh_walls(const CaseConfig& c, std::size_t item, const MeshSolid& soli
   std::size_t kept = 0;
   for (const MeshSite& s : mesh_sites(solid, *g.mesh, g.fill, g.layers, rep.report)) {
     if (solids.in_void(s.i, s.j, s.x, s.y, s.z) || is_image_site(c, s.x, s.y, s.z, tol) ||
-        !wall_sites.insert(site_key(s.i, s.j, s.k)).second)
+        !wall_sites.insert(lattice_key(s.i, s.j, s.k)).second)
       continue;
     out.walls.push_back(wall_record(c, g, s));
     ++kept;
@@ -386,7 +382,7 @@ GeneratedParticles generate_particles(const CaseConfig& c) {
     if (g.body >= 0) { add_body(c, n, L, out); continue; }
     if (g.mesh) { add_mesh_walls(c, n, *solids.mesh(n), solids, wall_sites, out); continue; }
     for_wall_sites(L, g, c.boundary == BoundaryModel::mdbc, [&](long i, long j, long k, double x, double y, double z, const float* normal, float depth) {
-      if (solids.in_void(i, j, x, y, z) || is_image_site(c, x, y, z, tol) || !wall_sites.insert(site_key(i, j, k)).second)
+      if (solids.in_void(i, j, x, y, z) || is_image_site(c, x, y, z, tol) || !wall_sites.insert(lattice_key(i, j, k)).second)
         return;
       ParticleRecord r;
       r.x = x; r.y = y; r.z = z;
@@ -409,7 +405,7 @@ GeneratedParticles generate_particles(const CaseConfig& c) {
   for (const auto& g : c.geometry) {
     if (g.kind != GeometryKind::fluid) continue;
     for_sites(L, g.box.min, g.box.max, [&](long i, long j, long k, double x, double y, double z) {
-      const std::uint64_t key = site_key(i, j, k);
+      const std::uint64_t key = lattice_key(i, j, k);
       if (wall_sites.count(key) || solids.in_void(i, j, x, y, z) || is_image_site(c, x, y, z, tol) ||
           behind_a_zone(x, y, z) || solids.in_obstacle(i, j, x, y, z))
         return;
