@@ -53,6 +53,8 @@ add_library(froude_core
   froude/geometry/mesh_clip.cpp
   froude/geometry/surface_samples.cpp
   froude/geometry/mesh_particles.cpp
+  froude/geometry/conforming_layers.cpp
+  froude/geometry/body_frame.cpp
   froude/bodies/dart_multibody.cpp
   froude/bodies/body_integrator.cpp
   froude/towtank/planing_hulls.cpp

@@ -99,12 +99,12 @@ namespace {
 // Runs a floating-box case with mDBC and returns (draft from the level gauges, fz / weight) over
 // [t0, t1): draft = mean level - (mean CoG - half the box height).
 std::pair<double, double> float_box(const std::string& file, double dp, double t1, double weight,
-                                    const std::string& name) {
+                                    const std::string& name, const std::string& layout = "lattice") {
   const fs::path out = fs::temp_directory_path() / fmt::format("froude_mdbc_{}_{}", ::getpid(), name);
   fs::remove_all(out);
   const auto r = test::run_process({FROUDE_BINARY, "run", test::source_path(file), "-o", out.string(), "--dp",
                                     fmt::format("{}", dp), "--end-time", fmt::format("{}", t1), "--set",
-                                    "physics.boundary=mdbc"});
+                                    "physics.boundary=mdbc", "--set", "bodies.0.layout=" + layout});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const auto t = csv_column(out / "bodies/box.csv", "time_s"), z = csv_column(out / "bodies/box.csv", "z_m");
   const auto fz = csv_column(out / "bodies/box.csv", "fz_N");
@@ -124,6 +124,16 @@ TEST(MdbcFloatingBox, TwoDimensionalDraftWithoutCalibration) {
   const double dp = 0.025;
   const auto [draft, load] = float_box("cases/floating-box-2d.yaml", dp, 4.0, 40 * 9.81, "2d");
   std::printf("mDBC floating box 2-D: draft %.5f m (%.3f dp off), fz / W %.4f\n", draft, (draft - 0.1) / dp, load);
+  EXPECT_NEAR(draft, 0.1, 0.1 * dp);
+  EXPECT_NEAR(load, 1.0, 0.01);
+}
+
+// The same box with its particles in layers along its surface (layout: conforming): the same
+// tolerances (measured: draft 0.023 dp off, against 0.065 dp on the lattice).
+TEST(MdbcFloatingBox, TwoDimensionalDraftConformingLayout) {
+  const double dp = 0.025;
+  const auto [draft, load] = float_box("cases/floating-box-2d.yaml", dp, 4.0, 40 * 9.81, "2d-conforming", "conforming");
+  std::printf("mDBC floating box 2-D, conforming: draft %.5f m (%.3f dp off), fz / W %.4f\n", draft, (draft - 0.1) / dp, load);
   EXPECT_NEAR(draft, 0.1, 0.1 * dp);
   EXPECT_NEAR(load, 1.0, 0.01);
 }

@@ -271,6 +271,27 @@ TEST(TankLayout, CaptiveHullIsHeldAtItsAttitude) {
   EXPECT_NO_THROW(parse_tow(kTow, "t.yaml", {"hull.mode=captive", "hull.attitude=savitsky"}));
 }
 
+// hull.particles: the hull's layout in every run's case (lattice by default, conforming on request),
+// and a bad value named with its key.
+TEST(TankLayout, HullParticlesLayoutReachesTheCase) {
+  for (const char* layout : {"lattice", "conforming"}) {
+    const TowConfig c = parse_tow(kTow, "t.yaml", {fmt::format("hull.particles={}", layout)});
+    const TowHullModel hull = make_tow_hull(c);
+    const TankLayout tank = layout_tank(c, hull);
+    for (const TowRun& run : sweep_runs(c, hull)) {
+      const std::string text = tank_case_text(c, hull, tank, run, "hull.stl");
+      EXPECT_NE(text.find(fmt::format("    layout: {}\n", layout)), std::string::npos) << text;
+    }
+  }
+  EXPECT_FALSE(parse_tow(kTow, "t.yaml", {}).hull.conforming_particles);
+  try {
+    (void)parse_tow(kTow, "t.yaml", {"hull.particles=grid"});
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("hull.particles"), std::string::npos) << e.what();
+  }
+}
+
 // The equilibrium search's steps on residuals linear in heave and trim: the start at Savitsky's
 // attitude, the two probes (one dp of heave up, the lift exceeding the weight; one degree of
 // trim), then Newton on the finite-difference Jacobian lands on the root.

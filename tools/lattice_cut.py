@@ -5,8 +5,9 @@ lattice under the hull").
   lattice_cut.py shift CAPTIVE_RUN OUT_DIR DP   write OUT_DIR/s0, s1: the captive run's case with the
         hull (CoG, rig) moved dp/3 and 2 dp/3 downstream, each continuing the previous one's flow
         for 1 s (held); run them with `froude run OUT_DIR/sK/case.yaml -o OUT_DIR/sK`
-  lattice_cut.py plot RUNS_DIR IMG_DIR           the table and IMG_DIR/fridsma-lattice-cut.png from
-        RUNS_DIR/{captive,shift}-{mdbc,dbc} and RUNS_DIR/free-dpDP-bowB (tools/run_lattice_cut.sh)
+  lattice_cut.py plot RUNS_DIR IMG_DIR [NAME]    the table and IMG_DIR/NAME (default
+        fridsma-lattice-cut.png) from RUNS_DIR/{captive,shift}-{mdbc,dbc,mdbc-conforming} and
+        RUNS_DIR/free[-conforming]-dpDP-bowB, whichever are there (tools/run_lattice_cut.sh)
 """
 import csv
 import glob
@@ -50,11 +51,14 @@ def results_row(tow):
     return rows[-1]
 
 
-def plot(runs, img):
+NAMES = {"mdbc": "mDBC (gradient clone)", "dbc": "DBC", "mdbc-conforming": "mDBC, particles along the surface"}
+
+
+def plot(runs, img, name="fridsma-lattice-cut.png"):
     captive = {}
     print("| boundary | x shift | lift (N) | moment about the CoG (N m) | force along the current (N) |")
     print("|---|---|---|---|---|")
-    for b in ["mdbc", "dbc"]:
+    for b in NAMES:
         first = glob.glob(os.path.join(runs, f"captive-{b}/runs/V*"))
         if not first:
             continue
@@ -64,32 +68,33 @@ def plot(runs, img):
         for k, (fz, my, fx) in enumerate(series):
             print(f"| {b} | {k}/3 dp | {fz:.1f} | {my:+.2f} | {fx:.2f} |")
     free = {}
-    for d in sorted(glob.glob(os.path.join(runs, "free-dp*-bow*"))):
-        m = re.search(r"free-dp([0-9.]+)-bow([0-9.]+)$", d)
+    for d in sorted(glob.glob(os.path.join(runs, "free*-dp*-bow*"))):
+        m = re.search(r"free(-conforming)?-dp([0-9.]+)-bow([0-9.]+)$", d)
         if not m or not os.path.exists(os.path.join(d, "results.csv")):
             continue
         r = results_row(d)
-        free.setdefault(float(m.group(1)), []).append((float(m.group(2)), float(r["trim_deg"]),
-                                                      1000 * float(r["heave_m"]), float(r["reported_resistance_N"])))
-    print("| free, dp (m) | bow behind the inlet (m) | trim (deg) | heave (mm) | resistance (N) |")
-    print("|---|---|---|---|---|")
-    for dp, pts in sorted(free.items()):
+        key = (float(m.group(2)), "particles along the surface" if m.group(1) else "lattice")
+        free.setdefault(key, []).append((float(m.group(3)), float(r["trim_deg"]), 1000 * float(r["heave_m"]),
+                                         float(r["reported_resistance_N"])))
+    print("| free, dp (m) | particles | bow behind the inlet (m) | trim (deg) | heave (mm) | resistance (N) |")
+    print("|---|---|---|---|---|---|")
+    for (dp, layout), pts in sorted(free.items()):
         for bow, trim, heave, res in pts:
-            print(f"| {dp} | {bow:.4f} | {trim:.2f} | {heave:.1f} | {res:.2f} |")
+            print(f"| {dp} | {layout} | {bow:.4f} | {trim:.2f} | {heave:.1f} | {res:.2f} |")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 3, figsize=(13, 3.8))
     for b, series in captive.items():
         x = [0, 1 / 3, 2 / 3]
-        name = "DBC" if b == "dbc" else "mDBC (gradient clone)"
-        ax[0].plot(x, [s[0] for s in series], "o-", label=name)
-        ax[1].plot(x, [s[1] for s in series], "o-", label=name)
+        ax[0].plot(x, [s[0] for s in series], "o-", label=NAMES[b])
+        ax[1].plot(x, [s[1] for s in series], "o-", label=NAMES[b])
     ax[0].axhline(7.0 * 9.81, color="k", lw=0.8, ls="--", label="weight")
     ax[0].set(xlabel="captive hull moved downstream (dp)", ylabel="lift (N)", title="held at 2.55 deg, 34.6 mm")
     ax[1].axhline(0, color="k", lw=0.8)
     ax[1].set(xlabel="captive hull moved downstream (dp)", ylabel="pitch moment about the CoG (N m)")
-    for dp, pts in sorted(free.items()):
+    for (dp, layout), pts in sorted(free.items()):
         bow0 = min(p[0] for p in pts)
-        ax[2].plot([(p[0] - bow0) / dp for p in sorted(pts)], [p[1] for p in sorted(pts)], "o-", label=f"free, dp {dp} m")
+        ax[2].plot([(p[0] - bow0) / dp for p in sorted(pts)], [p[1] for p in sorted(pts)], "o-",
+                   label=f"free, dp {dp} m, {layout}")
     ax[2].axhline(4.437, color="k", lw=0.8, ls="--", label="Savitsky")
     ax[2].set(xlabel="free hull started downstream (dp)", ylabel="running trim (deg)")
     for a in ax:
@@ -98,13 +103,13 @@ def plot(runs, img):
     fig.suptitle("Fridsma hull, 4.49 m/s: where the lattice cuts the hull (dp 0.028 m unless said)")
     fig.tight_layout()
     os.makedirs(img, exist_ok=True)
-    fig.savefig(os.path.join(img, "fridsma-lattice-cut.png"), dpi=110)
+    fig.savefig(os.path.join(img, name), dpi=110)
 
 
 if __name__ == "__main__":
     if len(sys.argv) == 5 and sys.argv[1] == "shift":
         shift_cases(sys.argv[2], sys.argv[3], float(sys.argv[4]))
-    elif len(sys.argv) == 4 and sys.argv[1] == "plot":
-        plot(sys.argv[2], sys.argv[3])
+    elif len(sys.argv) in (4, 5) and sys.argv[1] == "plot":
+        plot(*sys.argv[2:])
     else:
         sys.exit(__doc__)

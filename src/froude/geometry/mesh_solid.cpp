@@ -203,17 +203,23 @@ bool MeshSolid::nearest(const double p[3], NearestPoint& out) const {
     b[a] = long(f);
   }
   double best = std::numeric_limits<double>::max();
+  const Triangle* on = nullptr;
   for (std::uint32_t n : buckets_[std::size_t(b[0] + nb_[0] * (b[1] + nb_[1] * b[2]))]) {
     const Vec q = closest_on_triangle(p, tris_[n].v[0], tris_[n].v[1], tris_[n].v[2]);
     const Vec d = sub(p, q.data());
     const double d2 = dot(d, d);
     if (d2 < best) {
       best = d2;
+      on = &tris_[n];
       for (int a = 0; a < 3; ++a) out.point[a] = q[a];
     }
   }
   if (!(best <= reach_ * reach_)) return false;
   out.distance = std::sqrt(best);
+  const Vec e1 = sub(on->v[1], on->v[0]), e2 = sub(on->v[2], on->v[0]);
+  const Vec c{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+  const double len = std::sqrt(dot(c, c));
+  for (int a = 0; a < 3; ++a) out.normal[a] = len > 0 ? c[a] / len : 0.0;
   return true;
 }
 

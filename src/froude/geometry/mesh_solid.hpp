@@ -18,7 +18,8 @@ namespace froude {
 
 struct NearestPoint {
   double distance = 0;
-  double point[3] = {0, 0, 0}; // closest point on the surface
+  double point[3] = {0, 0, 0};  // closest point on the surface
+  double normal[3] = {0, 0, 0}; // outward unit normal of the triangle it lies on
 };
 
 class MeshSolid {

@@ -40,6 +40,8 @@ GeometryItem body_geometry(YamlFields& f, CaseConfig& c, const std::string& path
   GeometryItem g;
   g.kind = GeometryKind::obstacle;
   g.body = int(index);
+  g.layout = f.choice("layout", "lattice", {"lattice", "conforming"}) == "conforming" ? ParticleLayout::conforming
+                                                                                    : ParticleLayout::lattice;
   if (f.has("mesh")) {
     read_mesh_item(f, c, path, g);
     if (!f.has("fill")) g.fill = MeshFill::solid;

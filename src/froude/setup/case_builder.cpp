@@ -172,6 +172,10 @@ BuiltCase build_case(const CaseConfig& c_in) {
   // (a fluid particle at the interface must see boundary particles across its whole support).
   for (auto& g : c.geometry)
     if ((g.mesh || (g.body >= 0 && c.boundary == BoundaryModel::mdbc)) && g.layers == 0) g.layers = support_layers;
+  // A conforming solid body relaxes the layers the kernel support needs; deeper, the lattice's sites.
+  for (auto& g : c.geometry)
+    if (g.body >= 0 && g.layout == ParticleLayout::conforming && g.fill == MeshFill::solid)
+      g.layers = std::min(std::max(g.layers, 1), support_layers);
   GeneratedParticles g = generate_particles(c);
   if (g.fluid.empty())
     throw InputError(fmt::format("{}: key 'geometry': expected at least one fluid box that yields particles "

@@ -26,6 +26,10 @@ enum Face : unsigned { face_left = 1, face_right = 2, face_front = 4, face_back 
 
 enum class GeometryKind { fluid, wall, obstacle, cut };
 
+// A floating body's particles: on the lattice, or in layers along its surface
+// (geometry/conforming_layers.hpp says why).
+enum class ParticleLayout { lattice, conforming };
+
 struct GeometryItem {
   GeometryKind kind = GeometryKind::fluid;
   Box box;                  // a mesh's bounding box when `mesh` is set
@@ -36,6 +40,7 @@ struct GeometryItem {
   std::string mesh_file;
   MeshFill fill = MeshFill::surface; // obstacle mesh: surface layers or the whole solid
   int body = -1;            // obstacle: the floating body it makes (index in CaseConfig::bodies)
+  ParticleLayout layout = ParticleLayout::lattice; // body: where its particles sit
   double velocity[3] = {0, 0, 0}; // fluid: initial velocity; wall / obstacle: surface velocity
 };
 

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "froude/geometry/box_mesh.hpp"
+#include "froude/geometry/conforming_layers.hpp"
 #include "froude/geometry/mesh_solid.hpp"
 #include "froude/io/input_error.hpp"
 
@@ -67,7 +68,11 @@ public:
     for (std::size_t n = 0; n < c_.geometry.size(); ++n) {
       const GeometryItem& g = c_.geometry[n];
       if (g.kind != GeometryKind::obstacle) continue;
-      if (g.mesh ? excludes_fluid(*meshes_[n], i, j, x, y, z) : inside(g.box, x, y, z, c_.dim, -tol)) return true;
+      // A box on the lattice gives the fluid the sites outside it; a conforming body's outer
+      // layer lies dp/2 inside its faces wherever they fall, so the fluid keeps dp/2 off them (as
+      // it does off a mesh).
+      const double margin = g.layout == ParticleLayout::conforming ? 0.5 * c_.dp - tol : -tol;
+      if (g.mesh ? excludes_fluid(*meshes_[n], i, j, x, y, z) : inside(g.box, x, y, z, c_.dim, margin)) return true;
     }
     return false;
   }
@@ -327,6 +332,33 @@ void add_mesh_walls(const CaseConfig& c, std::size_t item, const MeshSolid& soli
   out.mesh_reports.push_back(rep);
 }
 
+// A floating body's particles in layers along its surface: mDBC's at dp/2, 3 dp/2, ... inside its
+// surface (the interface); DBC's at dp, 2 dp, ... (the fluid keeps about one dp off them).
+void add_conforming_body(const CaseConfig& c, std::size_t item, const TriangleMesh& shape, const ParticleLattice& L,
+                         GeneratedParticles& out) {
+  const GeometryItem& g = c.geometry[item];
+  const bool mdbc = c.boundary == BoundaryModel::mdbc;
+  const int layers = std::max(g.layers, 1);
+  const double first = mdbc ? 0.5 : 1.0;
+  std::vector<MirrorPlane> mirrors;
+  if (c.domain)
+    for (int a = 0; a < 3; ++a) {
+      if (c.domain->mirror_lo[a]) mirrors.push_back({a, c.domain->lo[a], 1});
+      if (c.domain->mirror_hi[a]) mirrors.push_back({a, c.domain->hi[a], -1});
+    }
+  MeshSetReport rep;
+  rep.item = item;
+  rep.file = g.mesh ? g.mesh_file : fmt::format("body box {}", c.bodies[std::size_t(g.body)].name);
+  rep.fill = g.fill;
+  rep.layers = layers;
+  rep.body = true;
+  rep.mdbc = mdbc;
+  rep.conforming = true;
+  for (const MeshSite& s : conforming_sites(shape, L, g.fill, layers, first, mirrors, rep.report, rep.conforming_stats))
+    out.walls.push_back(wall_record(c, g, s));
+  out.mesh_reports.push_back(rep);
+}
+
 // A floating body's particles. DBC keeps the fluid about one dp off the outermost boundary
 // particles, so the body's fluid-facing surface lies half a dp outside particles placed dp/2
 // inside it (measured: a 2-D box floated 0.75 dp high at dp = 0.02 m). Its particles therefore sit
@@ -343,6 +375,7 @@ void add_body(const CaseConfig& c, std::size_t item, const ParticleLattice& L, G
                              : box_mesh({g.box.min[0], c.dim == 2 ? -0.5 : g.box.min[1], g.box.min[2]},
                                         {g.box.max[0], c.dim == 2 ? 0.5 : g.box.max[1], g.box.max[2]});
   const bool mdbc = c.boundary == BoundaryModel::mdbc;
+  if (g.layout == ParticleLayout::conforming) return add_conforming_body(c, item, shape, L, out);
   ParticleLattice shifted = L;
   if (!mdbc) shifted.shift = L.shift == 0 ? 0.5 : 0.0;
   const int layers = std::max(g.layers, 1) + (mdbc ? 0 : 1); // DBC: the first dp is the gap
@@ -428,6 +461,19 @@ namespace froude {
 
 std::string describe(const MeshSetReport& m) {
   const MeshFillReport& r = m.report;
+  if (m.body && m.conforming) {
+    const ConformingStats& st = m.conforming_stats;
+    return fmt::format("geometry.{} ({}): {} particles, {} of them in {} layers along the body's surface at {} dp, {} dp, "
+                       "... inside it ({} dropped where a layer folds over the middle of a thin part), proposed "
+                       "by a lattice in {}; nearest neighbours in a layer {:.2f} dp apart on average, never under "
+                       "{:.2f} dp; depths within {:.2f} dp of the layer's; the body's mass and inertia come from the "
+                       "case and the geometry, not from its particles",
+                       m.item, m.file, r.particles, st.layer_particles, m.layers, m.mdbc ? "0.5" : "1",
+                       m.mdbc ? "1.5" : "2", st.dropped,
+                       st.body_frame ? "the body's own frame (its centroid and principal axes)"
+                                     : "the case's frame (a mirror plane is not normal to a body axis)",
+                       st.mean_spacing, st.min_spacing, st.max_depth_error);
+  }
   if (m.body && m.mdbc)
     return fmt::format("geometry.{} ({}): {} particles ({}) on the fluid's lattice from the first site inside the body's "
                        "surface, which is mDBC's boundary interface; the body's mass and inertia come from the case and "

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "froude/geometry/conforming_layers.hpp"
 #include "froude/particles/particle_store.hpp"
 #include "froude/setup/case_config.hpp"
 
@@ -20,6 +21,8 @@ struct MeshSetReport {
   int layers = 0;
   bool body = false; // a floating body's particles: one dp or more inside its surface (DBC)
   bool mdbc = false; // ... or from the first lattice site inside it (mDBC)
+  bool conforming = false; // ... or in layers along its surface
+  ConformingStats conforming_stats;
   MeshFillReport report;
 };
 

@@ -319,8 +319,10 @@ std::string tank_case_text(const TowConfig& c, const TowHullModel& hull, const T
   s += fmt::format("    mesh: {}\n    transform:\n      - rotate: {{axis: z, angle_deg: 180, point: [0, 0, 0]}}\n"
                    "      - rotate: {{axis: y, angle_deg: {:.10g}, point: [0, 0, 0]}}\n      - translate: {}\n",
                    hull_path, pl.trim / kDeg, pt(pl.origin));
-  s += fmt::format("    fill: surface\n    layers: {}\n    mass: {:.10g}\n    cog: {}\n    gyration: [{:.10g}, {:.10g}, {:.10g}]\n",
-                   support_layers, c.hull.mass, pt(pl.cog), k[0], k[1], k[2]);
+  s += fmt::format("    fill: surface\n    layers: {}\n    layout: {}\n    mass: {:.10g}\n    cog: {}\n"
+                   "    gyration: [{:.10g}, {:.10g}, {:.10g}]\n",
+                   support_layers, c.hull.conforming_particles ? "conforming" : "lattice", c.hull.mass, pt(pl.cog),
+                   k[0], k[1], k[2]);
   s += fmt::format("joints:\n  - {{name: rig, type: slider_hinge, body: hull, point: {}}}\n", pt(pl.towing_point));
   // A captive hull is held for the whole run (and beyond its end: never released).
   const bool captive = hull_held(c.hull.mode, run);

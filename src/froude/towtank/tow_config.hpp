@@ -48,6 +48,9 @@ struct TowHull {
   // equilibrium: each run after the first continues the previous run's flow (its final
   // checkpoint) with the hull moved to the next attitude, for time.continued_length seconds.
   bool continue_flow = true;
+  // The hull's particles in layers along its surface (case key geometry 'layout: conforming'),
+  // not on the lattice: see geometry/conforming_layers.hpp and docs/validation.md.
+  bool conforming_particles = false;
 };
 
 // The tank in hull dimensions (seed section 4); an absolute value in metres replaces a ratio.

@@ -99,6 +99,7 @@ TowHull read_hull(YamlFields& f, const std::string& file) {
     h.deadrise = d * kDeg;
   }
   if (f.has("beam")) h.beam = f.positive("beam", 1);
+  h.conforming_particles = f.choice("particles", "lattice", {"lattice", "conforming"}) == "conforming";
   const std::string mode = f.choice("mode", "free", {"free", "captive", "equilibrium"});
   h.mode = mode == "captive" ? HullMode::captive : mode == "equilibrium" ? HullMode::equilibrium : HullMode::free;
   if (h.mode == HullMode::equilibrium) {
