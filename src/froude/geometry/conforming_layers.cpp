@@ -265,12 +265,7 @@ void measure(const MeshSolid& solid, const std::vector<Node>& nodes, ConformingS
   double min_r = std::numeric_limits<double>::max(), sum = 0;
   std::size_t counted = 0;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
-    double nearest = std::numeric_limits<double>::max();
-    cells.around(nodes[i].p, [&](std::uint32_t j) {
-      if (j == i || nodes[j].layer != nodes[i].layer) return;
-      const double d[3] = {nodes[i].p[0] - nodes[j].p[0], nodes[i].p[1] - nodes[j].p[1], nodes[i].p[2] - nodes[j].p[2]};
-      nearest = std::min(nearest, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
-    });
+    const double nearest = nearest_in_layer(nodes, cells, i, nullptr);
     if (nearest == std::numeric_limits<double>::max()) continue;
     min_r = std::min(min_r, nearest);
     sum += nearest;
