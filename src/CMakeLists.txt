@@ -55,6 +55,7 @@ add_library(froude_core
   froude/geometry/mesh_particles.cpp
   froude/geometry/conforming_layers.cpp
   froude/geometry/body_frame.cpp
+  froude/geometry/mesh_symmetry.cpp
   froude/bodies/dart_multibody.cpp
   froude/bodies/body_integrator.cpp
   froude/towtank/planing_hulls.cpp

@@ -10,6 +10,8 @@
 
 #include <unistd.h>
 
+#include "test_support.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -20,7 +22,7 @@ struct Result {
 };
 
 Result run_froude(const std::string& args) {
-  const fs::path err_file = fs::temp_directory_path() / ("froude_stderr_" + std::to_string(::getpid()) + ".txt");
+  const fs::path err_file = froude::test::process_scratch("froude_bad_input") / "stderr.txt";
   const std::string cmd = std::string(FROUDE_BINARY) + " " + args + " > /dev/null 2> " + err_file.string();
   const int status = std::system(cmd.c_str());
   std::ifstream in(err_file);
@@ -38,7 +40,7 @@ geometry:
 )";
 
 void expect_rejected(const std::string& yaml, const std::string& expected_message) {
-  const fs::path dir = fs::temp_directory_path() / ("froude_bad_input_" + std::to_string(::getpid()));
+  const fs::path dir = froude::test::process_scratch("froude_bad_input") / "case";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path file = dir / "case.yaml";
@@ -61,7 +63,7 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 } // namespace
 
 TEST(BadInput, GoodCaseRuns) {
-  const fs::path dir = fs::temp_directory_path() / "froude_good_input";
+  const fs::path dir = froude::test::process_scratch("froude_bad_input") / "good";
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "case.yaml") << kGood;

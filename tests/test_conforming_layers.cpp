@@ -227,3 +227,53 @@ TEST(ConformingLayers, SameParticlesRelativeToTheBodyWhereverItIsPlaced) {
     EXPECT_LT(worst, 1e-9) << dim << "-D";
   }
 }
+
+// A body that is its own mirror image (symmetric_about: y) gets its half's layers and their
+// reflection: the whole body in a whole domain holds exactly the particles of its half in a half
+// domain cut at that plane (symmetry: [ymin]), and their mirror images. (Without the key the two
+// were relaxed differently, and a towed hull's resistance differed by 4.5 % between the half
+// tank and the whole at dp 0.04 m.) A body that is not symmetric about the plane through its cog,
+// or a lattice layout, is refused naming the key.
+TEST(ConformingLayers, SymmetricBodyHalfAndWholeHoldTheSameParticles) {
+  const double dp = 0.05, yc = 0.3;
+  const auto text = [&](double y_lo, const std::string& extra, double cog_y, const std::string& layout) {
+    return fmt::format("name: s\ndimensions: 3\ndp: {}\nend_time: 0.1\nphysics: {{boundary: mdbc}}\n"
+                       "domain: {{min: [0, {}, 0], max: [1.2, 0.6, 0.6]}}\n{}"
+                       "geometry:\n  - fluid: {{min: [0, {}, 0], max: [1.2, 0.6, 0.3]}}\n"
+                       "bodies:\n  - name: b\n    box: {{min: [{}, {}, {}], max: [{}, {}, {}]}}\n    density: 500\n"
+                       "    cog: [0.5, {}, 0.3]\n    dofs: {{translate: [x, z], rotate: [y]}}\n    layout: {}\n    symmetric_about: y\n",
+                       dp, y_lo, extra, y_lo, 0.35 + dp / 3, yc - 0.11, 0.23 + dp / 7, 0.65 + dp / 3, yc + 0.11,
+                       0.37 + dp / 7, cog_y, layout);
+  };
+  using P = std::array<double, 3>;
+  const auto body_particles = [](const BuiltCase& b, double y_min) {
+    std::vector<P> out;
+    for (std::size_t i = 0; i < b.particles.boundary_count(); ++i)
+      if (!b.particles.body.empty() && b.particles.body[i] == 1 && b.particles.y[i] >= y_min)
+        out.push_back({b.particles.x[i], b.particles.y[i], b.particles.z[i]});
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  const BuiltCase whole = build_case(parse_case(text(0, "", yc, "conforming"), "w.yaml"));
+  const BuiltCase half = build_case(parse_case(text(yc, "symmetry: [ymin]\n", yc, "conforming"), "h.yaml"));
+  const std::vector<P> w = body_particles(whole, yc - 1e-9), hf = body_particles(half, -1);
+  ASSERT_GT(hf.size(), 30u);
+  ASSERT_EQ(w.size(), hf.size());
+  for (std::size_t i = 0; i < w.size(); ++i)
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(w[i][std::size_t(a)], hf[i][std::size_t(a)], 1e-12) << i;
+  // The other side is the mirror image of this one.
+  std::vector<P> mirrored;
+  for (const P& p : body_particles(whole, -1))
+    if (p[1] <= yc + 1e-9) mirrored.push_back({p[0], 2 * yc - p[1], p[2]});
+  std::sort(mirrored.begin(), mirrored.end());
+  ASSERT_EQ(mirrored.size(), w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) EXPECT_NEAR(mirrored[i][1], w[i][1], 1e-12) << i;
+  for (const auto& bad : {text(0, "", yc + 0.02, "conforming"), text(0, "", yc, "lattice")}) {
+    try {
+      parse_case(bad, "w.yaml");
+      FAIL() << "expected an InputError";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("symmetric_about"), std::string::npos) << e.what();
+    }
+  }
+}

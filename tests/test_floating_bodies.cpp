@@ -50,7 +50,7 @@ Table read_csv(const std::string& path) {
 
 
 fs::path run_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("froude_bodies_" + std::to_string(::getpid())) / name;
+  const fs::path d = froude::test::process_scratch("froude_bodies") / name;
   fs::remove_all(d);
   return d;
 }

@@ -24,7 +24,7 @@ using froude::test::run_process;
 namespace {
 
 fs::path test_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("froude_long_runs_" + std::to_string(::getpid())) / name;
+  const fs::path d = froude::test::process_scratch("froude_long_runs") / name;
   fs::remove_all(d);
   fs::create_directories(d.parent_path());
   return d;

@@ -46,20 +46,29 @@ TEST(MdbcTerms, PressureCloneIsHydrostaticAndFloored) {
   const float rho_g = float(e.density(1000 * g * depth_ghost));
   const float gma[3] = {0.f, 0.f, -float(g)};
   const float rbg[3] = {0.f, 0.f, -float(two_d)};
-  const double p = e.pressure(sph::mdbc_boundary_density(e, rho_g, gma, rbg));
+  const double p = e.pressure(sph::mdbc_boundary_density(e, sph::mdbc_pressure_floor(e), rho_g, gma, rbg));
   const double expect = 1000 * g * depth_ghost + double(rho_g) * g * two_d;
   EXPECT_NEAR(p, expect, 1e-3 * expect); // float EOS round trip
   EXPECT_NEAR(p, 1000 * g * (depth_ghost + two_d), 1e-3 * 1000 * g * (depth_ghost + two_d));
   // A wall accelerating upwards at g feels twice the head; one falling freely, none.
   const float up[3] = {0.f, 0.f, -2.f * float(g)}, free_fall[3] = {0.f, 0.f, 0.f};
-  EXPECT_NEAR(e.pressure(sph::mdbc_boundary_density(e, rho_g, up, rbg)), 1000 * g * depth_ghost + 2 * rho_g * g * two_d,
+  EXPECT_NEAR(e.pressure(sph::mdbc_boundary_density(e, sph::mdbc_pressure_floor(e), rho_g, up, rbg)), 1000 * g * depth_ghost + 2 * rho_g * g * two_d,
               2e-3 * expect);
-  EXPECT_NEAR(e.pressure(sph::mdbc_boundary_density(e, rho_g, free_fall, rbg)), 1000 * g * depth_ghost, 2e-3 * expect);
+  EXPECT_NEAR(e.pressure(sph::mdbc_boundary_density(e, sph::mdbc_pressure_floor(e), rho_g, free_fall, rbg)), 1000 * g * depth_ghost, 2e-3 * expect);
   // Tension stops at the floor: the nearer of one atmosphere and B/2 (here B/2 = 64.3 kPa).
   const float low = float(e.density(-0.9 * e.b));
-  EXPECT_NEAR(e.pressure(sph::mdbc_boundary_density(e, low, free_fall, rbg)), -0.5 * e.b, 1e-3 * e.b);
+  EXPECT_NEAR(e.pressure(sph::mdbc_boundary_density(e, sph::mdbc_pressure_floor(e), low, free_fall, rbg)), -0.5 * e.b, 1e-3 * e.b);
   const sph::TaitEos stiff = sph::TaitEos::make(1000, 100, 7); // B/2 = 714 kPa: one atmosphere rules
   EXPECT_NEAR(sph::mdbc_pressure_floor(stiff), -101325.0, 1e-6);
+  // physics.mdbc_pressure_floor: a floor nearer ambient replaces it, one beyond it does not.
+  EXPECT_EQ(sph::mdbc_floor(e, 0.f), 0.f);
+  EXPECT_NEAR(sph::mdbc_floor(e, -2000.f), -2000.0, 1e-3);
+  EXPECT_NEAR(sph::mdbc_floor(e, -1e6f), -0.5 * e.b, 1e-3 * e.b);
+  EXPECT_NEAR(sph::mdbc_floor(e, -INFINITY), -0.5 * e.b, 1e-3 * e.b);
+  EXPECT_NEAR(e.pressure(sph::mdbc_boundary_density(e, 0.f, low, free_fall, rbg)), 0.0, 1e-3);
+  EXPECT_NEAR(e.pressure(sph::mdbc_floored_density(e, -2000.f, low)), -2000.0, 1.0);
+  const float high = float(e.density(500.0));
+  EXPECT_EQ(sph::mdbc_floored_density(e, 0.f, high), high); // above the floor: untouched
 }
 
 // Along the normal the boundary moves with the wall in every mode. No slip: the tangential mean of
@@ -201,6 +210,10 @@ TEST(Mdbc, BadInputIsRefused) {
   EXPECT_THROW(parse_case("physics: {mdbc_clone: gradient}\n" + base, "a.yaml"), InputError);
   EXPECT_THROW(parse_case("physics: {boundary: mdbc, mdbc_clone: linear}\n" + base, "a.yaml"), InputError);
   EXPECT_THROW(parse_case("backend: device\nphysics: {boundary: mdbc}\n" + base, "a.yaml"), InputError);
+  EXPECT_THROW(parse_case("physics: {mdbc_pressure_floor: 0}\n" + base, "a.yaml"), InputError);
+  EXPECT_THROW(parse_case("physics: {boundary: mdbc, mdbc_pressure_floor: 100}\n" + base, "a.yaml"), InputError);
+  EXPECT_THROW(parse_case("physics: {boundary: mdbc, mdbc_pressure_floor: -2e5}\n" + base, "a.yaml"), InputError);
+  EXPECT_EQ(parse_case("physics: {boundary: mdbc, mdbc_pressure_floor: -500}\n" + base, "a.yaml").mdbc_pressure_floor, -500);
   try {
     parse_case("physics: {boundary: mdbc, wall_slip: sideways}\n" + base, "a.yaml");
     FAIL();

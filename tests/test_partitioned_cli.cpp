@@ -23,7 +23,7 @@ using froude::test::read_file;
 using froude::test::run_process;
 
 std::string work_dir() {
-  const fs::path d = fs::temp_directory_path() / ("froude_partitioned_cli_" + std::to_string(::getpid()));
+  const fs::path d = froude::test::process_scratch("froude_partitioned_cli");
   fs::create_directories(d);
   return d.string();
 }

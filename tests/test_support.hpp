@@ -1,7 +1,10 @@
 #pragma once
 // Helpers shared by the tests: building a simulation from a case file in the repository and
 // reading the reference data that lives beside the tests.
+#include <unistd.h>
+
 #include <cstddef>
+#include <filesystem>
 #include <limits>
 #include <string>
 #include <utility>
@@ -17,6 +20,22 @@ inline std::string source_path(const std::string& rel) { return std::string(FROU
 
 inline CaseConfig load_case(const std::string& rel, const std::vector<std::string>& overrides = {}) {
   return read_case(source_path(rel), overrides);
+}
+
+// This test program's own folder under the system's temporary folder, named prefix_PID, removed
+// with all it holds when the process ends (ctest runs each test as its own process, so no run
+// leaves folders behind). One prefix per test program: the first call names it.
+inline std::filesystem::path process_scratch(const std::string& prefix) {
+  struct Removed {
+    std::filesystem::path path;
+    ~Removed() {
+      std::error_code ignored;
+      std::filesystem::remove_all(path, ignored);
+    }
+  };
+  static const Removed root{std::filesystem::temp_directory_path() / (prefix + "_" + std::to_string(::getpid()))};
+  std::filesystem::create_directories(root.path);
+  return root.path;
 }
 
 // Two-column numeric table (comment lines start with '#'; NaN rows are skipped).

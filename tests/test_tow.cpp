@@ -210,8 +210,18 @@ TEST(TankLayout, WholeNumbersOfEveryDpAndTheHullAtItsWaterline) {
                                           run, "hull.stl");
   EXPECT_NE(stop.find("guard: {density_outside_limits: stop, dt_below_min: stop}"), std::string::npos);
   EXPECT_THROW(parse_tow(kTow, "t.yaml", {"guard.density_outside_limits=ignore"}), InputError);
-  // Under mDBC the tow's clone is the gradient one unless the tow file says otherwise; none under DBC.
-  EXPECT_EQ(half.find("mdbc_clone"), std::string::npos);
+  // The tow runs mDBC by default, with the gradient clone and its boundaries floored at ambient
+  // unless the tow file says otherwise; neither key under DBC.
+  EXPECT_NE(half.find("boundary: mdbc"), std::string::npos) << half;
+  EXPECT_NE(half.find("mdbc_clone: gradient"), std::string::npos) << half;
+  EXPECT_NE(half.find("mdbc_pressure_floor: 0"), std::string::npos) << half;
+  const std::string dbc = tank_case_text(parse_tow(kTow, "t.yaml", {"physics.boundary=dbc"}), hull, tank, run, "hull.stl");
+  EXPECT_NE(dbc.find("boundary: dbc"), std::string::npos) << dbc;
+  EXPECT_EQ(dbc.find("mdbc_clone"), std::string::npos) << dbc;
+  EXPECT_EQ(dbc.find("mdbc_pressure_floor"), std::string::npos) << dbc;
+  const std::string floored = tank_case_text(parse_tow(kTow, "t.yaml", {"physics.mdbc_pressure_floor=-5000"}), hull,
+                                             tank, run, "hull.stl");
+  EXPECT_NE(floored.find("mdbc_pressure_floor: -5000"), std::string::npos) << floored;
   const std::string mdbc = tank_case_text(parse_tow(kTow, "t.yaml", {"physics.boundary=mdbc"}), hull, tank, run, "hull.stl");
   EXPECT_NE(mdbc.find("mdbc_clone: gradient"), std::string::npos) << mdbc;
   const std::string hydro = tank_case_text(parse_tow(kTow, "t.yaml", {"physics.boundary=mdbc", "physics.mdbc_clone=hydrostatic"}),
@@ -283,7 +293,11 @@ TEST(TankLayout, HullParticlesLayoutReachesTheCase) {
       EXPECT_NE(text.find(fmt::format("    layout: {}\n", layout)), std::string::npos) << text;
     }
   }
-  EXPECT_FALSE(parse_tow(kTow, "t.yaml", {}).hull.conforming_particles);
+  // The default follows the boundary model: along the surface under mDBC (the tow's default),
+  // on the lattice under DBC.
+  EXPECT_TRUE(parse_tow(kTow, "t.yaml", {}).hull.conforming_particles);
+  EXPECT_FALSE(parse_tow(kTow, "t.yaml", {"physics.boundary=dbc"}).hull.conforming_particles);
+  EXPECT_FALSE(parse_tow(kTow, "t.yaml", {"physics.boundary=mdbc", "hull.particles=lattice"}).hull.conforming_particles);
   try {
     (void)parse_tow(kTow, "t.yaml", {"hull.particles=grid"});
     FAIL() << "expected an InputError";
@@ -334,6 +348,26 @@ TEST(Equilibrium, NewtonOnTheProbesJacobianFindsALinearRoot) {
     const auto back = next_attitude(c, hull, tank, base, worse);
     EXPECT_NEAR(back[0], x3[0] + base.dp, 1e-12);
     EXPECT_NEAR(back[1], x3[1], 1e-12);
+  }
+  // A Newton step longer than one dp or 2 deg is shortened as a whole: its direction is kept (a
+  // root 5 dp up and 1 deg over: one dp up and 0.2 deg over, not one dp and 1 deg).
+  {
+    const double far[2] = {x0[0] + 5 * base.dp, x0[1] + M_PI / 180};
+    auto linear = [&](const std::array<double, 2>& x) {
+      EquilibriumPoint p = point(x);
+      p.lift_residual = -4000 * (x[0] - far[0]) + 300 * (x[1] - far[1]);
+      p.moment_residual = 150 * (x[0] - far[0]) - 900 * (x[1] - far[1]);
+      return p;
+    };
+    std::vector<EquilibriumPoint> f = {linear(x0), linear(x1), linear(x2)};
+    const auto s = next_attitude(c, hull, tank, base, f);
+    // The model is linear, so Newton from whichever point the search takes aims at the root.
+    int along = 0;
+    for (const EquilibriumPoint& q : f)
+      if (std::fabs(s[0] - q.heave - base.dp) < 1e-12 &&
+          std::fabs((s[1] - q.trim) / (far[1] - q.trim) - base.dp / (far[0] - q.heave)) < 1e-9)
+        ++along;
+    EXPECT_EQ(along, 1) << s[0] - x0[0] << " m, " << (s[1] - x0[1]) * 180 / M_PI << " deg from the first point";
   }
   const TowRun r3 = equilibrium_run(c, base, 3, x3);
   EXPECT_EQ(r3.id, base.id + "-eq3");

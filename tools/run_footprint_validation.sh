@@ -9,25 +9,28 @@ cd "$(dirname "$0")/.."
 runs=${1:-runs/footprint}
 froude=./build/apps/froude
 # (These dp 0.04 m runs were measured with mDBC's hydrostatic clone, before the tow's default under
-# mDBC became the gradient clone.)
+# mDBC became the gradient clone.) Everything here was measured before the tow's defaults became
+# mDBC with the hull's particles along its surface and no tension: DBC is named where it ran, and
+# the mDBC runs keep the lattice and the case's tension floor (-101325 Pa, or -B/2 if nearer).
+asmeasured=(--set hull.particles=lattice --set physics.mdbc_pressure_floor=-101325)
 tow() { $froude tow tows/fridsma.yaml --no-plots --set "resolutions=[0.04]" --set time.end=3 "$@"; }
-for b in dbc "mdbc --set physics.mdbc_clone=hydrostatic"; do
+for b in dbc "mdbc --set physics.mdbc_clone=hydrostatic --set hull.particles=lattice --set physics.mdbc_pressure_floor=-101325"; do
   # shellcheck disable=SC2086
   tow --set physics.boundary=$b -o "$runs/fridsma-${b%% *}-savitsky-start"
   # shellcheck disable=SC2086
   tow --set physics.boundary=$b --set time.start_attitude=static -o "$runs/fridsma-${b%% *}-static-start"
 done
-h=(--set physics.boundary=mdbc --set physics.mdbc_clone=hydrostatic)
+h=(--set physics.boundary=mdbc --set physics.mdbc_clone=hydrostatic "${asmeasured[@]}")
 tow "${h[@]}" --set physics.wall_viscosity_factor=0 --only-speed 4.493 -o "$runs/fridsma-mdbc-no-wall-viscosity"
 tow "${h[@]}" --set physics.diffusion_with_walls=true --only-speed 4.493 -o "$runs/fridsma-mdbc-wall-diffusion"
 $froude tow tows/fridsma.yaml --no-plots --set "resolutions=[0.04]" --set time.end=2 --set hull.mode=equilibrium \
-  --set hull.max_iterations=6 --only-speed 4.493 -o "$runs/fridsma-dbc-equilibrium"
+  --set physics.boundary=dbc --set hull.max_iterations=6 --only-speed 4.493 -o "$runs/fridsma-dbc-equilibrium"
 # The target resolution (about 15 minutes a run at 4.49 m/s, 30 at 5.99) and the dp study at 4.49
 # m/s (dp 0.028 m: about 5 minutes a run): DBC, mDBC with the hydrostatic clone and with the
 # gradient clone (the tow's default under mDBC).
 one() { $froude tow tows/fridsma.yaml --no-plots --set time.end=3 "$@"; }
-hydro=(--set physics.boundary=mdbc --set physics.mdbc_clone=hydrostatic)
-grad=(--set physics.boundary=mdbc --set physics.mdbc_clone=gradient)
+hydro=(--set physics.boundary=mdbc --set physics.mdbc_clone=hydrostatic "${asmeasured[@]}")
+grad=(--set physics.boundary=mdbc --set physics.mdbc_clone=gradient "${asmeasured[@]}")
 for dp in 0.028 0.019; do
   one --set "resolutions=[$dp]" --set physics.boundary=dbc --only-speed 4.493 -o "$runs/fridsma-dbc-dp$dp"
   one --set "resolutions=[$dp]" "${hydro[@]}" --only-speed 4.493 -o "$runs/fridsma-mdbc-hydrostatic-dp$dp"

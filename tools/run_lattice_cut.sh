@@ -10,13 +10,16 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-runs/lattice-cut}
 froude=./build/apps/froude
+# (Measured before the tow's mDBC boundaries were floored at ambient: the case's floor, -1 atm.)
 tow=(tows/fridsma.yaml --no-plots --only-speed 4.493)
+tension() { [ "$1" = dbc ] || echo "--set physics.mdbc_pressure_floor=-101325"; }
 for b in mdbc dbc mdbc-conforming; do
-  set_layout=()
+  set_layout=(--set hull.particles=lattice)
   [ "$b" = mdbc-conforming ] && set_layout=(--set hull.particles=conforming)
+  # shellcheck disable=SC2046
   $froude tow "${tow[@]}" --set "resolutions=[0.028]" --set time.end=2 --set time.average_from=1 \
     --set physics.boundary=${b%-conforming} --set hull.mode=captive --set hull.trim_deg=2.55 --set hull.heave_m=0.0375 \
-    "${set_layout[@]}" -o "$runs/captive-$b"
+    "${set_layout[@]}" $(tension "$b") -o "$runs/captive-$b"
   /usr/bin/python3 tools/lattice_cut.py shift "$runs/captive-$b/runs/V4.4930-dp0.028" "$runs/shift-$b" 0.028
   for k in 0 1; do $froude run "$runs/shift-$b/s$k/case.yaml" -o "$runs/shift-$b/s$k"; done
 done
@@ -27,7 +30,7 @@ free() { # layout dp bow...
   [ "$layout" = conforming ] && tag=free-conforming
   for bow in "$@"; do
     $froude tow "${tow[@]}" --set "resolutions=[$dp]" --set time.end=3 --set physics.boundary=mdbc \
-      --set hull.particles=$layout --set tank.bow_to_inlet=$bow -o "$runs/$tag-dp$dp-bow$bow"
+      --set hull.particles=$layout --set tank.bow_to_inlet=$bow $(tension mdbc) -o "$runs/$tag-dp$dp-bow$bow"
   done
 }
 free lattice 0.028 0.2286 0.237333 0.246667

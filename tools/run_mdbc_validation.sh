@@ -11,7 +11,8 @@ for b in dbc mdbc; do
   $froude run cases/still-water-2d.yaml --set physics.boundary=$b -o "$runs/still-water-$b"
   $froude run cases/floating-box-2d.yaml --dp 0.025 --end-time 4 --set physics.boundary=$b -o "$runs/floating-box-2d-$b"
   $froude run cases/floating-box-3d.yaml --dp 0.05 --end-time 3 --set physics.boundary=$b -o "$runs/floating-box-3d-$b"
-  clone=(); [ $b = mdbc ] && clone=(--set physics.mdbc_clone=hydrostatic) # as measured (the tow's default is now gradient)
+  # as measured: the hydrostatic clone, the lattice, tension to -1 atm (the tow's mDBC defaults are now others)
+  clone=(); [ $b = mdbc ] && clone=(--set physics.mdbc_clone=hydrostatic --set hull.particles=lattice --set physics.mdbc_pressure_floor=-101325)
   $froude tow tows/fridsma.yaml --set "resolutions=[0.04]" --set time.end=3 --set physics.boundary=$b "${clone[@]}" -o "$runs/fridsma-$b"
 done
 MPLBACKEND=Agg /usr/bin/python3 tools/plot_mdbc.py "$runs" docs/img

@@ -9,7 +9,7 @@ mkdir -p out/sym
 for dp in 0.04 0.03; do
   for sym in true false; do
     "$froude" tow tows/demo.yaml -o "out/sym/demo-dp$dp-sym$sym" --no-plots --set "resolutions=[$dp]" \
-      --set "tank.symmetry=$sym" > "out/sym/demo-dp$dp-sym$sym.log" 2>&1
+      --set "tank.symmetry=$sym" --set physics.boundary=dbc > "out/sym/demo-dp$dp-sym$sym.log" 2>&1
   done
   paste -d, <(cut -d, -f5,9,12,21,25 "out/sym/demo-dp$dp-symtrue/results.csv") \
             <(cut -d, -f5,9,12,21,25 "out/sym/demo-dp$dp-symfalse/results.csv")

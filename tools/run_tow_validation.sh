@@ -10,7 +10,8 @@ cd "$(dirname "$0")/.."
 FROUDE=./build/apps/froude
 which="${1:-all}"
 shift || true
-common=(--set time.end=3.0 --set time.average_from=1.0 --set time.output_interval=0.5 "$@")
+# (Measured under DBC, the tow's default before it became mDBC: named here.)
+common=(--set physics.boundary=dbc --set time.end=3.0 --set time.average_from=1.0 --set time.output_interval=0.5 "$@")
 if [ "$which" = fridsma ] || [ "$which" = all ]; then
   $FROUDE tow tows/fridsma.yaml -o out/validation/fridsma --set "resolutions=[0.04,0.03]" "${common[@]}"
 fi

@@ -98,7 +98,7 @@ MdbcCounts MdbcBoundaries::apply(cpu::Isa isa, const PhysicsParams& prm, Particl
   cpu::compute_ghost_moments(isa, prm, in, moments_.data());
   // 3. Each boundary particle from its ghost: density by the pressure clone, velocity by the slip mode.
   const sph::TaitEos eos = prm.eos;
-  const float rho_ref = eos.rho0;
+  const float rho_ref = eos.rho0, floor = sph::mdbc_floor(eos, prm.mdbc_floor_request);
   std::uint64_t first = 0, shep = 0, dry = 0;
 #pragma omp parallel for schedule(static) reduction(+ : first, shep, dry)
   for (std::size_t k = 0; k < nb; ++k) {
@@ -130,9 +130,9 @@ MdbcCounts MdbcBoundaries::apply(cpu::Isa isa, const PhysicsParams& prm, Particl
     if (prm.mdbc_clone == MdbcClone::gradient && rho.first_order) {
       double rb = double(rho_ref) + rho.value;
       for (int a = 0; a < 3; ++a) rb += rho.gradient[a] * double(rb_minus_rg[a]);
-      s.rho[i] = sph::mdbc_floored_density(eos, float(rb));
+      s.rho[i] = sph::mdbc_floored_density(eos, floor, float(rb));
     } else {
-      s.rho[i] = sph::mdbc_boundary_density(eos, float(double(rho_ref) + rho.value), g_minus_a, rb_minus_rg);
+      s.rho[i] = sph::mdbc_boundary_density(eos, floor, float(double(rho_ref) + rho.value), g_minus_a, rb_minus_rg);
     }
     float vg[3];
     for (int a = 0; a < 3; ++a) vg[a] = m->v_w[a] / m->w * ((flip_[i] >> a) & 1 ? -1.f : 1.f);

@@ -10,6 +10,9 @@
 #include <sstream>
 
 #include "froude/bodies/multibody.hpp"
+#include "froude/geometry/body_frame.hpp"
+#include "froude/geometry/box_mesh.hpp"
+#include "froude/geometry/mesh_symmetry.hpp"
 #include "froude/io/input_error.hpp"
 #include "froude/setup/mesh_item_reader.hpp"
 
@@ -113,6 +116,26 @@ void read_motion(YamlFields& m, const CaseConfig& c, BodyCase& b) {
   }
 }
 
+// symmetric_about: the body is its own mirror image across the plane normal to that axis through
+// its cog (or its volume's centroid): checked on its mesh, vertex by vertex, within 1e-6 dp.
+void read_symmetry(YamlFields& f, const CaseConfig& c, const BodyCase& b, GeometryItem& g) {
+  if (!f.has("symmetric_about")) return;
+  const std::string n = f.choice("symmetric_about", "y", c.dim == 3 ? std::vector<std::string>{"x", "y", "z"}
+                                                                    : std::vector<std::string>{"x", "z"});
+  if (g.layout != ParticleLayout::conforming)
+    f.fail("symmetric_about", "a setting of the conforming layers: set layout: conforming with it");
+  const int a = n == "x" ? 0 : n == "y" ? 1 : 2;
+  const TriangleMesh shape = g.mesh ? *g.mesh
+                                    : box_mesh({g.box.min[0], c.dim == 2 ? -0.5 : g.box.min[1], g.box.min[2]},
+                                               {g.box.max[0], c.dim == 2 ? 0.5 : g.box.max[1], g.box.max[2]});
+  const double at = b.cog ? (*b.cog)[std::size_t(a)] : body_frame(shape, c.dim).origin[a];
+  if (!mirror_symmetric(shape, a, at, 1e-6 * c.dp))
+    f.fail("symmetric_about", fmt::format("a body that is its own mirror image across {} = {:.6g} m (through its {}); "
+                                          "this one is not", n, at, b.cog ? "cog" : "volume's centroid"));
+  g.symmetric_axis = a;
+  g.symmetric_at = at;
+}
+
 BodyCase read_body(YamlFields& f, CaseConfig& c, const std::string& path, std::set<std::string>& names) {
   BodyCase b;
   b.name = f.unique_name(names, "body or joint");
@@ -132,6 +155,7 @@ BodyCase read_body(YamlFields& f, CaseConfig& c, const std::string& path, std::s
                                   "[{:.6g}, {:.6g}] m", bb.min[0], bb.max[0], bb.min[1], bb.max[1], bb.min[2], bb.max[2]));
     b.cog = std::array<double, 3>{p[0], p[1], p[2]};
   }
+  read_symmetry(f, c, b, c.geometry.back());
   if (f.has("gyration")) {
     const auto k = f.numbers("gyration", 3);
     for (double v : k)

@@ -41,6 +41,10 @@ struct GeometryItem {
   MeshFill fill = MeshFill::surface; // obstacle mesh: surface layers or the whole solid
   int body = -1;            // obstacle: the floating body it makes (index in CaseConfig::bodies)
   ParticleLayout layout = ParticleLayout::lattice; // body: where its particles sit
+  // Conforming body: its own mirror image across the plane coordinate symmetric_axis =
+  // symmetric_at (key symmetric_about; -1: not said), so its layers are made for one half and mirrored.
+  int symmetric_axis = -1;
+  double symmetric_at = 0;
   double velocity[3] = {0, 0, 0}; // fluid: initial velocity; wall / obstacle: surface velocity
 };
 
@@ -107,6 +111,7 @@ struct CaseConfig {
   BoundaryModel boundary = BoundaryModel::dbc; // physics.boundary: dbc | mdbc
   WallSlip wall_slip = WallSlip::free_slip;    // physics.wall_slip (mDBC): free_slip | no_slip | own
   MdbcClone mdbc_clone = MdbcClone::hydrostatic; // physics.mdbc_clone (mDBC): hydrostatic | gradient
+  double mdbc_pressure_floor = -INFINITY;        // physics.mdbc_pressure_floor (mDBC, Pa); none: tension allowed
   bool morris_no_slip = true;    // physics.wall_no_slip: morris | dbc
   bool wall_viscosity_normal_only = false; // physics.wall_viscosity: full | normal
   DiffusionType diffusion = DiffusionType::fourtakas;

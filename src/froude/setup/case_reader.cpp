@@ -209,6 +209,13 @@ void read_physics(CaseConfig& c, const YAML::Node& node) {
   if (f.has("mdbc_clone") && c.boundary != BoundaryModel::mdbc) f.fail("mdbc_clone", "no mdbc_clone without boundary: mdbc");
   c.mdbc_clone = f.choice("mdbc_clone", "hydrostatic", {"hydrostatic", "gradient"}) == "gradient" ? MdbcClone::gradient
                                                                                                   : MdbcClone::hydrostatic;
+  if (f.has("mdbc_pressure_floor")) {
+    if (c.boundary != BoundaryModel::mdbc) f.fail("mdbc_pressure_floor", "no mdbc_pressure_floor without boundary: mdbc");
+    const double floor = f.number("mdbc_pressure_floor", 0);
+    if (!(floor <= 0 && floor >= -101325))
+      f.fail("mdbc_pressure_floor", "a gauge pressure in [-101325, 0] Pa (the most tension an mDBC boundary may hold)");
+    c.mdbc_pressure_floor = floor;
+  }
   c.morris_no_slip = f.choice("wall_no_slip", "morris", {"morris", "dbc"}) == "morris";
   c.wall_viscosity_normal_only = f.choice("wall_viscosity", "full", {"full", "normal"}) == "normal";
   const std::string ddt = f.choice("density_diffusion", "fourtakas", {"fourtakas", "molteni-colagrossi", "none"});

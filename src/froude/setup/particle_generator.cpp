@@ -354,8 +354,30 @@ void add_conforming_body(const CaseConfig& c, std::size_t item, const TriangleMe
   rep.body = true;
   rep.mdbc = mdbc;
   rep.conforming = true;
-  for (const MeshSite& s : conforming_sites(shape, L, g.fill, layers, first, mirrors, rep.report, rep.conforming_stats))
-    out.walls.push_back(wall_record(c, g, s));
+  // A symmetric body not cut by a mirror there gets its half's layers (as a mirror would make them)
+  // and their reflection, so the whole body and its half in a half domain hold the same particles.
+  const int sa = g.symmetric_axis;
+  bool reflect = false;
+  if (sa >= 0) {
+    const double tol = 1e-6 * c.dp;
+    reflect = std::none_of(mirrors.begin(), mirrors.end(), [&](const MirrorPlane& m) {
+      return m.axis == sa && std::fabs(m.at - g.symmetric_at) <= tol;
+    });
+    if (reflect) mirrors.insert(mirrors.begin(), MirrorPlane{sa, g.symmetric_at, 1});
+  }
+  const std::vector<MeshSite> sites = conforming_sites(shape, L, g.fill, layers, first, mirrors, rep.report,
+                                                       rep.conforming_stats);
+  for (const MeshSite& s : sites) out.walls.push_back(wall_record(c, g, s));
+  if (reflect)
+    for (MeshSite s : sites) {
+      double* x = sa == 0 ? &s.x : sa == 1 ? &s.y : &s.z;
+      if (std::fabs(*x - g.symmetric_at) <= 1e-6 * c.dp) continue; // on the plane: its own image
+      *x = 2 * g.symmetric_at - *x;
+      s.normal[sa] = -s.normal[sa];
+      out.walls.push_back(wall_record(c, g, s));
+      ++rep.report.particles;
+      if (!s.deep) ++rep.conforming_stats.layer_particles;
+    }
   out.mesh_reports.push_back(rep);
 }
 

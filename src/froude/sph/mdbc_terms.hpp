@@ -26,9 +26,16 @@ FROUDE_HD float mdbc_pressure_floor(const TaitEos& e) {
   return -(atm < half_b ? atm : half_b);
 }
 
+// The floor a run uses: the case's physics.mdbc_pressure_floor where it is nearer ambient than
+// the one above (PhysicsParams::mdbc_floor_request; -infinity when the case names none).
+FROUDE_HD float mdbc_floor(const TaitEos& e, float request) {
+  const float f = mdbc_pressure_floor(e);
+  return request > f ? request : f;
+}
+
 // The boundary density by pressure cloning: p_b = p_g + rho_g (g - a) . (r_b - r_g), the normal
 // momentum balance at a wall moving with acceleration a (hydrostatic at a wall at rest), floored
-// (mdbc_pressure_floor), as a density through the equation of state. No clamp at rho0: a boundary
+// (mdbc_floor), as a density through the equation of state. No clamp at rho0: a boundary
 // below ambient pressure pulls on the fluid (suction at a chine or a transom).
 // The pressure carried from a point of density rho (pressure p) to a point d away along the
 // momentum balance of fluid at rest in the frame moving with acceleration a: p + rho (g - a) . d.
@@ -37,16 +44,15 @@ FROUDE_HD float carried_pressure(float p, float rho, const float g_minus_a[3], c
   return p + rho * (g_minus_a[0] * d[0] + g_minus_a[1] * d[1] + g_minus_a[2] * d[2]);
 }
 
-FROUDE_HD float mdbc_boundary_density(const TaitEos& e, float rho_g, const float g_minus_a[3], const float rb_minus_rg[3]) {
+FROUDE_HD float mdbc_boundary_density(const TaitEos& e, float floor, float rho_g, const float g_minus_a[3],
+                                      const float rb_minus_rg[3]) {
   float p = carried_pressure(e.pressure(rho_g), rho_g, g_minus_a, rb_minus_rg);
-  const float floor = mdbc_pressure_floor(e);
   p = p > floor ? p : floor;
   return float(e.density(double(p)));
 }
 
 // A boundary density extrapolated some other way (the gradient clone), with the same floor.
-FROUDE_HD float mdbc_floored_density(const TaitEos& e, float rho_b) {
-  const float floor = mdbc_pressure_floor(e);
+FROUDE_HD float mdbc_floored_density(const TaitEos& e, float floor, float rho_b) {
   return e.pressure(rho_b) > floor ? rho_b : float(e.density(double(floor)));
 }
 

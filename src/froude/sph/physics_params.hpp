@@ -1,5 +1,7 @@
 #pragma once
 // The physical and numerical constants one step needs, derived once from the case.
+#include <cmath>
+
 #include "froude/sph/eos.hpp"
 #include "froude/sph/kernels.hpp"
 
@@ -42,6 +44,7 @@ struct PhysicsParams {
   BoundaryModel boundary = BoundaryModel::dbc;
   WallSlip wall_slip = WallSlip::free_slip; // mDBC only
   MdbcClone mdbc_clone = MdbcClone::hydrostatic; // mDBC only
+  float mdbc_floor_request = -INFINITY; // mDBC only: physics.mdbc_pressure_floor (Pa); sph::mdbc_floor
   float eta2 = 0.f;               // 0.01 h^2
   // Laminar viscosity against walls: extrapolate the wall velocity behind the surface (Morris,
   // Fox and Zhu 1997) instead of using the wall particle's own velocity (plain DBC).

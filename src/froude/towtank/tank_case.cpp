@@ -49,6 +49,7 @@ std::string physics_text(const TowConfig& c, double speed) {
   p["reference_speed"] = speed;
   p["cfl"] = 0.2;
   p["hydrostatic_walls"] = true;
+  p["boundary"] = kTowDefaultBoundary;
   if (c.physics && c.physics.IsMap())
     for (const auto& kv : c.physics) {
       const std::string k = kv.first.as<std::string>();
@@ -59,9 +60,14 @@ std::string physics_text(const TowConfig& c, double speed) {
   // at 4.49 m/s, dp 0.019 m, the hydrostatic clone's particles carried 66 N of lift where the
   // fluid's pressure at the surface said 90 N, and the hull trimmed 1.26 deg under Savitsky's; the
   // gradient clone brought the two within 16 % and the trim to 0.90 deg under (docs/validation.md).
-  const YAML::Node& given = p; // reads that add no keys
-  if (given["boundary"] && given["boundary"].as<std::string>() == "mdbc" && !given["mdbc_clone"])
-    p["mdbc_clone"] = "gradient";
+  // And its boundaries hold no tension: with the case's floor (-1 atm) the Fridsma at 5.99 m/s
+  // took suction along its forebody from the spray sheet's particles in tension, pitched bow down
+  // and dived through the tank floor within 1.4 s; floored at ambient it runs (docs/validation.md).
+  if (tow_uses_mdbc(c)) {
+    const YAML::Node& given = p; // reads that add no keys
+    if (!given["mdbc_clone"]) p["mdbc_clone"] = "gradient";
+    if (!given["mdbc_pressure_floor"]) p["mdbc_pressure_floor"] = 0.0;
+  }
   YAML::Emitter e;
   e.SetDoublePrecision(10);
   e << YAML::Flow << p;
@@ -323,6 +329,8 @@ std::string tank_case_text(const TowConfig& c, const TowHullModel& hull, const T
                    "    gyration: [{:.10g}, {:.10g}, {:.10g}]\n",
                    support_layers, c.hull.conforming_particles ? "conforming" : "lattice", c.hull.mass, pt(pl.cog),
                    k[0], k[1], k[2]);
+  // Made for one side and mirrored: the half tank's hull and the whole tank's hold the same particles.
+  if (c.hull.conforming_particles && hull.symmetric) s += "    symmetric_about: y\n";
   s += fmt::format("joints:\n  - {{name: rig, type: slider_hinge, body: hull, point: {}}}\n", pt(pl.towing_point));
   // A captive hull is held for the whole run (and beyond its end: never released).
   const bool captive = hull_held(c.hull.mode, run);

@@ -44,12 +44,13 @@ struct TowHull {
   // running attitude at each speed (captive_savitsky).
   double captive_trim = 0, captive_heave = 0;
   bool captive_savitsky = false;
-  int max_iterations = 8; // equilibrium: captive runs at most per speed x dp
+  int max_iterations = 12; // equilibrium: captive runs at most per speed x dp
   // equilibrium: each run after the first continues the previous run's flow (its final
   // checkpoint) with the hull moved to the next attitude, for time.continued_length seconds.
   bool continue_flow = true;
   // The hull's particles in layers along its surface (case key geometry 'layout: conforming'),
-  // not on the lattice: see geometry/conforming_layers.hpp and docs/validation.md.
+  // not on the lattice: see geometry/conforming_layers.hpp and docs/validation.md. Default: along
+  // the surface under mDBC, on the lattice under DBC (hull.particles).
   bool conforming_particles = false;
 };
 
@@ -121,6 +122,13 @@ struct TowConfig {
   ResistanceModel resistance_model = ResistanceModel::pressure_plus_ittc57;
   double nu = 1.0e-6;                  // kinematic viscosity for ITTC-57 and Savitsky (m^2/s)
 };
+
+// The boundary model of a tow's runs when physics.boundary is not given: mDBC, with the tow's own
+// mDBC defaults (tank_case.cpp: the gradient clone, the pressure floor at ambient), the setting
+// that validates best (docs/validation.md, "The tow's defaults").
+inline constexpr const char* kTowDefaultBoundary = "mdbc";
+// Whether the tow's runs use mDBC (physics.boundary, or the default above).
+bool tow_uses_mdbc(const TowConfig& c);
 
 // Reads and validates a tow file; overrides are "dotted.key=value" (--set). Throws InputError
 // naming the file and key.

@@ -96,9 +96,12 @@ std::array<double, 2> next_attitude(const TowConfig& c, const TowHullModel& hull
   if (!(std::fabs(det) > 0)) return {x.heave + dh, x.trim + dt}; // no information: probe again
   double step_h = -(J[1][1] * x.lift_residual - J[0][1] * x.moment_residual) / det;
   double step_t = -(-J[1][0] * x.lift_residual + J[0][0] * x.moment_residual) / det;
-  step_h = std::clamp(step_h, -base.dp, base.dp);
-  step_t = std::clamp(step_t, -2 * kDeg, 2 * kDeg);
-  return {x.heave + step_h, x.trim + step_t};
+  // Shortened as a whole to at most one dp of heave and 2 deg of trim, so it keeps Newton's
+  // direction: clipping each part alone turned the Fridsma's first step (under mDBC, dp 0.028 m)
+  // from 8 mm down and 2 deg to a full dp down and 2 deg, away from where the search then ended.
+  const double scale = std::min({1.0, base.dp / std::max(std::fabs(step_h), 1e-300),
+                                 kMaxStepTrimDeg * kDeg / std::max(std::fabs(step_t), 1e-300)});
+  return {x.heave + scale * step_h, x.trim + scale * step_t};
 }
 
 TowRun equilibrium_run(const TowConfig& c, const TowRun& base, int k, const std::array<double, 2>& attitude) {

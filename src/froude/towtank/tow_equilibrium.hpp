@@ -29,6 +29,9 @@ constexpr double kEquilibriumLift = 0.01, kEquilibriumMoment = 0.005;
 // the lift exceeds the weight), one degree of trim. (A quarter dp found the Fridsma's lift under
 // mDBC flat: 1.5 N less for 7 mm, against 29 N less for the next 14 mm.)
 constexpr double kProbeHeaveDp = 1.0, kProbeTrimDeg = 1.0;
+// A Newton step moves the hull by at most one dp of heave and this much trim (the whole step
+// shortened, its direction kept).
+constexpr double kMaxStepTrimDeg = 2.0;
 
 struct EquilibriumPoint {
   double heave = 0, trim = 0;             // the held attitude (m, rad)

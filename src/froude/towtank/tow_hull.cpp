@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "froude/geometry/mesh_symmetry.hpp"
 #include "froude/geometry/mesh_transform.hpp"
 #include "froude/geometry/mesh_validation.hpp"
 #include "froude/io/input_error.hpp"
@@ -126,6 +127,7 @@ TowHullModel make_tow_hull(const TowConfig& c) {
   if (std::fabs(h.cog[1]) > 1e-9 * r.max_beam || std::fabs(r.towing_point[1]) > 1e-9 * r.max_beam)
     throw InputError(fmt::format("{}: key 'hull.cog': the CoG and towing point must lie on the centre plane y = 0 (the rig "
                                  "frees heave and pitch only)", c.file));
+  r.symmetric = mirror_symmetric(r.mesh, 1, 0.0, 1e-9 * r.loa);
   r.gyration = h.gyration ? *h.gyration : std::array<double, 3>{0.35 * r.max_beam, 0.25 * r.loa, 0.25 * r.loa};
   HydrostaticsInput in;
   in.mass = h.mass;

@@ -23,6 +23,9 @@ struct TowHullModel {
   std::string deadrise_rule;      // how it was found
   std::array<double, 3> towing_point{}; // hull frame
   std::array<double, 3> gyration{};     // radii about the CoG, hull axes (given or default)
+  // Its own mirror image across the centre plane y = 0 (parametric hulls always; a mesh if it is):
+  // its conforming particles are then made for one side and mirrored (case key symmetric_about).
+  bool symmetric = false;
 };
 
 // Builds (or reads) the hull, checks the CoG and towing point against its bounding box and

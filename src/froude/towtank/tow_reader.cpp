@@ -223,6 +223,8 @@ TowConfig parse_root(const YAML::Node& root, const std::string& file) {
     c.physics = f.child("physics");
     if (!c.physics.IsMap() && !c.physics.IsNull()) f.fail("physics", "a map of case physics keys (docs/case-format.md)");
   }
+  const YAML::Node hull_node = f.child("hull");
+  if (!static_cast<const YAML::Node&>(hull_node)["particles"]) c.hull.conforming_particles = tow_uses_mdbc(c);
   const std::string model = f.choice("resistance_model", resistance_model_name(c.resistance_model),
                                      {resistance_model_name(ResistanceModel::sph),
                                       resistance_model_name(ResistanceModel::pressure_plus_ittc57)});
@@ -234,6 +236,15 @@ TowConfig parse_root(const YAML::Node& root, const std::string& file) {
 }
 
 } // namespace
+
+bool tow_uses_mdbc(const TowConfig& c) {
+  if (!c.physics || !c.physics.IsMap() || !c.physics["boundary"]) return std::string(kTowDefaultBoundary) == "mdbc";
+  try {
+    return c.physics["boundary"].as<std::string>() == "mdbc";
+  } catch (const YAML::Exception&) {
+    throw InputError(fmt::format("{}: key 'physics.boundary': expected dbc or mdbc", c.file));
+  }
+}
 
 TowConfig parse_tow(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
   const YAML::Node root = load_yaml_map(text, file, "tow", overrides);
