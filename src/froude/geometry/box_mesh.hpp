@@ -20,4 +20,9 @@ inline TriangleMesh box_mesh(std::array<double, 3> lo, std::array<double, 3> hi)
   return m;
 }
 
+// A body box of a case (2-D: the x-z section, given a unit span in y).
+inline TriangleMesh body_box_mesh(const double lo[3], const double hi[3], int dim) {
+  return box_mesh({lo[0], dim == 2 ? -0.5 : lo[1], lo[2]}, {hi[0], dim == 2 ? 0.5 : hi[1], hi[2]});
+}
+
 } // namespace froude

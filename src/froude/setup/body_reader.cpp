@@ -126,8 +126,7 @@ void read_symmetry(YamlFields& f, const CaseConfig& c, const BodyCase& b, Geomet
     f.fail("symmetric_about", "a setting of the conforming layers: set layout: conforming with it");
   const int a = n == "x" ? 0 : n == "y" ? 1 : 2;
   const TriangleMesh shape = g.mesh ? *g.mesh
-                                    : box_mesh({g.box.min[0], c.dim == 2 ? -0.5 : g.box.min[1], g.box.min[2]},
-                                               {g.box.max[0], c.dim == 2 ? 0.5 : g.box.max[1], g.box.max[2]});
+                                    : body_box_mesh(g.box.min, g.box.max, c.dim);
   const double at = b.cog ? (*b.cog)[std::size_t(a)] : body_frame(shape, c.dim).origin[a];
   if (!mirror_symmetric(shape, a, at, 1e-6 * c.dp))
     f.fail("symmetric_about", fmt::format("a body that is its own mirror image across {} = {:.6g} m (through its {}); "

@@ -394,8 +394,7 @@ void add_conforming_body(const CaseConfig& c, std::size_t item, const TriangleMe
 void add_body(const CaseConfig& c, std::size_t item, const ParticleLattice& L, GeneratedParticles& out) {
   const GeometryItem& g = c.geometry[item];
   const TriangleMesh shape = g.mesh ? *g.mesh
-                             : box_mesh({g.box.min[0], c.dim == 2 ? -0.5 : g.box.min[1], g.box.min[2]},
-                                        {g.box.max[0], c.dim == 2 ? 0.5 : g.box.max[1], g.box.max[2]});
+                             : body_box_mesh(g.box.min, g.box.max, c.dim);
   const bool mdbc = c.boundary == BoundaryModel::mdbc;
   if (g.layout == ParticleLayout::conforming) return add_conforming_body(c, item, shape, L, out);
   ParticleLattice shifted = L;
