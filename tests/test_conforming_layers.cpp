@@ -16,6 +16,7 @@
 #include "froude/io/input_error.hpp"
 #include "froude/setup/case_builder.hpp"
 #include "froude/setup/case_reader.hpp"
+#include "froude/towtank/planing_hulls.hpp"
 #include "mesh_shapes.hpp"
 
 using namespace froude;
@@ -275,5 +276,22 @@ TEST(ConformingLayers, SymmetricBodyHalfAndWholeHoldTheSameParticles) {
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("symmetric_about"), std::string::npos) << e.what();
     }
+  }
+}
+
+// Where the layer lacks particles, new ones go half a dp beyond the loneliest. Two lonely
+// particles a dp apart with their neighbours on the far sides once put theirs on the same point
+// at the middle, which the relaxation cannot part: the Fridsma hull (tows/fridsma.yaml) at dp
+// 0.023 m, made for one side of its centre plane as the tow makes it, held three such pairs (its
+// nearest neighbours "never under 0.00 dp"). No pair of a layer is now closer than half a dp.
+TEST(ConformingLayers, AddedParticlesNeverShareAPlace) {
+  const TriangleMesh hull = prismatic_hull(fridsma_spec({}));
+  for (const double dp : {0.019, 0.023, 0.028}) {
+    const Layers l = make(hull, lattice(dp, 3, 0), 4, {MirrorPlane{1, 0.0, 1}});
+    ASSERT_GT(l.sites.size(), 500u) << dp;
+    EXPECT_GT(l.stats.min_spacing, 0.5) << dp;
+    double nearest = 1e9;
+    for (std::size_t i = 0; i < l.sites.size(); ++i) nearest = std::min(nearest, nearest_in_layer(l.sites, i, dp));
+    EXPECT_GT(nearest, 0.5 * dp) << dp;
   }
 }

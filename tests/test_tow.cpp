@@ -10,6 +10,9 @@
 #include <cmath>
 #include <limits>
 
+#include <filesystem>
+#include <fstream>
+
 #include "froude/io/input_error.hpp"
 #include "froude/towtank/planing_hulls.hpp"
 #include "froude/towtank/tank_case.hpp"
@@ -17,6 +20,7 @@
 #include "froude/towtank/tow_equilibrium.hpp"
 #include "froude/towtank/tow_statistics.hpp"
 #include "froude/towtank/tow_surface.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -337,17 +341,62 @@ TEST(Equilibrium, NewtonOnTheProbesJacobianFindsALinearRoot) {
   const auto x3 = next_attitude(c, hull, tank, base, h);
   EXPECT_NEAR(x3[0], root[0], 1e-9);
   EXPECT_NEAR(x3[1], root[1], 1e-9);
-  // A step that made things worse is halved back towards the best point (here the Newton point
-  // x3 itself, its residual zero, and a fourth point 2 dp off it with a large residual).
+  // After a step that made things worse, a fresh Newton step from the best point with the
+  // Jacobian Broyden has corrected, at most half the failed step's length. Replayed on the
+  // Fridsma's search under mDBC at dp 0.023 m (tows/fridsma.yaml, 4.49 m/s; docs/validation.md),
+  // in dp of heave and tolerances of residual, so that it holds at this case's dp and weight: its
+  // Newton step from run 1 went 2 deg bow up and made both residuals worse (run 3), and the
+  // halving rule that came before then stayed on that line for eight runs. The fresh step turns
+  // 1 deg bow down (to 3.44 deg, 36.4 mm: the free hull runs at 3.06 deg and 38.2 mm).
+  const double w = c.hull.mass * gravity_of(c);
+  const double tol_lift = kEquilibriumLift * w, tol_moment = kEquilibriumMoment * w * hull.loa;
+  const double deg = M_PI / 180;
   {
-    std::vector<EquilibriumPoint> worse = h;
-    worse.push_back(point(x3));
-    EquilibriumPoint bad = point({x3[0] + 2 * base.dp, x3[1]});
-    bad.lift_residual = 1e4;
-    worse.push_back(bad);
-    const auto back = next_attitude(c, hull, tank, base, worse);
-    EXPECT_NEAR(back[0], x3[0] + base.dp, 1e-12);
-    EXPECT_NEAR(back[1], x3[1], 1e-12);
+    // heave (mm), trim (deg), lift - weight (N), moment (N m); tolerances there 0.69 N, 0.39 N m
+    const double runs[4][4] = {{14.8901, 4.43743, 76.9341, -5.77714},
+                               {37.8901, 4.43743, 17.7813, -4.98322},
+                               {14.8901, 5.43743, 78.6163, -3.41774},
+                               {46.1068, 6.42929, 27.4949, -12.4815}};
+    std::vector<EquilibriumPoint> f;
+    for (const auto& r : runs) {
+      EquilibriumPoint p;
+      p.heave = x0[0] + (r[0] - runs[0][0]) / 23 * base.dp;
+      p.trim = x0[1] + (r[1] - runs[0][1]) * deg;
+      p.lift_residual = r[2] / 0.69 * tol_lift;
+      p.moment_residual = r[3] / 0.39 * tol_moment;
+      f.push_back(p);
+    }
+    std::vector<EquilibriumPoint> first(f.begin(), f.end() - 1);
+    const auto n3 = next_attitude(c, hull, tank, base, first); // the recorded Newton step
+    EXPECT_NEAR((n3[0] - x0[0]) / base.dp * 23, runs[3][0] - runs[0][0], 1e-3);
+    EXPECT_NEAR((n3[1] - x0[1]) / deg, runs[3][1] - runs[0][1], 1e-4);
+    const auto n4 = next_attitude(c, hull, tank, base, f);
+    EXPECT_NEAR((n4[0] - x0[0]) / base.dp * 23 + runs[0][0], 36.427, 0.01);
+    EXPECT_NEAR((n4[1] - x0[1]) / deg + runs[0][1], 3.4415, 1e-3);
+    // no longer than half the failed step (one degree of its 1.99 deg), from run 1
+    EXPECT_LE(std::fabs(n4[1] - f[1].trim), 0.5 * std::fabs(f[3].trim - f[1].trim) + 1e-12);
+  }
+  // A whole search on residuals that behave like that one (the moment's trim derivative changes
+  // sign with the heave; the lift curved in heave) converges within max_iterations. (The halving
+  // rule, on the same model: 12 runs, lift 2.8 and moment 2.1 tolerances off at the end.)
+  {
+    const double us = 1.0, vs = -1.4; // the root: one dp above the start, 1.4 deg below
+    auto curved = [&](const std::array<double, 2>& x) {
+      EquilibriumPoint p;
+      p.heave = x[0];
+      p.trim = x[1];
+      const double u = (x[0] - x0[0]) / base.dp, v = (x[1] - x0[1]) / deg;
+      p.lift_residual = tol_lift / 0.69 * (-60 * (u - us) + 2 * (v - vs) + 25 * (u - us) * (u - us));
+      p.moment_residual = tol_moment / 0.39 * ((3 - 4.5 * u) * (v - vs) + 0.5 * (u - us));
+      p.converged = std::fabs(p.lift_residual) <= tol_lift && std::fabs(p.moment_residual) <= tol_moment;
+      return p;
+    };
+    std::vector<EquilibriumPoint> f;
+    while (!equilibrium_done(c, f)) f.push_back(curved(next_attitude(c, hull, tank, base, f)));
+    ASSERT_TRUE(f.back().converged) << f.size() << " runs";
+    EXPECT_LE(int(f.size()), 8);
+    EXPECT_NEAR((f.back().heave - x0[0]) / base.dp, us, 0.05);
+    EXPECT_NEAR((f.back().trim - x0[1]) / deg, vs, 0.1);
   }
   // A Newton step longer than one dp or 2 deg is shortened as a whole: its direction is kept (a
   // root 5 dp up and 1 deg over: one dp up and 0.2 deg over, not one dp and 1 deg).
@@ -388,6 +437,27 @@ TEST(Equilibrium, NewtonOnTheProbesJacobianFindsALinearRoot) {
   EXPECT_THROW(parse_tow(kTow, "t.yaml", {"hull.continue_flow=false"}), InputError); // not a search
   EXPECT_THROW(parse_tow(kTow, "t.yaml", {"hull.mode=equilibrium", "time.continued_average_from=2",
                                           "time.continued_length=1"}), InputError);
+}
+
+// A search's run folder made at another attitude (by an earlier version of the search, whose
+// steps differed) is not read as this search's run: the history stops there and says why, and
+// the sweep then refuses the folder (tow_pipeline's refuse_other_tow) instead of analysing the old
+// run as if it had been held at the new attitude.
+TEST(Equilibrium, HistoryStopsAtARunMadeByAnotherSearch) {
+  const TowConfig c = parse_tow(kTow, "t.yaml", {"hull.mode=equilibrium"});
+  const TowHullModel hull = make_tow_hull(c);
+  const TankLayout tank = layout_tank(c, hull);
+  const TowRun base = sweep_runs(c, hull).back();
+  const std::filesystem::path runs = froude::test::process_scratch("froude_eq_history") / "runs";
+  TowRun other = equilibrium_run(c, base, 0, next_attitude(c, hull, tank, base, {}));
+  other.trim += 0.5 * M_PI / 180; // held half a degree away from where this search starts
+  const std::filesystem::path d = runs / other.id;
+  std::filesystem::create_directories(d);
+  std::ofstream(d / "case.yaml") << tank_case_text(c, hull, tank, other, kRunHullPath);
+  std::ofstream(d / "summary.json") << "{\"status\": \"finished\"}\n";
+  std::string status;
+  EXPECT_TRUE(equilibrium_history(c, hull, tank, base, runs.string(), nullptr, &status).empty());
+  EXPECT_NE(status.find("another search"), std::string::npos) << status;
 }
 
 TEST(TowHull, DeadriseRule) {

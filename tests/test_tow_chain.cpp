@@ -196,6 +196,20 @@ TEST(TowChain, EquilibriumSearchRunsHeldCaptiveRuns) {
   EXPECT_EQ(fs::last_write_time(out / "runs/V2.0000-dp0.04-eq2/summary.json"), stamp); // not rerun
   EXPECT_FALSE(fs::exists(out / "runs/V2.0000-dp0.04-eq3"));
   EXPECT_EQ(read_file((out / "results.csv").string()), csv);
+  // The row's settling time counts from its own run's start (eq2 runs from 0.4 to 0.5 s; its
+  // samples end within one output interval, 0.005 s, of that).
+  EXPECT_GE(std::stod(row["settling_time_s"]), 0.0);
+  EXPECT_LE(std::stod(row["settling_time_s"]), 0.105);
+  // A run folder held elsewhere than this search asks (as another version of the search would
+  // have made it) is refused with exit 2, not read as this search's run.
+  {
+    const fs::path c2 = out / "runs/V2.0000-dp0.04-eq2/case.yaml";
+    std::string text = read_file(c2.string());
+    std::ofstream(c2) << text << "# held elsewhere\n";
+    const auto stale = run_process(tow_args(out, set));
+    EXPECT_EQ(stale.exit_code, 2) << stale.err;
+    EXPECT_NE(stale.err.find("V2.0000-dp0.04-eq2"), std::string::npos) << stale.err;
+  }
   fs::remove_all(out);
 }
 

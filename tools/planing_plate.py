@@ -81,12 +81,14 @@ def lowering(drop, duration):
     return "[" + ", ".join(f"[{t:.6g}, 0, {v:.6g}]" for t, v in rows) + "]"
 
 
-def case_text(g, boundary, slip, reference_speed, stl):
+def case_text(g, boundary, slip, reference_speed, stl, tow_defaults=False):
     dp, U, H, L, end = g["dp"], g["speed"], g["depth"], g["tank_length"], g["end_time"]
     xte, zte = g["trailing_edge"]
     tau = math.radians(g["trim_deg"])
     top = zte + g["lower_by"] + g["plate_length"] * math.sin(tau) + g["plate_thickness"] + 0.1
     slip_line = f"\n  wall_slip: {slip}" if boundary == "mdbc" else ""
+    if boundary == "mdbc" and tow_defaults:  # what froude tow sets under mDBC (towtank/tank_case.cpp)
+        slip_line += "\n  mdbc_clone: gradient\n  mdbc_pressure_floor: 0"
     f = lambda v: f"{v:.10g}"  # noqa: E731
     if U > 0:
         tank = f"""  - wall: {{min: [{f(-8 * dp)}, 0], max: [{f(L + 8 * dp)}, {f(H)}], faces: [bottom], layers: 3, velocity: [{f(U)}, 0]}}
@@ -144,8 +146,9 @@ def cmd_case(a):
     g = layout(a.trim_deg, a.per_draft, a.froude, a.still)
     write_unit_plate(os.path.join(a.out, "plate.stl"))
     with open(os.path.join(a.out, "case.yaml"), "w") as f:
-        f.write(case_text(g, a.boundary, a.slip, a.reference_speed, "plate.stl"))
-    g.update(boundary=a.boundary, slip=a.slip if a.boundary == "mdbc" else "")
+        f.write(case_text(g, a.boundary, a.slip, a.reference_speed, "plate.stl", a.tow_defaults))
+    g.update(boundary=a.boundary, slip=a.slip if a.boundary == "mdbc" else "",
+             variant="tow" if a.tow_defaults and a.boundary == "mdbc" else "")
     json.dump(g, open(os.path.join(a.out, "plate.json"), "w"), indent=1)
 
 
@@ -245,6 +248,7 @@ def analyse(run):
     summary = json.load(open(os.path.join(run, "summary.json")))
     return {"trim_deg": g["trim_deg"], "per_draft": g["per_draft"], "froude": g["froude"], "dp_m": dp,
             "excluded": summary.get("excluded_particles", 0), "boundary": g["boundary"], "slip": g["slip"],
+            "variant": g.get("variant", ""),
             "speed_mps": U, "normal_force_N": normal, "normal_force_theory_N": n_th, "force_ratio": normal / n_th,
             "force_unsteadiness": blocks.std() / normal, "force_mean_error": error, "cp_m": s_cp,
             "cp_theory_m": th["cp_from_trailing_edge"] * WETTED, "wetted_length_m": l_sph,
@@ -272,7 +276,7 @@ def cmd_analyse(a):
 def cmd_table(a):
     """The markdown table of docs/validation.md "The 2-D planing plate" from results.csv."""
     rows = list(csv.DictReader(open(a.results)))
-    rows.sort(key=lambda r: (float(r["speed_mps"]) == 0, float(r["froude"]), float(r["per_draft"]), r["boundary"], r["slip"]))
+    rows.sort(key=lambda r: (float(r["speed_mps"]) == 0, float(r["froude"]), float(r["per_draft"]), model(r)))
     print("| trim | particles in the draft (dp mm) | U / sqrt(g l) (U m/s) | boundary | N / theory (+- the mean's standard error) | unsteadiness | centre of pressure / theory | wetted length / l | C_N on its wetted length / theory | stand-off (dp) | dropped particles | wall time |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     def v(r, k):
@@ -281,7 +285,7 @@ def cmd_table(a):
         still = v(r, "speed_mps") == 0
         dash = "-"
         cells = [f"{v(r,'trim_deg'):g}", "%g (%.2f)" % (v(r,'per_draft'), 1000*v(r,'dp_m')),
-                 "still water" if still else "%g (%.2f)" % (v(r,'froude'), v(r,'speed_mps')), MODELS[(r['boundary'], r['slip'])][0],
+                 "still water" if still else "%g (%.2f)" % (v(r,'froude'), v(r,'speed_mps')), MODELS[model(r)][0],
                  dash if still else "%.2f +- %.2f" % (v(r,'force_ratio'), v(r,'force_ratio') * v(r,'force_mean_error')), dash if still else "%.0f %%" % (100*v(r,'force_unsteadiness')),
                  dash if still else "%.2f" % (v(r,'cp_m')/v(r,'cp_theory_m')),
                  dash if still else "%.2f" % (v(r,'wetted_length_m')/v(r,'wetted_length_theory_m')),
@@ -290,8 +294,15 @@ def cmd_table(a):
         print("| " + " | ".join(cells) + " |")
 
 
-MODELS = {("dbc", ""): ("DBC", "tab:red", "o"), ("mdbc", "free_slip"): ("mDBC free slip", "tab:blue", "s"),
-          ("mdbc", "no_slip"): ("mDBC no slip", "tab:green", "^")}
+MODELS = {("dbc", "", ""): ("DBC", "tab:red", "o"), ("mdbc", "free_slip", ""): ("mDBC free slip", "tab:blue", "s"),
+          ("mdbc", "no_slip", ""): ("mDBC no slip", "tab:green", "^"),
+          ("mdbc", "no_slip", "tow"): ("mDBC no slip, the tow's (gradient clone, no tension)", "tab:purple", "D"),
+          ("mdbc", "free_slip", "tow"): ("mDBC free slip, gradient clone, no tension", "tab:cyan", "v")}
+
+
+def model(r):
+    """A results row's key in MODELS."""
+    return (r["boundary"], r["slip"], r.get("variant", "") or "")
 
 
 def cmd_plot(a):
@@ -304,9 +315,9 @@ def cmd_plot(a):
     panels = [("force_ratio", None, "normal force / linear theory at the plate's placement"),
               ("c_n_ratio_at_wetted_length", None, "C_N on the wetted length it has / theory there"),
               ("cp_m", "cp_theory_m", "centre of pressure / linear theory")]
-    for (b, slip), (label, colour, marker) in MODELS.items():
+    for key, (label, colour, marker) in MODELS.items():
         for trim, fill in ((10.0, colour), (4.0, "none")):
-            sel = sorted((r for r in base if r["boundary"] == b and r["slip"] == slip and num(r, "trim_deg") == trim),
+            sel = sorted((r for r in base if model(r) == key and num(r, "trim_deg") == trim),
                          key=lambda r: num(r, "per_draft"))
             if not sel:
                 continue
@@ -323,8 +334,8 @@ def cmd_plot(a):
     axes[0].legend(fontsize=7)
     axes[0].set_title("held at the placement the theory gives l = 0.1 m, U / sqrt(g l) = 1", fontsize=9)
     sweep = [r for r in rows if num(r, "trim_deg") == 10.0 and num(r, "per_draft") == a.sweep_per_draft]
-    for (b, slip), (label, colour, marker) in MODELS.items():
-        sel = sorted((r for r in sweep if r["boundary"] == b and r["slip"] == slip), key=lambda r: num(r, "speed_mps"))
+    for key, (label, colour, marker) in MODELS.items():
+        sel = sorted((r for r in sweep if model(r) == key), key=lambda r: num(r, "speed_mps"))
         if len(sel) > 1:
             axes[3].plot([num(r, "speed_mps") for r in sel], [num(r, "standoff_dp") for r in sel],
                          color=colour, marker=marker, label=label)
@@ -352,7 +363,7 @@ def pressure_profiles(runs, path):
             label="linear theory, l = 0.1 m")
     for run in runs:
         g = json.load(open(os.path.join(run, "plate.json")))
-        label, colour, _ = MODELS[(g["boundary"], g["slip"])]
+        label, colour, _ = MODELS[model(g)]
         s, gap, p, _ = near_wall_profile(run, g, (1 - WINDOW) * g["end_time"])
         ax.plot(s / WETTED, p / (0.5 * RHO0 * g["speed"] ** 2), color=colour, ls={2: ":", 3: "--"}.get(g["per_draft"], "-"),
                 label=f"{label}, {g['per_draft']:g} particles in the draft")
@@ -378,6 +389,8 @@ def main():
     c.add_argument("--froude", type=float, default=1.0, help="U / sqrt(g l) (default 1)")
     c.add_argument("--reference-speed", type=float, default=0.0)
     c.add_argument("--still", action="store_true", help="the --froude case's plate and tank in still water")
+    c.add_argument("--tow-defaults", action="store_true",
+                   help="with mdbc: the tow's settings, the gradient clone and no tension at the boundaries")
     c.set_defaults(func=cmd_case)
     an = sub.add_parser("analyse")
     an.add_argument("runs", nargs="+")

@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # The 2-D planing plate against the linear planing theory (docs/validation.md "The 2-D planing
 # plate"): DBC and mDBC at 2, 3 and 5 particles in the trailing edge's draft (10 deg), the stand-off
-# against the stream speed (2 particles, U / sqrt(g l) 0.8 to 1.25), still water at 2 and 3, 4 deg at 2 particles; the table
+# against the stream speed (2 particles, U / sqrt(g l) 0.8 to 1.25), still water at 2 and 3, 4 deg at 2 particles, and
+# the tow's mDBC settings at 2 and 3 (10 deg) and 2 (4 deg); the table
 # (RUNS_DIR/results.csv, results.md) and the plots.
 #   tools/run_planing_plate.sh [RUNS_DIR]   (default runs/planing-plate; about 90 minutes on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-runs/planing-plate}
-froude=./build/apps/froude
+froude=${FROUDE:-./build/apps/froude}
 py=/usr/bin/python3
-one() { # trim, particles in the draft, boundary, slip, Froude number [--still]
-  local d="$runs/t$1-n$2-$3-$4-F$5${6:+-still}"
+one() { # trim, particles in the draft, boundary, slip, Froude number [--still | --tow-defaults]
+  local flag=${6:-}
+  local d="$runs/t$1-n$2-$3-$4-F$5${flag:+-${flag#--}}"
   [ -f "$d/summary.json" ] && return
   $py tools/planing_plate.py case "$d" --trim-deg "$1" --per-draft "$2" --boundary "$3" --slip "$4" --froude "$5" ${6:-}
   $froude run "$d/case.yaml" -o "$d" > "$d/stdout" 2>&1
@@ -19,6 +21,9 @@ for n in 2 3; do for m in "dbc free_slip" "mdbc free_slip" "mdbc no_slip"; do on
 for F in 0.8 1.25; do for m in "dbc free_slip" "mdbc free_slip"; do one 10 2 $m $F; done; done
 for n in 2 3; do for m in "dbc free_slip" "mdbc free_slip"; do one 10 $n $m 1 --still; done; done
 for m in "dbc free_slip" "mdbc free_slip"; do one 10 5 $m 1; one 4 2 $m 1; done
+# the tow's mDBC settings (gradient clone, no tension at the boundaries), no slip as the tow has it
+for n in 2 3; do one 10 $n mdbc no_slip 1 --tow-defaults; done
+one 4 2 mdbc no_slip 1 --tow-defaults
 $py tools/planing_plate.py analyse "$runs"/t*/ > "$runs/results.csv"
 $py tools/planing_plate.py table "$runs/results.csv" > "$runs/results.md"
 MPLBACKEND=Agg $py tools/planing_plate.py plot "$runs/results.csv" docs/img \

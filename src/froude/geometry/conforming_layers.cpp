@@ -218,7 +218,19 @@ void match_counts(const MeshSolid& solid, const std::vector<MirrorPlane>& mirror
         if (!drop[i]) kept.push_back(nodes[i]);
       nodes = std::move(kept);
     }
-    for (std::size_t n = by_gap.size(); change > 0 && n-- > 0; --change) {
+    // Two lonely particles a dp apart, their neighbours on the far sides, would both put theirs
+    // at the middle, on the same point, where the relaxation cannot part them (found on the
+    // Fridsma at dp 0.023 m: three pairs): a new particle nearer than half a dp to one already
+    // added leaves the place to it.
+    const std::size_t first_added = nodes.size();
+    auto taken = [&](const double* p) {
+      for (std::size_t j = first_added; j < nodes.size(); ++j) {
+        const double d[3] = {p[0] - nodes[j].p[0], p[1] - nodes[j].p[1], p[2] - nodes[j].p[2]};
+        if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < 0.25 * dp * dp) return true;
+      }
+      return false;
+    };
+    for (std::size_t n = by_gap.size(); change > 0 && n-- > 0;) {
       const Node a = nodes[by_gap[n].second]; // a copy: push_back below may move the nodes
       std::size_t partner = by_gap[n].second;
       const double r = nearest_in_layer(nodes, cells, by_gap[n].second, &partner);
@@ -228,7 +240,9 @@ void match_counts(const MeshSolid& solid, const std::vector<MirrorPlane>& mirror
         b.p[k] += partner != by_gap[n].second ? 0.5 * dp * (a.p[k] - nodes[partner].p[k]) / r : (k == 0 ? 0.5 * dp : 0.0);
       if (!put_at_depth(solid, b.depth, b.p)) continue;
       keep_to_domain(mirrors, b);
+      if (taken(b.p)) continue;
       nodes.push_back(b);
+      --change;
     }
   }
 }

@@ -62,6 +62,9 @@ double gravity_of(const TowConfig& c);
 // Every run of the sweep: the hydrostatic test per dp first, then speed x dp (coarse first).
 std::vector<TowRun> sweep_runs(const TowConfig& c, const TowHullModel& hull);
 
+// The hull STL as a sweep's run names it: DIR/hull.stl from DIR/runs/ID/case.yaml.
+inline const std::string kRunHullPath = "../../hull.stl";
+
 // The case file of one run; `hull_path` is the hull STL relative to the case file's folder.
 std::string tank_case_text(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank, const TowRun& run,
                            const std::string& hull_path);

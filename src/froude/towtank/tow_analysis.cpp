@@ -173,11 +173,13 @@ ResistanceResult analyse_resistance(const TowConfig& c, const TowHullModel& hull
     }
   r.trim_change_deg = r.trim_deg.mean - (still ? still->trim_deg.mean : hull.hydro.trim / kDeg);
   r.steady = is_steady(r.resistance);
-  r.settling_time_s = std::max({settling_time(td, drag, r.resistance.second_half_mean,
-                                              kSettleResistance * std::fabs(r.resistance.mean)),
-                                settling_time(tb, trim, r.trim_deg.second_half_mean, kSettleTrimDeg),
-                                settling_time(tb, heave, r.heave.second_half_mean, kSettleHeaveDp * run.dp)});
-  r.settled = r.settling_time_s <= t0 + 1e-9;
+  const double settled_at = std::max({settling_time(td, drag, r.resistance.second_half_mean,
+                                                    kSettleResistance * std::fabs(r.resistance.mean)),
+                                      settling_time(tb, trim, r.trim_deg.second_half_mean, kSettleTrimDeg),
+                                      settling_time(tb, heave, r.heave.second_half_mean, kSettleHeaveDp * run.dp)});
+  r.settled = settled_at <= t0 + 1e-9;
+  // From the run's own start: a search's continued run's clock goes on from the run before it.
+  r.settling_time_s = settled_at - run.start_time;
   const auto& tl = l.column("time_s", lf);
   r.pressure = window_stats(tl, l.column("pressure_fx_N", lf), t0, t1);
   r.viscous = window_stats(tl, l.column("viscous_fx_N", lf), t0, t1);

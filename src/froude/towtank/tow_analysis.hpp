@@ -56,7 +56,7 @@ struct ResistanceResult {
   double heave_m = 0;         // CoG height minus the SPH hydrostatic test's (same dp), positive up
   bool steady = false;        // |resistance drift between the window's halves| <= 2 %
   // When resistance, trim and heave settled (settling_time: within kSettle* of the window's
-  // second-half means); settled: before the averaging window starts.
+  // second-half means), counted from the run's own start; settled: before the averaging window starts.
   double settling_time_s = 0;
   bool settled = false;
   // ITTC-57 on the wetted footprint S: friction C_F(Re) q S, its horizontal part (cos trim) added

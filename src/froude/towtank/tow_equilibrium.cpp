@@ -79,28 +79,40 @@ std::array<double, 2> next_attitude(const TowConfig& c, const TowHullModel& hull
       for (int b = 0; b < 2; ++b) J[a][b] += (dr[a] - pred) * d[b] / nn / sx[b];
     }
   }
-  // From the point with the smallest scaled residual so far. A step that made things worse (the
-  // last point is not the best) is halved back towards the best point instead: the residuals are
-  // far from linear over a dp (measured on the Fridsma under mDBC: the lift flat over the first
-  // quarter dp of heave, then falling 2 N per mm), and a full Newton step from a worse point
-  // walked the search into trims where the captive flow does not settle.
+  // Newton from the point with the smallest scaled residual so far, within a trust radius (a
+  // fraction of the largest step) replayed from the history: a step that gave a new best point
+  // doubles it (up to one), one that did not sets it to half that step's length. After a failed step
+  // the next one is a fresh Newton step with the Jacobian Broyden has just corrected, not a
+  // halving back along the failed one: at dp 0.023 m on the Fridsma under mDBC the moment's trim
+  // derivative changed sign between the start and the best point, and eight halvings along the
+  // first, wrong direction never left the best point.
   const Tolerance tol = tolerance(c, hull);
   auto size = [&](const EquilibriumPoint& q) { return std::hypot(q.lift_residual / tol.lift, q.moment_residual / tol.moment); };
+  // A step's length in units of the largest one (one dp of heave, kMaxStepTrimDeg of trim).
+  auto length = [&](double dh_, double dt_) {
+    return std::max(std::fabs(dh_) / base.dp, std::fabs(dt_) / (kMaxStepTrimDeg * kDeg));
+  };
   std::size_t from = 0;
-  for (std::size_t i = 1; i < h.size(); ++i)
+  for (std::size_t i = 1; i < 3; ++i)
     if (size(h[i]) < size(h[from])) from = i;
+  double radius = 1;
+  for (std::size_t i = 3; i < h.size(); ++i) {
+    if (size(h[i]) < size(h[from])) {
+      radius = std::min(1.0, 2 * radius);
+      from = i;
+    } else {
+      radius = 0.5 * length(h[i].heave - h[from].heave, h[i].trim - h[from].trim);
+    }
+  }
   const EquilibriumPoint& x = h[from];
-  if (h.size() > 3 && from != h.size() - 1)
-    return {0.5 * (x.heave + h.back().heave), 0.5 * (x.trim + h.back().trim)};
   const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
   if (!(std::fabs(det) > 0)) return {x.heave + dh, x.trim + dt}; // no information: probe again
-  double step_h = -(J[1][1] * x.lift_residual - J[0][1] * x.moment_residual) / det;
-  double step_t = -(-J[1][0] * x.lift_residual + J[0][0] * x.moment_residual) / det;
-  // Shortened as a whole to at most one dp of heave and 2 deg of trim, so it keeps Newton's
-  // direction: clipping each part alone turned the Fridsma's first step (under mDBC, dp 0.028 m)
-  // from 8 mm down and 2 deg to a full dp down and 2 deg, away from where the search then ended.
-  const double scale = std::min({1.0, base.dp / std::max(std::fabs(step_h), 1e-300),
-                                 kMaxStepTrimDeg * kDeg / std::max(std::fabs(step_t), 1e-300)});
+  const double step_h = -(J[1][1] * x.lift_residual - J[0][1] * x.moment_residual) / det;
+  const double step_t = -(-J[1][0] * x.lift_residual + J[0][0] * x.moment_residual) / det;
+  // Shortened as a whole to the radius, so it keeps Newton's direction: clipping each part alone
+  // turned the Fridsma's first step (under mDBC, dp 0.028 m) from 8 mm down and 2 deg to a full
+  // dp down and 2 deg, away from where the search then ended.
+  const double scale = std::min(1.0, radius / std::max(length(step_h, step_t), 1e-300));
   return {x.heave + scale * step_h, x.trim + scale * step_t};
 }
 
@@ -128,6 +140,13 @@ std::vector<ResistanceResult> equilibrium_history(const TowConfig& c, const TowH
     const TowRun r = equilibrium_run(c, base, int(out.size()), next_attitude(c, hull, tank, base, points));
     const fs::path d = fs::path(runs_dir) / r.id;
     const std::string st = summary_text(io::read_file_or_empty((d / "summary.json").string()), "status");
+    // A run made at another attitude (by another version of the search) is not this search's:
+    // the sweep stops at it and says so (tow_pipeline's refuse_other_tow).
+    const std::string text = io::read_file_or_empty((d / "case.yaml").string());
+    if (!text.empty() && text != tank_case_text(c, hull, tank, r, kRunHullPath)) {
+      if (status) *status = "made by another search (its case.yaml differs)";
+      break;
+    }
     if (st != "finished") {
       if (status) *status = st.empty() ? "missing" : st;
       break;

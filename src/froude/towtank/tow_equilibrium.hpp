@@ -7,9 +7,11 @@
 // Savitsky's running attitude (the static float where his method does not apply), the next two
 // move heave and trim by a probe each, which gives a finite-difference Jacobian; from then on
 // Newton steps from the best point so far with Broyden's update of the Jacobian (the "good"
-// form), each step limited to a dp of heave and 2 deg of trim, and a step that made the residual
-// worse halved back towards the best point. Each run is an ordinary captive run of its own folder (ID-eqK), so a
-// stopped search continues where it stopped: the history is read back from the run folders. The
+// form), each step shortened to a trust radius (at first a dp of heave and 2 deg of trim; a new
+// best point doubles it, a step that made things worse halves it to half that step's length and
+// is followed by a fresh Newton step from the best point). Each run is an ordinary captive run of
+// its own folder (ID-eqK), so a stopped search continues where it stopped: the history is read
+// back from the run folders, up to the first one held at another attitude. The
 // first run starts from rest and lasts time.end; the later ones continue the previous run's flow
 // (its final checkpoint, the hull moved to the new attitude: run/continued_flow.hpp) for
 // time.continued_length, so the current, the wake and the tank's waves need not be made again.
@@ -30,7 +32,7 @@ constexpr double kEquilibriumLift = 0.01, kEquilibriumMoment = 0.005;
 // mDBC flat: 1.5 N less for 7 mm, against 29 N less for the next 14 mm.)
 constexpr double kProbeHeaveDp = 1.0, kProbeTrimDeg = 1.0;
 // A Newton step moves the hull by at most one dp of heave and this much trim (the whole step
-// shortened, its direction kept).
+// shortened, its direction kept), and by less after a step that made things worse.
 constexpr double kMaxStepTrimDeg = 2.0;
 
 struct EquilibriumPoint {

@@ -41,7 +41,6 @@ struct Sweep {
   fs::path dir;
 };
 
-const std::string kHullPath = "../../hull.stl"; // from DIR/runs/ID/case.yaml
 
 bool near(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(std::fabs(a), std::fabs(b)); }
 
@@ -82,7 +81,7 @@ Sweep prepare(const TowOptions& o) {
   if (!has_resistance())
     throw InputError(fmt::format("{}: --only-speed / --only-dp match no run of the sweep (speeds {:.6g} m/s, dp {})",
                                  s.c.file, fmt::join(sweep_speeds(s.c, s.hull), ", "), fmt::join(s.c.resolutions, ", ")));
-  for (const TowRun& r : s.runs) s.texts.push_back(tank_case_text(s.c, s.hull, s.tank, r, kHullPath));
+  for (const TowRun& r : s.runs) s.texts.push_back(tank_case_text(s.c, s.hull, s.tank, r, kRunHullPath));
   s.dir = o.output_dir.empty() ? fs::path("out") / s.c.name : fs::path(o.output_dir);
   validate_cases(s);
   return s;
@@ -158,7 +157,8 @@ void refuse_other_tow(const Sweep& s, const std::string& id, const std::string& 
   const fs::path d = s.dir / "runs" / id;
   const std::string old = io::read_file_or_empty((d / "case.yaml").string());
   if (!old.empty() && old != text)
-    throw InputError(fmt::format("{}: run {} in {} was made from a different tow file (its case.yaml differs); use "
+    throw InputError(fmt::format("{}: run {} in {} was made from a different tow file or by another version of froude (its case.yaml "
+                                 "differs); use "
                                  "another output folder (-o) or remove that run", s.c.file, id, d.string()));
 }
 
@@ -411,7 +411,7 @@ int run_tow(const TowOptions& o) {
       for (const auto& x : done) points.push_back(equilibrium_point(s.c, s.hull, s.tank, x));
       if (equilibrium_done(s.c, points)) break;
       const TowRun it = equilibrium_run(s.c, r, int(done.size()), next_attitude(s.c, s.hull, s.tank, r, points));
-      const int c = execute(it, tank_case_text(s.c, s.hull, s.tank, it, kHullPath), i);
+      const int c = execute(it, tank_case_text(s.c, s.hull, s.tank, it, kRunHullPath), i);
       if (c == 3 || c == 4) return c;
       if (c == 5) { code = 5; break; } // an unstable captive run ends this search
     }
