@@ -27,10 +27,15 @@ def row_at(folder, speed):
     raise SystemExit(f"{folder}/results.csv: no finished run at {speed} m/s")
 
 
+def steps(r):
+    """A free run's steps; an equilibrium search's runs (its last run's step counter goes on from the first's)."""
+    return f"{r['equilibrium_runs']} runs" if r.get("mode") == "equilibrium" else r["steps"]
+
+
 def main(out, speed, series):
     fig, axes = plt.subplots(1, len(QUANTITIES), figsize=(4.2 * len(QUANTITIES), 4))
     ref = None
-    print("| series | dp (m) | resistance (N) | trim (deg) | heave (mm) | L_K (m) | settled at (s) | steps |")
+    print("| series | dp (m) | resistance (N) | trim (deg) | heave (mm) | L_K (m) | settled at (s) | steps (a search: runs) |")
     print("|---|---|---|---|---|---|---|---|")
     for k, spec in enumerate(series):
         label, folders = spec.split("=", 1)
@@ -39,7 +44,7 @@ def main(out, speed, series):
         for r in rows:
             print(f"| {label} | {float(r['dp_m']):.3f} | "
                   f"{float(r['pressure_plus_ittc57_N']):.2f} | {float(r['trim_deg']):.2f} | "
-                  f"{1000 * float(r['heave_m']):.1f} | {float(r['keel_wetted_length_m']):.3f} | {float(r['settling_time_s']):.2f} | {r['steps']} |")
+                  f"{1000 * float(r['heave_m']):.1f} | {float(r['keel_wetted_length_m']):.3f} | {float(r['settling_time_s']):.2f} | {steps(r)} |")
         for ax, (key, name, _, scale) in zip(axes, QUANTITIES):
             ax.plot(dps, [scale * float(r[key]) for r in rows], "os^Dv"[k % 5] + "-", color=f"C{k}", label=label)
         ref = rows[0]
