@@ -41,7 +41,6 @@ struct Sweep {
   fs::path dir;
 };
 
-
 bool near(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(std::fabs(a), std::fabs(b)); }
 
 // Parses every run's case (physics overrides included) against a scratch copy of the hull, so a
