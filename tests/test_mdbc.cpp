@@ -4,6 +4,7 @@
 // the mirrored velocities, the bad-input refusals, and a resume that continues bit for bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "froude/boundaries/mdbc.hpp"
@@ -23,6 +24,24 @@ std::string tank_text(const std::string& extra_physics = "", const std::string& 
          "geometry:\n"
          "  - fluid: {min: [0, 0], max: [0.4, 0.3]}\n"
          "  - wall: {min: [0, 0], max: [0.4, 0.5], faces: [left, right, bottom], layers: 3}\n";
+}
+
+// The tank's boundaries after one mDBC pass, its water moving at 0.5 m/s along x.
+struct MovingTank {
+  BuiltCase b;
+  ParticleStore store;
+  BoundaryVelocities v;
+  MdbcCounts counts;
+};
+MovingTank moving_tank(const std::string& extra_physics) {
+  MovingTank t{build_case(parse_case(tank_text(extra_physics), "tank.yaml")), {}, {}, {}};
+  ParticleStore s = t.b.particles;
+  for (std::size_t i = s.fluid_begin(); i < s.size(); ++i) s.vx[i] = 0.5f;
+  Simulation sim(t.b.physics, std::move(s), t.b.domain);
+  t.store = sim.particles();
+  MdbcBoundaries mdbc;
+  t.counts = mdbc.apply(cpu::detect_isa(), t.b.physics, t.store, sim.grid(), sim.fluid_cells(), {}, t.v);
+  return t;
 }
 
 } // namespace
@@ -149,14 +168,11 @@ TEST(MdbcGenerator, BoxWallsCarryInterfaceVectors) {
 // which the hydrostatic field also satisfies: the same tolerance.
 TEST(Mdbc, HydrostaticTankGivesHydrostaticBoundaries) {
   for (const std::string slip : {"no_slip", "free_slip", "free_slip, mdbc_clone: gradient"}) {
-    BuiltCase b = build_case(parse_case(tank_text(", wall_slip: " + slip), "tank.yaml"));
-    ParticleStore s = b.particles;
-    for (std::size_t i = s.fluid_begin(); i < s.size(); ++i) s.vx[i] = 0.5f;
-    Simulation sim(b.physics, std::move(s), b.domain);
-    ParticleStore store = sim.particles();
-    BoundaryVelocities v;
-    MdbcBoundaries mdbc;
-    const MdbcCounts counts = mdbc.apply(cpu::detect_isa(), b.physics, store, sim.grid(), sim.fluid_cells(), {}, v);
+    const MovingTank t = moving_tank(", wall_slip: " + slip);
+    const BuiltCase& b = t.b;
+    const ParticleStore& store = t.store;
+    const BoundaryVelocities& v = t.v;
+    const MdbcCounts& counts = t.counts;
     const double g = 9.81, H = b.fluid.z_surface, p_bottom = 1000 * g * H;
     EXPECT_GT(counts.first_order, 0u);
     int checked = 0;
@@ -175,6 +191,43 @@ TEST(Mdbc, HydrostaticTankGivesHydrostaticBoundaries) {
     }
     EXPECT_GT(checked, 30);
   }
+}
+
+// A side wall's particles above the water line have dry ghosts, yet water within their own
+// support: they keep ambient pressure and take the velocity of the water around them (here the
+// tank's water moving at 0.5 m/s along x), so that water passing an edge reads no converging or
+// diverging flow from them; with `mdbc_dry_velocity: wall` they keep the wall's (0), and particles
+// with no water within their support keep it either way.
+TEST(Mdbc, DryParticlesMoveWithTheWaterAroundThem) {
+  for (const bool fluid : {true, false}) {
+    const MovingTank t = moving_tank(fluid ? "" : ", mdbc_dry_velocity: wall");
+    const BuiltCase& b = t.b;
+    const ParticleStore& store = t.store;
+    const BoundaryVelocities& v = t.v;
+    const MdbcCounts& counts = t.counts;
+    const double H = b.fluid.z_surface, reach = b.physics.support();
+    int near = 0, far = 0;
+    for (std::size_t i = 0; i < store.boundary_count(); ++i) {
+      // A side wall's particles above the water whose ghosts are dry (ambient density, exactly).
+      if (store.z[i] < H || std::fabs(store.wall_nx[i]) < 0.99f || store.rho[i] != b.physics.eos.rho0) continue;
+      double nearest = 1e9;
+      for (std::size_t j = store.fluid_begin(); j < store.size(); ++j)
+        nearest = std::min(nearest, std::hypot(store.x[j] - store.x[i], store.z[j] - store.z[i]));
+      if (nearest < reach) { // water within its own support
+        EXPECT_NEAR(v.vx[i], fluid ? 0.5f : 0.f, 1e-5f) << store.x[i] << ", " << store.z[i];
+        ++near;
+      } else {
+        EXPECT_EQ(v.vx[i], 0.f);
+        ++far;
+      }
+    }
+    EXPECT_GT(near, 0);
+    EXPECT_GT(far, 0);
+    EXPECT_EQ(counts.dry_in_fluid > 0, fluid);
+  }
+  EXPECT_THROW(parse_case("dp: 0.02\nphysics: {mdbc_dry_velocity: fluid}\ngeometry:\n  - fluid: {min: [0, 0], max: [0.4, 0.3]}\n",
+                          "a.yaml"),
+               InputError);
 }
 
 // A box body on the fluid's lattice: its outer layer dp/2 inside the faces, every particle with

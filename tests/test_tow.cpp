@@ -460,6 +460,29 @@ TEST(Equilibrium, HistoryStopsAtARunMadeByAnotherSearch) {
   EXPECT_NE(status.find("another search"), std::string::npos) << status;
 }
 
+// The search's row in results.csv: its converged run, else the run nearest equilibrium in units
+// of the tolerances (not the last: a noise-limited search scatters about its best point).
+TEST(Equilibrium, RowIsTheConvergedRunElseTheNearest) {
+  const TowConfig c = parse_tow(kTow, "t.yaml", {"hull.mode=equilibrium"});
+  const TowHullModel hull = make_tow_hull(c);
+  const double w = c.hull.mass * gravity_of(c);
+  const double tl = kEquilibriumLift * w, tm = kEquilibriumMoment * w * hull.loa;
+  auto at = [&](double lift, double moment, bool converged = false) {
+    EquilibriumPoint p;
+    p.lift_residual = lift * tl;
+    p.moment_residual = moment * tm;
+    p.converged = converged;
+    return p;
+  };
+  // In tolerances: run 1 is nearest (hypot 1.25) though run 2 has the smaller lift residual and
+  // run 3 the smaller moment.
+  std::vector<EquilibriumPoint> h = {at(30, -8), at(0.75, 1.0), at(0.1, 2.0), at(3.0, 0.05)};
+  EXPECT_EQ(equilibrium_row(c, hull, h), 1u);
+  h.push_back(at(0.5, -0.9, true));
+  EXPECT_EQ(equilibrium_row(c, hull, h), 4u);
+  EXPECT_EQ(equilibrium_row(c, hull, {at(5, 5)}), 0u);
+}
+
 TEST(TowHull, DeadriseRule) {
   // The mesh measurement reproduces a prismatic hull's deadrise and the C1's distribution.
   const PrismaticHullSpec spec{};

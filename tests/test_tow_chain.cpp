@@ -22,6 +22,8 @@
 #include "tow_test_support.hpp"
 #include "froude/towtank/savitsky.hpp"
 #include "froude/towtank/tow_analysis.hpp"
+#include "froude/towtank/tow_equilibrium.hpp"
+#include "froude/towtank/tow_hull.hpp"
 
 namespace {
 
@@ -139,7 +141,7 @@ TEST(TowChain, TinyTowRunsReportsAndResumes) {
 // The equilibrium search end to end (three captive runs: the start at Savitsky's attitude and the
 // two probes): each run held still, the probes one dp of heave and one degree of trim off the start,
 // each after the first continuing the previous one's flow for time.continued_length (0.1 s here),
-// equilibrium.csv and the results row of the last run; a second call redoes nothing.
+// equilibrium.csv and the results row of the best run; a second call redoes nothing.
 TEST(TowChain, EquilibriumSearchRunsHeldCaptiveRuns) {
   const fs::path out = test_dir("equilibrium");
   const std::vector<std::string> set = {"--set", "hull.mode=equilibrium", "--set", "hull.max_iterations=3",
@@ -187,7 +189,25 @@ TEST(TowChain, EquilibriumSearchRunsHeldCaptiveRuns) {
   auto row = first_row(read_file((out / "results.csv").string()));
   EXPECT_EQ(row["mode"], "equilibrium");
   EXPECT_EQ(row["equilibrium_runs"], "3");
-  EXPECT_NEAR(std::stod(row["trim_deg"]), std::stod(rows[2]["trim_deg"]), 1e-4);
+  // Not converged in three runs: the row is the run with the smallest residuals in units of the
+  // tolerances (1 % of the weight, 0.5 % of weight x L_OA), not merely the last.
+  {
+    const froude::TowConfig c =
+        froude::parse_tow(read_file(source_path("tests/data/tow/tiny.yaml")), "tiny.yaml", {"hull.mode=equilibrium"});
+    const froude::TowHullModel hull = froude::make_tow_hull(c);
+    const double w = c.hull.mass * froude::gravity_of(c);
+    std::size_t best = 0;
+    auto size = [&](std::size_t k) {
+      return std::hypot(std::stod(rows[k]["lift_minus_weight_N"]) / (froude::kEquilibriumLift * w),
+                        std::stod(rows[k]["moment_towing_point_Nm"]) / (froude::kEquilibriumMoment * w * hull.loa));
+    };
+    for (std::size_t k = 1; k < rows.size(); ++k)
+      if (size(k) < size(best)) best = k;
+    EXPECT_EQ(row["equilibrium_row_run"], std::to_string(best));
+    EXPECT_EQ(row["equilibrium_converged"], "false");
+    EXPECT_NEAR(std::stod(row["trim_deg"]), std::stod(rows[best]["trim_deg"]), 1e-4);
+    EXPECT_NEAR(std::stod(row["heave_m"]), std::stod(rows[best]["heave_m"]), 1e-6);
+  }
   EXPECT_NE(read_file((out / "report.md").string()).find("## Equilibrium search"), std::string::npos);
   const std::string csv = read_file((out / "results.csv").string());
   const auto stamp = fs::last_write_time(out / "runs/V2.0000-dp0.04-eq2/summary.json");

@@ -81,7 +81,7 @@ def lowering(drop, duration):
     return "[" + ", ".join(f"[{t:.6g}, 0, {v:.6g}]" for t, v in rows) + "]"
 
 
-def case_text(g, boundary, slip, reference_speed, stl, tow_defaults=False):
+def case_text(g, boundary, slip, reference_speed, stl, tow_defaults=False, dry_velocity=None):
     dp, U, H, L, end = g["dp"], g["speed"], g["depth"], g["tank_length"], g["end_time"]
     xte, zte = g["trailing_edge"]
     tau = math.radians(g["trim_deg"])
@@ -89,6 +89,8 @@ def case_text(g, boundary, slip, reference_speed, stl, tow_defaults=False):
     slip_line = f"\n  wall_slip: {slip}" if boundary == "mdbc" else ""
     if boundary == "mdbc" and tow_defaults:  # what froude tow sets under mDBC (towtank/tank_case.cpp)
         slip_line += "\n  mdbc_clone: gradient\n  mdbc_pressure_floor: 0"
+    if boundary == "mdbc" and dry_velocity:  # physics.mdbc_dry_velocity (the solver's default: fluid)
+        slip_line += f"\n  mdbc_dry_velocity: {dry_velocity}"
     f = lambda v: f"{v:.10g}"  # noqa: E731
     if U > 0:
         tank = f"""  - wall: {{min: [{f(-8 * dp)}, 0], max: [{f(L + 8 * dp)}, {f(H)}], faces: [bottom], layers: 3, velocity: [{f(U)}, 0]}}
@@ -146,9 +148,11 @@ def cmd_case(a):
     g = layout(a.trim_deg, a.per_draft, a.froude, a.still)
     write_unit_plate(os.path.join(a.out, "plate.stl"))
     with open(os.path.join(a.out, "case.yaml"), "w") as f:
-        f.write(case_text(g, a.boundary, a.slip, a.reference_speed, "plate.stl", a.tow_defaults))
-    g.update(boundary=a.boundary, slip=a.slip if a.boundary == "mdbc" else "",
-             variant="tow" if a.tow_defaults and a.boundary == "mdbc" else "")
+        f.write(case_text(g, a.boundary, a.slip, a.reference_speed, "plate.stl", a.tow_defaults, a.dry_velocity))
+    variant = "tow" if a.tow_defaults and a.boundary == "mdbc" else ""
+    if a.boundary == "mdbc" and a.dry_velocity == "wall":
+        variant += "-drywall"
+    g.update(boundary=a.boundary, slip=a.slip if a.boundary == "mdbc" else "", variant=variant)
     json.dump(g, open(os.path.join(a.out, "plate.json"), "w"), indent=1)
 
 
@@ -296,8 +300,12 @@ def cmd_table(a):
 
 MODELS = {("dbc", "", ""): ("DBC", "tab:red", "o"), ("mdbc", "free_slip", ""): ("mDBC free slip", "tab:blue", "s"),
           ("mdbc", "no_slip", ""): ("mDBC no slip", "tab:green", "^"),
-          ("mdbc", "no_slip", "tow"): ("mDBC no slip, the tow's (gradient clone, no tension)", "tab:purple", "D"),
-          ("mdbc", "free_slip", "tow"): ("mDBC free slip, gradient clone, no tension", "tab:cyan", "v")}
+          ("mdbc", "no_slip", "tow-drywall"): ("mDBC no slip, gradient clone, no tension, dry particles at the wall's velocity",
+                                               "tab:purple", "D"),
+          ("mdbc", "free_slip", "tow-drywall"): ("mDBC free slip, gradient clone, no tension, dry particles at the wall's "
+                                                 "velocity", "tab:olive", "P"),
+          ("mdbc", "free_slip", "tow"): ("mDBC free slip, gradient clone, no tension, dry particles with the water: the tow's",
+                                         "tab:cyan", "v")}
 
 
 def model(r):
@@ -389,6 +397,8 @@ def main():
     c.add_argument("--froude", type=float, default=1.0, help="U / sqrt(g l) (default 1)")
     c.add_argument("--reference-speed", type=float, default=0.0)
     c.add_argument("--still", action="store_true", help="the --froude case's plate and tank in still water")
+    c.add_argument("--dry-velocity", choices=["fluid", "wall"],
+                   help="with mdbc: physics.mdbc_dry_velocity (the solver's default: fluid; before 2026-12-24 wall)")
     c.add_argument("--tow-defaults", action="store_true",
                    help="with mdbc: the tow's settings, the gradient clone and no tension at the boundaries")
     c.set_defaults(func=cmd_case)

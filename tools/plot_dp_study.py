@@ -5,10 +5,13 @@ convergence.csv; these series join runs made by separate tows.)
 
     MPLBACKEND=Agg /usr/bin/python3 tools/plot_dp_study.py OUT.png SPEED "DBC free=D1,D2,D3" "mDBC free=..."
 
+The title names the hull from the first folder's results.json (its tow's name).
+
 Each folder is a `froude tow` output (results.csv); its row at SPEED (m/s) is taken. The printed
 table is the one in docs/validation.md.
 """
 import csv
+import json
 import sys
 
 import matplotlib.pyplot as plt
@@ -27,6 +30,14 @@ def row_at(folder, speed):
     raise SystemExit(f"{folder}/results.csv: no finished run at {speed} m/s")
 
 
+def tow_name(folder):
+    try:
+        with open(folder + "/results.json") as f:
+            return json.load(f).get("name") or "hull"
+    except (OSError, ValueError):
+        return "hull"
+
+
 def steps(r):
     """A free run's steps; an equilibrium search's runs (its last run's step counter goes on from the first's)."""
     return f"{r['equilibrium_runs']} runs" if r.get("mode") == "equilibrium" else r["steps"]
@@ -35,6 +46,7 @@ def steps(r):
 def main(out, speed, series):
     fig, axes = plt.subplots(1, len(QUANTITIES), figsize=(4.2 * len(QUANTITIES), 4))
     ref = None
+    hull_name = tow_name(series[0].split("=", 1)[1].split(",")[0])
     print("| series | dp (m) | resistance (N) | trim (deg) | heave (mm) | L_K (m) | settled at (s) | steps (a search: runs) |")
     print("|---|---|---|---|---|---|---|---|")
     for k, spec in enumerate(series):
@@ -56,7 +68,7 @@ def main(out, speed, series):
         ax.invert_xaxis()  # finer to the right
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=7)
-    fig.suptitle(f"Fridsma hull at {speed} m/s against the particle spacing (finer to the right)", fontsize=10)
+    fig.suptitle(f"The {hull_name[:1].upper() + hull_name[1:]} hull at {speed} m/s against the particle spacing (finer to the right)", fontsize=10)
     fig.tight_layout()
     fig.savefig(out, dpi=100)
 

@@ -10,20 +10,27 @@ cd "$(dirname "$0")/.."
 runs=${1:-runs/planing-plate}
 froude=${FROUDE:-./build/apps/froude}
 py=/usr/bin/python3
-one() { # trim, particles in the draft, boundary, slip, Froude number [--still | --tow-defaults]
+one() { # trim, particles in the draft, boundary, slip, Froude number ["--still" | "--tow-defaults [--dry-velocity wall]"]
   local flag=${6:-}
-  local d="$runs/t$1-n$2-$3-$4-F$5${flag:+-${flag#--}}"
+  local tag=${flag//--/}
+  local d="$runs/t$1-n$2-$3-$4-F$5${flag:+-${tag// /-}}"
   [ -f "$d/summary.json" ] && return
-  $py tools/planing_plate.py case "$d" --trim-deg "$1" --per-draft "$2" --boundary "$3" --slip "$4" --froude "$5" ${6:-}
+  $py tools/planing_plate.py case "$d" --trim-deg "$1" --per-draft "$2" --boundary "$3" --slip "$4" --froude "$5" $flag
   $froude run "$d/case.yaml" -o "$d" > "$d/stdout" 2>&1
 }
 for n in 2 3; do for m in "dbc free_slip" "mdbc free_slip" "mdbc no_slip"; do one 10 $n $m 1; done; done
 for F in 0.8 1.25; do for m in "dbc free_slip" "mdbc free_slip"; do one 10 2 $m $F; done; done
 for n in 2 3; do for m in "dbc free_slip" "mdbc free_slip"; do one 10 $n $m 1 --still; done; done
 for m in "dbc free_slip" "mdbc free_slip"; do one 10 5 $m 1; one 4 2 $m 1; done
-# the tow's mDBC settings (gradient clone, no tension at the boundaries), no slip as the tow has it
-for n in 2 3; do one 10 $n mdbc no_slip 1 --tow-defaults; done
-one 4 2 mdbc no_slip 1 --tow-defaults
+# the tow's mDBC settings (free slip, gradient clone, no tension at the boundaries, dry particles
+# moving with the water), and the same with the dry particles at the wall's velocity (the form
+# before 2026-12-24) in free and no slip
+for n in 2 3; do
+  one 10 $n mdbc free_slip 1 --tow-defaults
+  one 10 $n mdbc free_slip 1 "--tow-defaults --dry-velocity wall"
+  one 10 $n mdbc no_slip 1 "--tow-defaults --dry-velocity wall"
+done
+one 4 2 mdbc free_slip 1 --tow-defaults
 $py tools/planing_plate.py analyse "$runs"/t*/ > "$runs/results.csv"
 $py tools/planing_plate.py table "$runs/results.csv" > "$runs/results.md"
 MPLBACKEND=Agg $py tools/planing_plate.py plot "$runs/results.csv" docs/img \

@@ -4,9 +4,9 @@
 # averages, Savitsky, report and plots - in 4.2 minutes on 2 cores (measured; `--plan` prints the
 # cost), with the tow's defaults (mDBC, no tension at the boundaries, the hull's particles along its
 # surface). dp = 0.02 m puts only 2.2 particles in the 44 mm draft (the seed asks for 8): the hull
-# runs 0.6 deg under Savitsky's trim with its CoG 25 mm above its float; the headline resistance
-# (pressure + ITTC-57 on the wetted footprint) is 4.27 N against his 4.64 N (-8 %), the rig's
-# reaction (the SPH total, its viscous part the artificial viscosity's) 2.22 N (docs/validation.md).
+# runs 0.5 deg under Savitsky's trim with its CoG 24 mm above its float; the headline resistance
+# (pressure + ITTC-57 on the wetted footprint) is 4.30 N against his 4.64 N (-7 %), the rig's
+# reaction (the SPH total, its viscous part the artificial viscosity's) 2.16 N (docs/validation.md).
 name: demo
 hull:
   parametric: {family: prismatic, length: 0.8, beam: 0.2, deadrise: 20, bow_length: 0.2, topside: 0.1}

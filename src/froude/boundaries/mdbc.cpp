@@ -48,7 +48,9 @@ void MdbcBodyFrame::point_acceleration(const double p[3], double out[3]) const {
 double MdbcBoundaries::bytes() const {
   auto b = [](const auto& v) { return double(v.capacity() * sizeof(v[0])); };
   return b(gx_) + b(gy_) + b(gz_) + b(sx_) + b(sy_) + b(sz_) + b(no_ghost_) + b(flip_) + b(sorted_x_) +
-         b(sorted_y_) + b(sorted_z_) + b(moments_) + b(ghost_cells_.begin) + 8.0 * double(gx_.capacity());
+         b(sorted_y_) + b(sorted_z_) + b(moments_) + b(ghost_cells_.begin) + 8.0 * double(gx_.capacity()) + b(dry_) +
+         b(dry_index_) + b(dry_x_) + b(dry_y_) + b(dry_z_) + b(dry_sorted_x_) + b(dry_sorted_y_) + b(dry_sorted_z_) +
+         b(dry_moments_) + b(dry_cells_.begin) + 8.0 * double(dry_x_.capacity());
   // (the last term: the sorter's cell keys and permutation, 4 bytes each per ghost)
 }
 
@@ -62,6 +64,7 @@ MdbcCounts MdbcBoundaries::apply(cpu::Isa isa, const PhysicsParams& prm, Particl
   for (auto* v : {&sx_, &sy_, &sz_}) v->resize(nb);
   no_ghost_.resize(nb);
   flip_.resize(nb);
+  dry_.assign(nb, 0);
   const bool three = prm.dim == 3;
   // 1. Every boundary particle's ghost node, from its interface vector (rotated with its body).
 #pragma omp parallel for schedule(static)
@@ -106,9 +109,10 @@ MdbcCounts MdbcBoundaries::apply(cpu::Isa isa, const PhysicsParams& prm, Particl
     if (s.is_ghost(i)) continue;
     const float vw[3] = {s.vx[i], three ? s.vy[i] : 0.f, s.vz[i]};
     const sph::KernelMoments* m = k < kept ? &moments_[k] : nullptr;
-    if (!m || m->w < float(kMdbcWetKernelSum)) { // dry: ambient pressure, the wall's own velocity
+    if (!m || m->w < float(kMdbcWetKernelSum)) { // dry: ambient pressure, the wall's velocity (step 4 may move it)
       s.rho[i] = rho_ref;
       out.vx[i] = vw[0]; out.vy[i] = vw[1]; out.vz[i] = vw[2];
+      dry_[i] = 1;
       ++dry;
       continue;
     }
@@ -143,7 +147,44 @@ MdbcCounts MdbcBoundaries::apply(cpu::Isa isa, const PhysicsParams& prm, Particl
     sph::mdbc_boundary_velocity(prm.wall_slip, vg, vw, n, vb);
     out.vx[i] = vb[0]; out.vy[i] = vb[1]; out.vz[i] = vb[2];
   }
-  return {first, shep, dry};
+  const bool move = prm.mdbc_dry_moves_with_fluid && prm.wall_slip != WallSlip::own && dry > 0;
+  const std::uint64_t moved = move ? move_dry_with_fluid(isa, prm, s, grid, fluid_cells, out) : 0;
+  return {first, shep, dry, moved};
+}
+
+// 4. The dry particles with fluid within their own support take its Shepard velocity (their
+// density stays rho0): the same moments, summed at the particles rather than at their ghosts.
+std::uint64_t MdbcBoundaries::move_dry_with_fluid(cpu::Isa isa, const PhysicsParams& prm, ParticleStore& s,
+                                                  const CellGrid& grid, const CellRanges& fluid_cells, BoundaryVelocities& out) {
+  const bool three = prm.dim == 3;
+  dry_index_.clear();
+  for (std::size_t i = 0; i < dry_.size(); ++i)
+    if (dry_[i] && !s.is_ghost(i)) dry_index_.push_back(std::uint32_t(i));
+  const std::size_t n = dry_index_.size();
+  for (auto* v : {&dry_x_, &dry_y_, &dry_z_}) v->resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = dry_index_[k];
+    dry_x_[k] = s.x[i]; dry_y_[k] = three ? s.y[i] : 0.0; dry_z_[k] = s.z[i];
+  }
+  const std::size_t kept = dry_sorter_.sort(grid, dry_x_.data(), dry_y_.data(), dry_z_.data(), n, nullptr, dry_cells_);
+  const auto perm = dry_sorter_.permutation();
+  for (auto* v : {&dry_sorted_x_, &dry_sorted_y_, &dry_sorted_z_}) v->resize(kept);
+  for (std::size_t k = 0; k < kept; ++k) {
+    dry_sorted_x_[k] = dry_x_[perm[k]]; dry_sorted_y_[k] = dry_y_[perm[k]]; dry_sorted_z_[k] = dry_z_[perm[k]];
+  }
+  dry_moments_.resize(kept);
+  cpu::GhostInput in{s.view(), s.boundary_count(), &fluid_cells, &grid, dry_sorted_x_.data(), dry_sorted_y_.data(),
+                     dry_sorted_z_.data(), &dry_cells_};
+  cpu::compute_ghost_moments(isa, prm, in, dry_moments_.data());
+  std::uint64_t moved = 0;
+  for (std::size_t k = 0; k < kept; ++k) {
+    const sph::KernelMoments& m = dry_moments_[k];
+    if (!(m.w > 0.f)) continue; // no fluid within its support: its wall's velocity, as set
+    const std::size_t i = dry_index_[perm[k]];
+    out.vx[i] = m.v_w[0] / m.w; out.vy[i] = three ? m.v_w[1] / m.w : 0.f; out.vz[i] = m.v_w[2] / m.w;
+    ++moved;
+  }
+  return moved;
 }
 
 } // namespace froude

@@ -21,8 +21,15 @@ namespace froude {
 // with one-sided or collinear neighbours) the ghost's value falls back to Shepard's.
 constexpr double kMdbcDetThreshold = 1e-3;
 // A ghost whose kernel sum over the fluid (sum W m / rho) is below this is dry: the boundary
-// particle takes rho0 (ambient pressure) and its own velocity. A full support sums to 1, a ghost
-// on a flat free surface to about 0.5.
+// particle takes rho0 (ambient pressure) and, in the continuity and viscous terms, the velocity of
+// the fluid around the particle itself (PhysicsParams::mdbc_dry_moves_with_fluid; its wall's where
+// no fluid is within its support, or with `own` slip). A full support sums to 1, a ghost on a flat
+// free surface to about 0.5. Why the fluid's: such a particle has no water at its face, but water
+// round an edge passes within its support, and a particle held at the wall's velocity then reads
+// to that water as a converging and diverging flow. By the Fridsma's transom (4.49 m/s, dp 0.019 m)
+// the dry column at the transom face put a continuity source of +5 /s on the water 2 dp before the
+// edge and -4 to -11 /s at and after it, and the water there carried +2.7 kPa and -4.6 kPa
+// where the bottom's pressure was 0.5-0.7 kPa (docs/validation.md).
 constexpr double kMdbcWetKernelSum = 0.1;
 
 // A floating body as mDBC sees it: the rotation from body axes (world axes at t = 0, in which the
@@ -48,6 +55,7 @@ struct MdbcCounts {
   std::uint64_t first_order = 0; // ghosts with the corrected value
   std::uint64_t shepard = 0;     // ghosts with a near-singular matrix: Shepard's value
   std::uint64_t dry = 0;         // ghosts outside the fluid (or particles with no interface)
+  std::uint64_t dry_in_fluid = 0; // of those, particles moving with the fluid around them
 };
 
 // The correction and the buffers it reuses from step to step (ghost positions, their sort by cell,
@@ -71,6 +79,15 @@ private:
   CellRanges ghost_cells_;
   std::vector<double> sorted_x_, sorted_y_, sorted_z_;
   std::vector<sph::KernelMoments> moments_;
+  // The dry particles' own neighbourhoods (their positions sorted by cell, and the moments there).
+  std::vector<std::uint8_t> dry_;
+  std::vector<std::uint32_t> dry_index_;
+  std::vector<double> dry_x_, dry_y_, dry_z_, dry_sorted_x_, dry_sorted_y_, dry_sorted_z_;
+  CellSorter dry_sorter_;
+  CellRanges dry_cells_;
+  std::vector<sph::KernelMoments> dry_moments_;
+  std::uint64_t move_dry_with_fluid(cpu::Isa isa, const PhysicsParams& prm, ParticleStore& s, const CellGrid& grid,
+                                    const CellRanges& fluid_cells, BoundaryVelocities& out);
 };
 
 } // namespace froude

@@ -79,6 +79,7 @@ PhysicsParams derive_physics(const CaseConfig& c, double depth) {
   p.boundary = c.boundary;
   p.wall_slip = c.wall_slip;
   p.mdbc_clone = c.mdbc_clone;
+  p.mdbc_dry_moves_with_fluid = c.mdbc_dry_moves_with_fluid;
   p.mdbc_floor_request = float(c.mdbc_pressure_floor);
   p.eta2 = float(0.01 * p.h * p.h);
   p.morris_no_slip = c.morris_no_slip && c.viscosity == ViscosityType::laminar;

@@ -111,6 +111,7 @@ struct CaseConfig {
   BoundaryModel boundary = BoundaryModel::dbc; // physics.boundary: dbc | mdbc
   WallSlip wall_slip = WallSlip::free_slip;    // physics.wall_slip (mDBC): free_slip | no_slip | own
   MdbcClone mdbc_clone = MdbcClone::hydrostatic; // physics.mdbc_clone (mDBC): hydrostatic | gradient
+  bool mdbc_dry_moves_with_fluid = true;         // physics.mdbc_dry_velocity (mDBC): fluid | wall
   double mdbc_pressure_floor = -INFINITY;        // physics.mdbc_pressure_floor (mDBC, Pa); none: tension allowed
   bool morris_no_slip = true;    // physics.wall_no_slip: morris | dbc
   bool wall_viscosity_normal_only = false; // physics.wall_viscosity: full | normal

@@ -209,6 +209,9 @@ void read_physics(CaseConfig& c, const YAML::Node& node) {
   if (f.has("mdbc_clone") && c.boundary != BoundaryModel::mdbc) f.fail("mdbc_clone", "no mdbc_clone without boundary: mdbc");
   c.mdbc_clone = f.choice("mdbc_clone", "hydrostatic", {"hydrostatic", "gradient"}) == "gradient" ? MdbcClone::gradient
                                                                                                   : MdbcClone::hydrostatic;
+  if (f.has("mdbc_dry_velocity") && c.boundary != BoundaryModel::mdbc)
+    f.fail("mdbc_dry_velocity", "no mdbc_dry_velocity without boundary: mdbc");
+  c.mdbc_dry_moves_with_fluid = f.choice("mdbc_dry_velocity", "fluid", {"fluid", "wall"}) == "fluid";
   if (f.has("mdbc_pressure_floor")) {
     if (c.boundary != BoundaryModel::mdbc) f.fail("mdbc_pressure_floor", "no mdbc_pressure_floor without boundary: mdbc");
     const double floor = f.number("mdbc_pressure_floor", 0);

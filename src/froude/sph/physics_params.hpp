@@ -45,6 +45,9 @@ struct PhysicsParams {
   WallSlip wall_slip = WallSlip::free_slip; // mDBC only
   MdbcClone mdbc_clone = MdbcClone::hydrostatic; // mDBC only
   float mdbc_floor_request = -INFINITY; // mDBC only: physics.mdbc_pressure_floor (Pa); sph::mdbc_floor
+  // mDBC only (physics.mdbc_dry_velocity): a boundary particle whose ghost is dry moves with the
+  // fluid around the particle itself (true, `fluid`) or with its wall (false, `wall`); boundaries/mdbc.hpp.
+  bool mdbc_dry_moves_with_fluid = true;
   float eta2 = 0.f;               // 0.01 h^2
   // Laminar viscosity against walls: extrapolate the wall velocity behind the surface (Morris,
   // Fox and Zhu 1997) instead of using the wall particle's own velocity (plain DBC).

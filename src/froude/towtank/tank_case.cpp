@@ -8,6 +8,7 @@
 #include <limits>
 #include <utility>
 
+#include "froude/io/atomic_file.hpp"
 #include "froude/io/input_error.hpp"
 
 namespace froude {
@@ -352,6 +353,11 @@ std::string tank_case_text(const TowConfig& c, const TowHullModel& hull, const T
                    0.5 * W + std::min(hull.max_beam, 0.45 * W));
   s += fmt::format("  - {{name: h_wake, type: level, position: [{:.10g}, {:.10g}], interval: 0.01}}\n", xw, 0.5 * W);
   return s;
+}
+
+bool run_folder_differs(const std::string& run_dir, const std::string& text) {
+  const std::string old = io::read_file_or_empty(run_dir + "/case.yaml");
+  return !old.empty() && old != text;
 }
 
 } // namespace froude

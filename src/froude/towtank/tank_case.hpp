@@ -65,6 +65,10 @@ std::vector<TowRun> sweep_runs(const TowConfig& c, const TowHullModel& hull);
 // The hull STL as a sweep's run names it: DIR/hull.stl from DIR/runs/ID/case.yaml.
 inline const std::string kRunHullPath = "../../hull.stl";
 
+// Whether the run folder `run_dir` holds a case.yaml other than `text` (made by another tow file,
+// another version of froude or another step of a search); false where it holds none.
+bool run_folder_differs(const std::string& run_dir, const std::string& text);
+
 // The case file of one run; `hull_path` is the hull STL relative to the case file's folder.
 std::string tank_case_text(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank, const TowRun& run,
                            const std::string& hull_path);

@@ -46,8 +46,9 @@ struct ResistanceResult {
   // about the towing point (N m, bow up positive). A captive run's results; a free run's for reference.
   WindowStats lift, pitch_moment_cog, pitch_moment_towing_point;
   HullMode mode = HullMode::free;
-  // An equilibrium search's last run: how many captive runs, whether it converged, its residuals.
-  int equilibrium_runs = 0;
+  // An equilibrium search's row (equilibrium_row: its converged run, else its best): how many
+  // captive runs, which of them is the row (from 0), whether it converged, its residuals.
+  int equilibrium_runs = 0, equilibrium_row_run = -1;
   bool equilibrium_converged = false;
   double lift_residual = 0, moment_residual = 0;
   double trim_change_deg = 0; // trim minus the SPH hydrostatic test's static trim (same dp)

@@ -22,6 +22,11 @@ Tolerance tolerance(const TowConfig& c, const TowHullModel& hull) {
   return {kEquilibriumLift * w, kEquilibriumMoment * w * hull.loa};
 }
 
+// A point's residuals in units of their tolerances (1: at the tolerance).
+double scaled_residual(const Tolerance& tol, const EquilibriumPoint& q) {
+  return std::hypot(q.lift_residual / tol.lift, q.moment_residual / tol.moment);
+}
+
 // The CoG's height of a placement (world z).
 double cog_height(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank, const TowRun& r) {
   return place_hull(c, hull, tank, r).cog[2];
@@ -87,7 +92,7 @@ std::array<double, 2> next_attitude(const TowConfig& c, const TowHullModel& hull
   // derivative changed sign between the start and the best point, and eight halvings along the
   // first, wrong direction never left the best point.
   const Tolerance tol = tolerance(c, hull);
-  auto size = [&](const EquilibriumPoint& q) { return std::hypot(q.lift_residual / tol.lift, q.moment_residual / tol.moment); };
+  auto size = [&](const EquilibriumPoint& q) { return scaled_residual(tol, q); };
   // A step's length in units of the largest one (one dp of heave, kMaxStepTrimDeg of trim).
   auto length = [&](double dh_, double dt_) {
     return std::max(std::fabs(dh_) / base.dp, std::fabs(dt_) / (kMaxStepTrimDeg * kDeg));
@@ -116,6 +121,16 @@ std::array<double, 2> next_attitude(const TowConfig& c, const TowHullModel& hull
   return {x.heave + scale * step_h, x.trim + scale * step_t};
 }
 
+std::size_t equilibrium_row(const TowConfig& c, const TowHullModel& hull, const std::vector<EquilibriumPoint>& h) {
+  const Tolerance tol = tolerance(c, hull);
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    if (h[i].converged) return i;
+    if (scaled_residual(tol, h[i]) < scaled_residual(tol, h[best])) best = i;
+  }
+  return best;
+}
+
 TowRun equilibrium_run(const TowConfig& c, const TowRun& base, int k, const std::array<double, 2>& attitude) {
   TowRun r = base;
   r.held = true;
@@ -142,8 +157,7 @@ std::vector<ResistanceResult> equilibrium_history(const TowConfig& c, const TowH
     const std::string st = summary_text(io::read_file_or_empty((d / "summary.json").string()), "status");
     // A run made at another attitude (by another version of the search) is not this search's:
     // the sweep stops at it and says so (tow_pipeline's refuse_other_tow).
-    const std::string text = io::read_file_or_empty((d / "case.yaml").string());
-    if (!text.empty() && text != tank_case_text(c, hull, tank, r, kRunHullPath)) {
+    if (run_folder_differs(d.string(), tank_case_text(c, hull, tank, r, kRunHullPath))) {
       if (status) *status = "made by another search (its case.yaml differs)";
       break;
     }

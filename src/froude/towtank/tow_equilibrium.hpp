@@ -60,6 +60,13 @@ std::vector<ResistanceResult> equilibrium_history(const TowConfig& c, const TowH
                                                   const TowRun& base, const std::string& runs_dir,
                                                   const HydrostaticResult* still, std::string* status = nullptr);
 
+// The run that stands for the search in results.csv and the report: the converged one, else the
+// one with the smallest residuals in units of their tolerances (a search that ran out of runs,
+// its last run noise-limited, is nearer equilibrium at its best point than at its last: the
+// Fridsma at dp 0.04 m reached 0.004 N and 0.49 N m at run 7, its last four runs scattered to
+// 2.4 N m about the same attitude). The search's own steps start from the same point.
+std::size_t equilibrium_row(const TowConfig& c, const TowHullModel& hull, const std::vector<EquilibriumPoint>& history);
+
 // Whether the search is over: converged, or max_iterations runs made.
 bool equilibrium_done(const TowConfig& c, const std::vector<EquilibriumPoint>& history);
 

@@ -154,8 +154,7 @@ int print_plan(const Sweep& s, int threads) {
 // A run folder whose case.yaml was made from another tow file: InputError (exit 2).
 void refuse_other_tow(const Sweep& s, const std::string& id, const std::string& text) {
   const fs::path d = s.dir / "runs" / id;
-  const std::string old = io::read_file_or_empty((d / "case.yaml").string());
-  if (!old.empty() && old != text)
+  if (run_folder_differs(d.string(), text))
     throw InputError(fmt::format("{}: run {} in {} was made from a different tow file or by another version of froude (its case.yaml "
                                  "differs); use "
                                  "another output folder (-o) or remove that run", s.c.file, id, d.string()));
@@ -262,7 +261,7 @@ void write_results(const Sweep& s, const TowOptions& o) {
       if (near(x.dp, r.dp)) h = &x;
     if (done == Done::no && s.c.hull.mode != HullMode::equilibrium) continue;
     if (s.c.hull.mode == HullMode::equilibrium) {
-      // The search's last run is the row; every run of it goes to equilibrium.csv.
+      // The search's converged (else best) run is the row; every run of it goes to equilibrium.csv.
       const auto hist = equilibrium_history(s.c, s.hull, s.tank, r, (s.dir / "runs").string(), h);
       if (hist.empty()) continue;
       std::vector<EquilibriumPoint> points;
@@ -274,12 +273,14 @@ void write_results(const Sweep& s, const TowOptions& o) {
                               hist[k].reported_resistance, q.converged ? "true" : "false",
                               hist[k].settled ? "true" : "false");
       }
-      ResistanceResult last = hist.back();
-      last.equilibrium_runs = int(hist.size());
-      last.equilibrium_converged = points.back().converged;
-      last.lift_residual = points.back().lift_residual;
-      last.moment_residual = points.back().moment_residual;
-      res.resistance.push_back(last);
+      const std::size_t k = equilibrium_row(s.c, s.hull, points);
+      ResistanceResult row = hist[k];
+      row.equilibrium_runs = int(hist.size());
+      row.equilibrium_row_run = int(k);
+      row.equilibrium_converged = points[k].converged;
+      row.lift_residual = points[k].lift_residual;
+      row.moment_residual = points[k].moment_residual;
+      res.resistance.push_back(row);
       continue;
     }
     if (done == Done::finished) {

@@ -40,9 +40,12 @@ std::string captive_section(const TowConfig& c, const TowHullModel& hull, const 
        "pitch moment about the CoG (N m) | about the towing point (N m) | runs |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : t.resistance) {
     if (r.status != "finished") continue;
-    const std::string runs = search ? fmt::format("{} ({})", r.equilibrium_runs,
-                                                  r.equilibrium_converged ? "converged" : "NOT converged")
-                                    : "1";
+    const std::string runs =
+        !search ? "1"
+        : r.equilibrium_converged
+            ? fmt::format("{} (converged)", r.equilibrium_runs)
+            : fmt::format("{} (NOT converged; the row is run {}, the smallest residuals)", r.equilibrium_runs,
+                          r.equilibrium_row_run);
     s += fmt::format("| {:.4g} | {} | {} | {:.3f} | {:+.2f} | {:.4g} | {:.4g} | {:+.4g} | {:+.4g} | {:+.4g} | {} |\n",
                      r.run.speed, num(r.run.dp), r.start_attitude, r.trim_deg.mean, 1000 * r.heave_m, r.reported_resistance,
                      r.lift.mean, r.lift.mean - weight, r.pitch_moment_cog.mean, r.pitch_moment_towing_point.mean, runs);
@@ -110,7 +113,7 @@ std::string results_csv(const TowResults& t) {
                   "savitsky_keel_wetted_length_m,savitsky_chine_wetted_length_m,savitsky_lambda,savitsky_lk_minus_lc_m,"
                   "savitsky_stagnation_angle_deg,surface_pressure_resistance_N,pressure_lift_N,surface_pressure_lift_N,"
                   "friction_length_m,resistance_model,settling_time_s,settled,start_trim_deg,viscous_lift_N,mode,lift_N,"
-                  "pitch_moment_cog_Nm,pitch_moment_towing_point_Nm,equilibrium_runs,equilibrium_converged,excluded_particles\n";
+                  "pitch_moment_cog_Nm,pitch_moment_towing_point_Nm,equilibrium_runs,equilibrium_converged,excluded_particles,equilibrium_row_run\n";
   for (const auto& r : t.resistance) {
     const SurfaceResult& f = r.surface;
     const double nan = std::nan("");
@@ -130,9 +133,10 @@ std::string results_csv(const TowResults& t) {
                      num(r.surface_lift.mean), num(r.friction_length), resistance_model_name(r.model),
                      num(r.settling_time_s), r.settled ? "true" : "false", num(r.start_trim_deg), num(r.viscous_lift.mean));
     s.pop_back(); // the row's newline: the fluid wrench follows
-    s += fmt::format(",{},{},{},{},{},{},{}\n", hull_mode_name(r.mode), num(r.lift.mean), num(r.pitch_moment_cog.mean),
+    s += fmt::format(",{},{},{},{},{},{},{},{}\n", hull_mode_name(r.mode), num(r.lift.mean), num(r.pitch_moment_cog.mean),
                      num(r.pitch_moment_towing_point.mean), r.equilibrium_runs,
-                     r.equilibrium_converged ? "true" : "false", num(r.excluded));
+                     r.equilibrium_converged ? "true" : "false", num(r.excluded),
+                     r.equilibrium_row_run >= 0 ? std::to_string(r.equilibrium_row_run) : std::string());
   }
   return s;
 }
