@@ -219,10 +219,12 @@ TEST(TankLayout, WholeNumbersOfEveryDpAndTheHullAtItsWaterline) {
   EXPECT_NE(half.find("boundary: mdbc"), std::string::npos) << half;
   EXPECT_NE(half.find("mdbc_clone: gradient"), std::string::npos) << half;
   EXPECT_NE(half.find("mdbc_pressure_floor: 0"), std::string::npos) << half;
+  EXPECT_NE(half.find("mdbc_dry_velocity: fluid"), std::string::npos) << half; // an older run folder then differs
   const std::string dbc = tank_case_text(parse_tow(kTow, "t.yaml", {"physics.boundary=dbc"}), hull, tank, run, "hull.stl");
   EXPECT_NE(dbc.find("boundary: dbc"), std::string::npos) << dbc;
   EXPECT_EQ(dbc.find("mdbc_clone"), std::string::npos) << dbc;
   EXPECT_EQ(dbc.find("mdbc_pressure_floor"), std::string::npos) << dbc;
+  EXPECT_EQ(dbc.find("mdbc_dry_velocity"), std::string::npos) << dbc;
   const std::string floored = tank_case_text(parse_tow(kTow, "t.yaml", {"physics.mdbc_pressure_floor=-5000"}), hull,
                                              tank, run, "hull.stl");
   EXPECT_NE(floored.find("mdbc_pressure_floor: -5000"), std::string::npos) << floored;

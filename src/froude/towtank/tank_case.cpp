@@ -64,10 +64,13 @@ std::string physics_text(const TowConfig& c, double speed) {
   // And its boundaries hold no tension: with the case's floor (-1 atm) the Fridsma at 5.99 m/s
   // took suction along its forebody from the spray sheet's particles in tension, pitched bow down
   // and dived through the tank floor within 1.4 s; floored at ambient it runs (docs/validation.md).
+  // The dry particles' velocity is the case default (fluid), written out so that a run folder made
+  // before that default (the dry particles at the hull's velocity) reads as another tow's.
   if (tow_uses_mdbc(c)) {
     const YAML::Node& given = p; // reads that add no keys
     if (!given["mdbc_clone"]) p["mdbc_clone"] = "gradient";
     if (!given["mdbc_pressure_floor"]) p["mdbc_pressure_floor"] = 0.0;
+    if (!given["mdbc_dry_velocity"]) p["mdbc_dry_velocity"] = "fluid";
   }
   YAML::Emitter e;
   e.SetDoublePrecision(10);
