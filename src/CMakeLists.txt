@@ -43,6 +43,7 @@ add_library(froude_core
   froude/boundaries/open_boundary.cpp
   froude/boundaries/corrected_interpolation.cpp
   froude/boundaries/mdbc.cpp
+  froude/boundaries/moments_at_points.cpp
   froude/gauges/gauges.cpp
   froude/gauges/free_surface.cpp
   froude/towtank/savitsky.cpp

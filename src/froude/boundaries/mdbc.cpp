@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-#include "froude/backends/cpu/ghost_moments.hpp"
 #include "froude/boundaries/corrected_interpolation.hpp"
 #include "froude/sph/mdbc_terms.hpp"
 
@@ -47,11 +46,8 @@ void MdbcBodyFrame::point_acceleration(const double p[3], double out[3]) const {
 
 double MdbcBoundaries::bytes() const {
   auto b = [](const auto& v) { return double(v.capacity() * sizeof(v[0])); };
-  return b(gx_) + b(gy_) + b(gz_) + b(sx_) + b(sy_) + b(sz_) + b(no_ghost_) + b(flip_) + b(sorted_x_) +
-         b(sorted_y_) + b(sorted_z_) + b(moments_) + b(ghost_cells_.begin) + 8.0 * double(gx_.capacity()) + b(dry_) +
-         b(dry_index_) + b(dry_x_) + b(dry_y_) + b(dry_z_) + b(dry_sorted_x_) + b(dry_sorted_y_) + b(dry_sorted_z_) +
-         b(dry_moments_) + b(dry_cells_.begin) + 8.0 * double(dry_x_.capacity());
-  // (the last term: the sorter's cell keys and permutation, 4 bytes each per ghost)
+  return b(gx_) + b(gy_) + b(gz_) + b(sx_) + b(sy_) + b(sz_) + b(no_ghost_) + b(flip_) + ghosts_.bytes() + b(dry_) +
+         b(dry_index_) + b(dry_x_) + b(dry_y_) + b(dry_z_) + at_dry_.bytes();
 }
 
 MdbcCounts MdbcBoundaries::apply(cpu::Isa isa, const PhysicsParams& prm, ParticleStore& s, const CellGrid& grid,
@@ -88,17 +84,11 @@ MdbcCounts MdbcBoundaries::apply(cpu::Isa isa, const PhysicsParams& prm, Particl
     gx_[i] = g[0]; gy_[i] = g[1]; gz_[i] = g[2];
     flip_[i] = std::uint8_t((flip[0] ? 1 : 0) | (flip[1] ? 2 : 0) | (flip[2] ? 4 : 0));
   }
-  // 2. The ghosts in cell order, and their moments summed the way the pair pass sums.
-  const std::size_t kept = sorter_.sort(grid, gx_.data(), gy_.data(), gz_.data(), nb, no_ghost_.data(), ghost_cells_);
-  const auto perm = sorter_.permutation();
-  for (auto* v : {&sorted_x_, &sorted_y_, &sorted_z_}) v->resize(kept);
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < kept; ++k) {
-    sorted_x_[k] = gx_[perm[k]]; sorted_y_[k] = gy_[perm[k]]; sorted_z_[k] = gz_[perm[k]];
-  }
-  moments_.resize(kept);
-  cpu::GhostInput in{s.view(), nb, &fluid_cells, &grid, sorted_x_.data(), sorted_y_.data(), sorted_z_.data(), &ghost_cells_};
-  cpu::compute_ghost_moments(isa, prm, in, moments_.data());
+  // 2. The fluid's moments at the ghosts, summed the way the pair pass sums.
+  const std::size_t kept =
+      ghosts_.sum(isa, prm, s, grid, fluid_cells, gx_.data(), gy_.data(), gz_.data(), nb, no_ghost_.data());
+  const auto perm = ghosts_.permutation();
+  const auto moments = ghosts_.moments();
   // 3. Each boundary particle from its ghost: density by the pressure clone, velocity by the slip mode.
   const sph::TaitEos eos = prm.eos;
   const float rho_ref = eos.rho0, floor = sph::mdbc_floor(eos, prm.mdbc_floor_request);
@@ -108,7 +98,7 @@ MdbcCounts MdbcBoundaries::apply(cpu::Isa isa, const PhysicsParams& prm, Particl
     const std::size_t i = perm[k];
     if (s.is_ghost(i)) continue;
     const float vw[3] = {s.vx[i], three ? s.vy[i] : 0.f, s.vz[i]};
-    const sph::KernelMoments* m = k < kept ? &moments_[k] : nullptr;
+    const sph::KernelMoments* m = k < kept ? &moments[k] : nullptr;
     if (!m || m->w < float(kMdbcWetKernelSum)) { // dry: ambient pressure, the wall's velocity (step 4 may move it)
       s.rho[i] = rho_ref;
       out.vx[i] = vw[0]; out.vy[i] = vw[1]; out.vz[i] = vw[2];
@@ -166,19 +156,12 @@ std::uint64_t MdbcBoundaries::move_dry_with_fluid(cpu::Isa isa, const PhysicsPar
     const std::size_t i = dry_index_[k];
     dry_x_[k] = s.x[i]; dry_y_[k] = three ? s.y[i] : 0.0; dry_z_[k] = s.z[i];
   }
-  const std::size_t kept = dry_sorter_.sort(grid, dry_x_.data(), dry_y_.data(), dry_z_.data(), n, nullptr, dry_cells_);
-  const auto perm = dry_sorter_.permutation();
-  for (auto* v : {&dry_sorted_x_, &dry_sorted_y_, &dry_sorted_z_}) v->resize(kept);
-  for (std::size_t k = 0; k < kept; ++k) {
-    dry_sorted_x_[k] = dry_x_[perm[k]]; dry_sorted_y_[k] = dry_y_[perm[k]]; dry_sorted_z_[k] = dry_z_[perm[k]];
-  }
-  dry_moments_.resize(kept);
-  cpu::GhostInput in{s.view(), s.boundary_count(), &fluid_cells, &grid, dry_sorted_x_.data(), dry_sorted_y_.data(),
-                     dry_sorted_z_.data(), &dry_cells_};
-  cpu::compute_ghost_moments(isa, prm, in, dry_moments_.data());
+  const std::size_t kept = at_dry_.sum(isa, prm, s, grid, fluid_cells, dry_x_.data(), dry_y_.data(), dry_z_.data(), n, nullptr);
+  const auto perm = at_dry_.permutation();
+  const auto moments = at_dry_.moments();
   std::uint64_t moved = 0;
   for (std::size_t k = 0; k < kept; ++k) {
-    const sph::KernelMoments& m = dry_moments_[k];
+    const sph::KernelMoments& m = moments[k];
     if (!(m.w > 0.f)) continue; // no fluid within its support: its wall's velocity, as set
     const std::size_t i = dry_index_[perm[k]];
     out.vx[i] = m.v_w[0] / m.w; out.vy[i] = three ? m.v_w[1] / m.w : 0.f; out.vz[i] = m.v_w[2] / m.w;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "froude/backends/cpu/interactions.hpp"
+#include "froude/boundaries/moments_at_points.hpp"
 #include "froude/neighbours/cell_grid.hpp"
 #include "froude/particles/particle_store.hpp"
 #include "froude/sph/kernel_moments.hpp"
@@ -58,8 +59,8 @@ struct MdbcCounts {
   std::uint64_t dry_in_fluid = 0; // of those, particles moving with the fluid around them
 };
 
-// The correction and the buffers it reuses from step to step (ghost positions, their sort by cell,
-// the moments).
+// The correction and the buffers it reuses from step to step (ghost positions, the moments at
+// them and at the dry particles).
 class MdbcBoundaries {
 public:
   // Sets the density of every boundary particle [0, boundary_count) that is not a ghost of a
@@ -75,17 +76,12 @@ private:
   std::vector<double> gx_, gy_, gz_;       // per boundary particle: its ghost node (inside the domain)
   std::vector<float> sx_, sy_, sz_;        // the vector to the interface (world axes)
   std::vector<std::uint8_t> no_ghost_, flip_; // no interface known; velocity components to reverse (mirror)
-  CellSorter sorter_;
-  CellRanges ghost_cells_;
-  std::vector<double> sorted_x_, sorted_y_, sorted_z_;
-  std::vector<sph::KernelMoments> moments_;
-  // The dry particles' own neighbourhoods (their positions sorted by cell, and the moments there).
+  MomentsAtPoints ghosts_; // the fluid's moments at the ghosts
+  // The dry particles (their positions, and the fluid's moments there).
   std::vector<std::uint8_t> dry_;
   std::vector<std::uint32_t> dry_index_;
-  std::vector<double> dry_x_, dry_y_, dry_z_, dry_sorted_x_, dry_sorted_y_, dry_sorted_z_;
-  CellSorter dry_sorter_;
-  CellRanges dry_cells_;
-  std::vector<sph::KernelMoments> dry_moments_;
+  std::vector<double> dry_x_, dry_y_, dry_z_;
+  MomentsAtPoints at_dry_;
   std::uint64_t move_dry_with_fluid(cpu::Isa isa, const PhysicsParams& prm, ParticleStore& s, const CellGrid& grid,
                                     const CellRanges& fluid_cells, BoundaryVelocities& out);
 };
