@@ -4,7 +4,7 @@
 # against the stream speed (2 particles, U / sqrt(g l) 0.8 to 1.25), still water at 2 and 3, 4 deg at 2 particles, and
 # the tow's mDBC settings at 2 and 3 (10 deg) and 2 (4 deg); the table
 # (RUNS_DIR/results.csv, results.md) and the plots.
-#   tools/run_planing_plate.sh [RUNS_DIR]   (default runs/planing-plate; about 90 minutes on 2 cores)
+#   tools/run_planing_plate.sh [RUNS_DIR]   (default runs/planing-plate; about 2 hours on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-runs/planing-plate}
