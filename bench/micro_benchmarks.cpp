@@ -32,7 +32,7 @@ void BM_Step(benchmark::State& state) {
 }
 BENCHMARK(BM_Step)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The free-surface detection written into every snapshot (issue 15): against BM_Step, its cost
+// The free-surface detection written into every snapshot: against BM_Step, its cost
 // per snapshot in steps.
 void BM_FreeSurface(benchmark::State& state) {
   froude::BuiltCase b = built(kCases[state.range(0)]);

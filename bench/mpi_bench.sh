@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 17's measurement in one sitting: the 3-D DualSPHysics twin (and the 2-D one) on 1 rank x 2
+# The partitioned runs' measurement in one sitting (docs/performance.md "Many ranks"): the 3-D DualSPHysics twin (and the 2-D one) on 1 rank x 2
 # threads against 2 ranks x 1 thread (and 3 ranks x 1 thread, oversubscribed on a 2-core machine),
 # interleaved, REPEAT times each; prints the median particle-steps/s and the halo figures (ghosts,
 # bytes and messages sent per step, communication share) from `froude bench --json`.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The measurements of issue 3 in one sitting: each DualSPHysics twin run the way the issue says
-# (`froude run ... --end-time`, particle_steps_per_s from summary.json), on every instruction set
+# The CPU speed measurements of docs/performance.md in one sitting: each DualSPHysics twin run by
+# `froude run ... --end-time` (particle_steps_per_s from summary.json), on every instruction set
 # this processor has and on 1 and 2 threads, REPEAT times each; prints the median and the range.
 # Usage: bench/run_benchmarks.sh [REPEAT (default 3)]   (after a Release build in build/)
 set -euo pipefail

@@ -1,4 +1,4 @@
-# A steady current of 3.0 m/s in a 2-D channel 5.2 m long and 0.5 m deep (issue 6): inlet at
+# A steady current of 3.0 m/s in a 2-D channel 5.2 m long and 0.5 m deep: inlet at
 # x = 0 (imposed velocity, hydrostatic density, level 0.5 m), outlet at x = 5.2 m (velocity,
 # density and level extrapolated from the fluid: the flow is supercritical, Froude 1.35). DBC
 # floor with its surface at z = 0 (fluid centres from dp/2) moving with the current, as the tank

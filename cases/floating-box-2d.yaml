@@ -1,4 +1,4 @@
-# A floating box in 2-D (issue 5): 0.4 m wide, 0.2 m high, density 500 kg/m3 (40 kg per metre of
+# A floating box in 2-D: 0.4 m wide, 0.2 m high, density 500 kg/m3 (40 kg per metre of
 # span, from density x geometric area), x from 0.8 to 1.2 m, in a tank with walls at x = 0 and
 # 2.0 m and its floor at z = 0. The water surface is at z = 0.6 before the box is placed; the box's
 # bottom at z = 0.55 and the water inside its outline removed; released at rest, free in heave,

@@ -1,4 +1,4 @@
-# The floating box of floating-box-2d.yaml in 3-D (issue 5): 0.4 x 0.4 x 0.2 m, density 500 kg/m3
+# The floating box of floating-box-2d.yaml in 3-D: 0.4 x 0.4 x 0.2 m, density 500 kg/m3
 # (16 kg), x 0.8-1.2, y 0.3-0.7, bottom at z = 0.55, in a tank 2.0 x 1.0 m with water 0.6 m deep
 # (the water inside the box's outline removed), released at rest and free in all six degrees of
 # freedom. Equilibrium draft 0.1 m. dp = 0.02 m (about 150,000 fluid particles); the box's faces

@@ -1,4 +1,4 @@
-# The towing rig in 2-D (issue 5, seed sections 2.2 and 2.5): a box hull 1.0 m long and 0.2 m
+# The towing rig in 2-D (seed sections 2.2 and 2.5): a box hull 1.0 m long and 0.2 m
 # high, 60 kg per metre of span (static draft 0.06 m) with its CoG 5 cm aft of the middle, hung
 # from a vertical slider (heave free) with a hinge at the towing point (pitch free) 0.2 m ahead of
 # and 0.05 m above its CoG, in still water 0.6 m deep. Released level, 2 cm above its static

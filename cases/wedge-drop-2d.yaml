@@ -1,4 +1,4 @@
-# Free-falling wedge entering water (issue 5): a rigid 2-D wedge of 1.2 m breadth and 25 deg
+# Free-falling wedge entering water: a rigid 2-D wedge of 1.2 m breadth and 25 deg
 # deadrise, 94 kg per metre of span, free in vertical motion only, its keel at the still surface
 # of water 1.1 m deep in a tank 2.5 m wide at t = 0, moving down at 5.05 m/s (the drop of Yettou et
 # al. 2006). The wedge is `froude hull prismatic --length 0.4 --beam 1.2 --deadrise 25

@@ -1,4 +1,4 @@
-# The wedge of wedge-drop-2d.yaml forced into the water at a constant 5.05 m/s (issue 5), for
+# The wedge of wedge-drop-2d.yaml forced into the water at a constant 5.05 m/s, for
 # Wagner's constant-speed solution: wetted half-width c = pi V t / (2 tan beta), force per metre
 # rho pi^3 V^3 t / (4 tan^2 beta), valid until the spray root reaches the chine (c = 0.6 m at
 # t = 0.035 s). bodies/wedge.csv: fz_N. docs/validation.md compares dp = 0.01 and 0.005 m.

@@ -40,6 +40,7 @@ add_library(froude_core
   froude/setup/particle_generator.cpp
   froude/setup/case_builder.cpp
   froude/setup/symmetry_check.cpp
+  froude/boundaries/fluid_sampling.cpp
   froude/boundaries/open_boundary.cpp
   froude/boundaries/corrected_interpolation.cpp
   froude/boundaries/mdbc.cpp
@@ -118,6 +119,11 @@ if(FROUDE_HAVE_CUDA)
   add_library(froude_device_cuda OBJECT froude/backends/device/device_engine_cuda.cu)
   target_include_directories(froude_device_cuda PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(froude_device_cuda PRIVATE --expt-relaxed-constexpr)
+  # CI compiles the CUDA source too (nvcc is there without a GPU), with warnings as errors: nvcc's
+  # own and the host compiler's (its OpenMP pragmas are ignored there, as in the other builds).
+  if(FROUDE_WERROR)
+    target_compile_options(froude_device_cuda PRIVATE "SHELL:--Werror all-warnings" "SHELL:-Xcompiler -Wall,-Wextra,-Wno-unknown-pragmas,-Werror")
+  endif()
   target_link_libraries(froude_device_cuda PRIVATE CUDA::cudart)
   target_sources(froude_core PRIVATE $<TARGET_OBJECTS:froude_device_cuda>)
   target_link_libraries(froude_core PRIVATE CUDA::cudart)

@@ -30,6 +30,7 @@ froude_test(test_eos_and_pairs unit test_eos_and_pairs.cpp)
 froude_test(test_interaction_paths unit test_interaction_paths.cpp)
 froude_test(test_case_reader unit test_case_reader.cpp)
 froude_test(test_periodic unit test_periodic.cpp)
+froude_test(test_near_point unit test_near_point.cpp)
 froude_test(test_device_backend unit test_device_backend.cpp)
 froude_test(test_device_backend_3d validation test_device_backend_3d.cpp)
 froude_test(test_symmetry unit test_symmetry.cpp)
@@ -62,11 +63,17 @@ add_dependencies(test_floating_bodies froude)
 add_test(NAME planing_theory_limits COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/planing_theory.py --check)
 set_tests_properties(planing_theory_limits PROPERTIES LABELS unit)
 
-# Smoke run of the benchmark harness (issue 3): it must run and print its table; no timing check.
+# No include climbs from a lower layer to a higher one (docs/architecture.md "Layers"); --check
+# first proves on a made-up tree that a climb is caught.
+add_test(NAME include_layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_layers.py --check
+         ${PROJECT_SOURCE_DIR}/src/froude)
+set_tests_properties(include_layers PROPERTIES LABELS unit)
+
+# Smoke run of the benchmark harness: it must run and print its table; no timing check.
 add_test(NAME bench_smoke COMMAND froude bench ${PROJECT_SOURCE_DIR}/cases/bench/dambreak-2d-dsph.yaml --steps 5)
 set_tests_properties(bench_smoke PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "particle-steps/s")
 
-# Partitioned runs (issue 17): one executable run under mpirun on 1, 2 and 3 ranks (more ranks
+# Partitioned runs: one executable run under mpirun on 1, 2 and 3 ranks (more ranks
 # than cores: --oversubscribe; as root: --allow-run-as-root). One OpenMP thread per rank. Without
 # MPI (the sanitizer build) it runs as one rank.
 froude_test(test_slabs unit test_slabs.cpp)
@@ -93,12 +100,12 @@ if(FROUDE_HAVE_MPI)
 endif()
 
 froude_test(test_tow unit test_tow.cpp)
-# The tow chain on a tiny tow (issue 13): runs the CLI.
+# The tow chain on a tiny tow: runs the CLI.
 froude_test(test_tow_chain integration test_tow_chain.cpp)
 add_dependencies(test_tow_chain froude)
 froude_test(test_tow_symmetry validation test_tow_symmetry.cpp)
 add_dependencies(test_tow_symmetry froude)
 
-# Checkpoint / resume, signals, instability guard, full disk (issue 7): runs the CLI.
+# Checkpoint / resume, signals, instability guard, full disk: runs the CLI.
 froude_test(test_long_runs integration test_long_runs.cpp)
 add_dependencies(test_long_runs froude)

@@ -134,7 +134,7 @@ TEST(BadInput, FloatingBodies) {
   expect_rejected(std::string(kGood) + "bodies:\n  - {name: b, box: {min: [0.2, 0.4], max: [0.4, 0.6]}, mass: 5, "
                                        "motion: {series: [[0, 0, 1], [0, 0, 2]]}}\n",
                   "the times must increase");
-  // Points in the wrong frame (issue 13): a CoG outside its body, a joint point outside the domain.
+  // Points in the wrong frame: a CoG outside its body, a joint point outside the domain.
   expect_rejected(std::string(kGood) + "bodies:\n  - {name: b, box: {min: [0.2, 0.4], max: [0.4, 0.6]}, mass: 5, "
                                        "cog: [9, 9]}\n",
                   "key 'bodies.0.cog': expected a point inside the body's bounding box");

@@ -9,7 +9,7 @@
 using namespace froude;
 
 TEST(CaseReader, DamBreak2dBenchMatchesDualSphysicsCounts) {
-  // Issue 3: 20,000 fluid and 1,001 boundary particles, as DualSPHysics generates them.
+  // 20,000 fluid and 1,001 boundary particles, as DualSPHysics generates them.
   const BuiltCase b = build_case(test::load_case("cases/bench/dambreak-2d-dsph.yaml"));
   EXPECT_EQ(b.particles.fluid_count(), 20000u);
   EXPECT_EQ(b.particles.boundary_count(), 1001u);
@@ -18,7 +18,7 @@ TEST(CaseReader, DamBreak2dBenchMatchesDualSphysicsCounts) {
 }
 
 TEST(CaseReader, DamBreak3dBenchCounts) {
-  // Issue 3: about 79,200 fluid and 31,000 wall particles.
+  // About 79,200 fluid and 31,000 wall particles.
   const BuiltCase b = build_case(test::load_case("cases/bench/dambreak-3d-dsph.yaml"));
   EXPECT_EQ(b.particles.fluid_count(), 79200u);
   EXPECT_NEAR(double(b.particles.boundary_count()), 31000.0, 1000.0);
@@ -117,7 +117,7 @@ TEST(CaseReader, SetOverrideOnAValueIsAnInputError) {
   EXPECT_DOUBLE_EQ(parse_case(base, "t.yaml", {"geometry.0.fluid.max.1=2"}).geometry[0].box.max[2], 2.0);
 }
 
-// c0 follows the imposed speeds whether or not reference_speed is given (issue 13: without it a
+// c0 follows the imposed speeds whether or not reference_speed is given (without it a
 // 7 m/s current ran at c0 = 43 m/s, Mach 0.16): a current of 3 m/s in water 0.5 m deep gives
 // c0 = coefsound x max(sqrt(g H), 3) = 30 m/s with coefsound 10.
 TEST(CaseReader, SoundSpeedFromImposedSpeeds) {

@@ -1,4 +1,4 @@
-// The device backend (issue 16) against the CPU backend: the same case stepped 100 times by
+// The device backend against the CPU backend: the same case stepped 100 times by
 // both, every particle compared by id. Here the device backend runs its OpenMP build (the CUDA
 // build runs the same source on a GPU: bench/device-check.sh). The two sum each particle's
 // neighbours in a different order (the CPU loops fold 16 SIMD lanes), so they differ by float

@@ -1,4 +1,4 @@
-// Floating bodies in the fluid (issue 5): the 2-D floating box settles at its analytic draft with
+// Floating bodies in the fluid: the 2-D floating box settles at its analytic draft with
 // the fluid force equal to its weight; the forced wedge's force against Wagner; the CSV columns;
 // a resumed run continues the bodies exactly.
 #include <gtest/gtest.h>
@@ -57,7 +57,7 @@ fs::path run_dir(const std::string& name) {
 
 } // namespace
 
-// Issue 5: draft (level at least 0.3 m from the box minus the box bottom), averaged over three
+// The draft (level at least 0.3 m from the box minus the box bottom), averaged over three
 // heave periods (1-4 s; the period is about 1.2 s), within 2 % + 0.5 dp of 0.1 m at dp = 0.025 m
 // (a resolution whose lattice holds the box's faces); the mean fluid force within 3 % of the
 // imposed weight, 40 kg x 9.81 per metre.

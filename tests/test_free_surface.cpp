@@ -1,4 +1,4 @@
-// Free-surface detection (issue 15, gauges/free_surface.hpp) on particle sets whose surface
+// Free-surface detection (gauges/free_surface.hpp) on particle sets whose surface
 // particles are known by construction: a lattice block in space (its outer layer), a block in a
 // tank (its top layer only: fluid against walls is not surface), a lattice sphere (its outer shell)
 // and a sloped surface (the top particle of every column).

@@ -1,4 +1,4 @@
-// Hydrostatics (issue 4): a box barge at draft M / (rho L B), a prismatic wedge at the analytic
+// Hydrostatics: a box barge at draft M / (rho L B), a prismatic wedge at the analytic
 // draft for its deadrise, trim of a barge with its centre of gravity off the middle against the
 // closed-form trapezoid; the parametric hulls are closed solids with the dimensions asked for; and
 // the CLI's `hydrostatics --json` prints one object.

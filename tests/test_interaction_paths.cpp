@@ -1,6 +1,6 @@
 // The interaction loops are compiled once per instruction set and run on any number of threads;
 // these tests hold them to one answer. References: the portable (generic) copy of the same loops,
-// and the same run repeated (issue 3: "bitwise-reproducible results for a fixed thread count").
+// and the same run repeated ("bitwise-reproducible results for a fixed thread count").
 #include <gtest/gtest.h>
 #include <omp.h>
 

@@ -1,4 +1,4 @@
-// Long runs that survive (issue 7): a run stopped and resumed, killed with SIGKILL, interrupted
+// Long runs that survive: a run stopped and resumed, killed with SIGKILL, interrupted
 // with SIGTERM, or resumed past a corrupt checkpoint gives gauge CSVs and snapshot files that are
 // byte-identical to an uninterrupted run; instabilities and a full disk stop the run with a clear
 // message and exit code. The case is the 2-D dam break (cases/dambreak-2d.yaml) at dp = 0.05 m,

@@ -1,4 +1,4 @@
-// Pre-processing geometry (issue 4): mesh integrals against exact values, the checks that refuse
+// Pre-processing geometry: mesh integrals against exact values, the checks that refuse
 // broken meshes, particles from meshes on the case lattice (inside test, surface layers, volume
 // error), transforms, mass-property overrides, and the fluid kept out of a mesh obstacle.
 #include <gtest/gtest.h>
@@ -162,7 +162,7 @@ TEST(MeshParticles, LatticeAlignedBoxIsExact) {
   EXPECT_NEAR(sec.mesh_volume, 1.0, 1e-12);
 }
 
-// Issue 4: particle-volume error under 2 % at 10 particles per smallest dimension. A site belongs to
+// The particle-volume error is under 2 % at 10 particles per smallest dimension. A site belongs to
 // the solid when it lies inside, so a flat face between two rows of sites is represented exactly
 // only when it falls on a cell face (as every box of a case does): a flat face anywhere else moves
 // the count by up to half a row, dp / (2 x thickness) = 5 % here (docs/hulls.md). So the box and

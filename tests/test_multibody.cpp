@@ -1,4 +1,4 @@
-// The multibody layer without fluid (issue 5): signs of the joint reactions (a hanging mass),
+// The multibody layer without fluid: signs of the joint reactions (a hanging mass),
 // the towing rig's horizontal reaction and moment balance under given forces, a pendulum against
 // an independent integration, and torque-free precession conserving angular momentum.
 #include <gtest/gtest.h>

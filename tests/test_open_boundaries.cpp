@@ -1,8 +1,8 @@
 // Open boundaries: the first-order corrected interpolation reproduces linear fields exactly (also
 // one-sided, next to a free surface or the threshold), falls back to Shepard where it must; time
 // series; and the coarse channel (cases/channel-2d.yaml at dp = 0.05 m, so that the 0.5 m depth
-// is a whole number of particle rows) holds depth, speed and mass balance (issue 6's acceptance
-// tolerances, at CI cost).
+// is a whole number of particle rows) holds depth, speed and mass balance (the channel's acceptance
+// tolerances: depth within max(2 %, dp/H), at CI cost).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -187,7 +187,7 @@ TEST(Channel2d, CoarseCurrentHoldsDepthSpeedAndMassBalance) {
   const double ideal = U * H / (dp * dp) * t; // particles per second in 2-D, times the window
   std::printf("level error %.4f, speed error %.4f, in %.0f / ideal %.0f, out %.0f\n", level_err, u_err,
               double(c.particles_in - in_at_1), ideal, double(c.particles_out - out_at_1));
-  EXPECT_LT(level_err, 0.02); // issue 6 allows max(2 %, dp/H); 2 % holds at this resolution
+  EXPECT_LT(level_err, 0.02); // the acceptance is max(2 %, dp/H); 2 % holds at this resolution
   EXPECT_LT(u_err, 0.02);
   EXPECT_NEAR(double(c.particles_in - in_at_1), ideal, 0.02 * ideal);
   EXPECT_NEAR(double(c.particles_out - out_at_1), double(c.particles_in - in_at_1), 0.01 * ideal);
@@ -216,7 +216,7 @@ TEST(Channel3d, CoarseCurrentWithPeriodicSidesHoldsDepthAndSpeed) {
   const double ideal = U * H * 1.0 / (dp * dp * dp) * sim.time(); // particles per second in 3-D
   std::printf("3-D: level error %.4f, speed error %.4f, in %.0f / ideal %.0f, out %.0f\n", level_err, u_err,
               double(c.particles_in), ideal, double(c.particles_out));
-  EXPECT_LT(level_err, std::max(0.02, dp / H)); // issue 6: max(2 %, dp/H)
+  EXPECT_LT(level_err, std::max(0.02, dp / H)); // the acceptance: max(2 %, dp/H)
   EXPECT_LT(u_err, 0.02);
   EXPECT_NEAR(double(c.particles_in), ideal, 0.02 * ideal);
   EXPECT_NEAR(double(c.particles_out), double(c.particles_in), 0.01 * ideal);

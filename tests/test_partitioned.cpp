@@ -1,4 +1,4 @@
-// Partitioned runs (issue 17): the same case on 1, 2 and 3 ranks (ctest runs this file under
+// Partitioned runs: the same case on 1, 2 and 3 ranks (ctest runs this file under
 // mpirun -np 1, 2 and 3) gives bit for bit the particles of the plain whole-domain simulation.
 // Every rank also steps the whole domain itself and compares the gathered sub-domains with it:
 // positions, velocities and densities must be equal as numbers (tolerance 0), as must the time,
@@ -168,7 +168,7 @@ TEST(Partitioned, MirrorPlaneOnTheFirstSlab) {
                        100, true);
 }
 
-// mDBC (issue 23): every boundary particle's ghost node reads the fluid a few dp into the flow, so
+// mDBC: every boundary particle's ghost node reads the fluid a few dp into the flow, so
 // the slabs' halo widens to cover it (halo_columns_for) and each rank sends the walls it set to
 // the ranks whose halo holds them. The same bit-for-bit comparison as above.
 TEST(Partitioned, MdbcFloatingBoxAcrossTheCuts) {

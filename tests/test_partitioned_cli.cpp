@@ -1,4 +1,4 @@
-// `mpirun -np N froude run` (issue 17): the 3-D dam break on 3 ranks writes the same gauges, text
+// `mpirun -np N froude run`: the 3-D dam break on 3 ranks writes the same gauges, text
 // for text, and the same final particles, value for value, as on one rank; a run checkpointed on
 // 2 ranks and resumed on 3 ends where the uninterrupted run does. Snapshots are pieces joined by a
 // .pvtp that the .pvd lists. Reference: the one-rank run of the same build (tolerance 0).

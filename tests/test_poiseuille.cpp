@@ -1,7 +1,7 @@
 // Poiseuille flow started from rest (cases/poiseuille-2d.yaml, Morris, Fox and Zhu 1997): periodic
 // in x, laminar viscosity, walls with the Morris no-slip. The velocity of every fluid particle is
 // compared with the series solution during the start-up and with the parabola at steady state
-// (issue 6: max |u - u_exact| <= 0.02 u_max at steady state).
+// (max |u - u_exact| <= 0.02 u_max at steady state).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -50,7 +50,7 @@ TEST(Poiseuille, StartUpAndSteadyProfile) {
   while (sim.time() < 1.0) sim.step(); // 10 decay times of the slowest mode: steady
   const double e = max_error(sim);
   std::printf("steady (t = %.3f s): max |u - u_exact| = %.4f u_max\n", sim.time(), e);
-  EXPECT_LE(e, 0.02); // issue 6
+  EXPECT_LE(e, 0.02); // 2 % of u_max at steady state
   EXPECT_EQ(sim.particles().size(), n0); // nothing left through the periodic seam
   EXPECT_EQ(sim.excluded(), 0u);
 }

@@ -1,6 +1,6 @@
 // Savitsky (1964) planing prediction. The Larsson and Eliasson worked example (Principles of Yacht
 // Design, p. 204) against the published implementation's trim 4.1687 deg, lambda 1.8124, friction
-// 6,461.3 N and resistance 13,325.2 N (0.1 %, issue 4); the default long form for the Generic
+// 6,461.3 N and resistance 13,325.2 N (0.1 %); the default long form for the Generic
 // Prismatic Planing Hull against an independent implementation (tools/savitsky_reference.py,
 // tests/data/savitsky/gpph-long-form.csv); the CLI's CSV and bad input.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The decomposition into slabs (issue 17): cuts that balance the load as whole columns allow, the
+// The decomposition into slabs: cuts that balance the load as whole columns allow, the
 // halo columns of each slab (across the periodic seam too; one column, or mDBC's wider halo), and
 // the imbalance measure. Reference:
 // hand-worked cuts of small load profiles (exact).

@@ -1,4 +1,4 @@
-// Mirror planes (key `symmetry`, issue 14). Reference: the full problem built explicitly, every
+// Mirror planes (key `symmetry`). Reference: the full problem built explicitly, every
 // particle of the half domain and its mirror twin (position reflected, normal velocity and wall
 // normal reversed) in a domain twice as wide with no mirror. A particle of the half must get the
 // sums its original gets in the full problem, to float round-off (positions are stored relative

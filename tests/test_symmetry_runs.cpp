@@ -1,4 +1,4 @@
-// Mirror planes in whole runs (issue 14): each case run as its half, mirrored at the centre plane,
+// Mirror planes in whole runs: each case run as its half, mirrored at the centre plane,
 // against the whole, at a coarse dp. The whole is built so that it is the half's exact mirror twin
 // (its centre plane between particle columns), so the two agree to round-off growing over the run;
 // the issue's tolerances: levels, velocity and in/out balance within 0.5 %, a floating body's heave

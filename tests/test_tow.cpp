@@ -1,4 +1,4 @@
-// The towing tank's pieces on inputs with known answers (issue 13): window statistics, the drift
+// The towing tank's pieces on inputs with known answers: window statistics, the drift
 // flag and the dominant period on synthetic series; the ITTC 7.5-03-01-01 grid-convergence
 // formulas and Roache's GCI on solutions S(dp) = S0 + a dp^p; ITTC-57; the tow file reader; the
 // tank layout (whole numbers of every dp, the hull's bow to the inlet at its static waterline);
@@ -135,7 +135,7 @@ TEST(TowReader, DefaultsAndOverrides) {
   EXPECT_DOUBLE_EQ(c.time.average_from, 1.0);
   EXPECT_DOUBLE_EQ(c.tank.width_beams, 6.0);
   EXPECT_DOUBLE_EQ(c.hull.prismatic.deadrise, 20 * M_PI / 180);
-  EXPECT_TRUE(c.tank.symmetry); // the half tank by default (issue 14)
+  EXPECT_TRUE(c.tank.symmetry); // the half tank by default
   EXPECT_TRUE(c.tank.mirror_output);
   EXPECT_FALSE(parse_tow(kTow, "t.yaml", {"tank.symmetry=false"}).tank.symmetry);
 }
@@ -204,7 +204,7 @@ TEST(TankLayout, WholeNumbersOfEveryDpAndTheHullAtItsWaterline) {
   const std::string whole = tank_case_text(parse_tow(kTow, "t.yaml", {"tank.symmetry=false"}), hull, tank, run, "hull.stl");
   EXPECT_NE(whole.find("periodic: [y]"), std::string::npos);
   EXPECT_EQ(whole.find("symmetry"), std::string::npos);
-  // snapshot_region: hull (issue 15): the snapshots of a box around the hull only, mirrored.
+  // snapshot_region: hull: the snapshots of a box around the hull only, mirrored.
   const std::string roi = tank_case_text(parse_tow(kTow, "t.yaml", {"time.snapshot_region=hull"}), hull, tank, run, "hull.stl");
   EXPECT_NE(roi.find("output: {mirror: true, region: {min: ["), std::string::npos) << roi;
   EXPECT_EQ(half.find("region"), std::string::npos);
@@ -310,6 +310,47 @@ TEST(TankLayout, HullParticlesLayoutReachesTheCase) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("hull.particles"), std::string::npos) << e.what();
   }
+}
+
+// The tow's physics is read as a case reads its physics (tow_case_physics): the tow's own
+// defaults, the tow file's keys over them, the case reader's checks; and the analysis reads a run's
+// physics and mirror planes back from the case the tow wrote for it (run_case_frame).
+TEST(TowPhysics, ReadAsACaseReadsItAndBackFromTheRunsCase) {
+  const TowConfig d = parse_tow(kTow, "t.yaml", {});
+  EXPECT_DOUBLE_EQ(tow_h_over_dp(d), 2.0);           // the tow's default (the seed's h = 2 dp)
+  EXPECT_DOUBLE_EQ(tow_case_physics(d).rho0, CaseConfig{}.rho0); // the case's defaults, not the tow's own
+  EXPECT_DOUBLE_EQ(gravity_of(d), -CaseConfig{}.gravity[2]);
+  const TowConfig c = parse_tow(kTow, "t.yaml", {"physics.h_over_dp=1.5", "physics.rho0=1025",
+                                                 "physics.gravity=[0, 0, -9.80665]"});
+  EXPECT_DOUBLE_EQ(tow_h_over_dp(c), 1.5);
+  EXPECT_DOUBLE_EQ(tow_case_physics(c).rho0, 1025.0);
+  EXPECT_DOUBLE_EQ(gravity_of(c), 9.80665);
+  EXPECT_DOUBLE_EQ(tow_h_over_dp(parse_tow(kTow, "t.yaml", {"physics.coefh=0.9"})), 0.9 * std::sqrt(3.0));
+  const auto message = [](const std::vector<std::string>& sets, bool gravity) {
+    try {
+      const TowConfig t = parse_tow(kTow, "t.yaml", sets);
+      (void)(gravity ? gravity_of(t) : tow_h_over_dp(t));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message({"physics.h_over_dp=-1"}, false).find("physics.h_over_dp"), std::string::npos);
+  EXPECT_NE(message({"physics.gravity=[1, 0, -9.81]"}, true).find("vertical gravity"), std::string::npos);
+  // A run's generated case, read back: its h, mirror plane (the half tank's centre plane) and rho0.
+  const TowHullModel hull = make_tow_hull(c);
+  const TankLayout tank = layout_tank(c, hull);
+  const TowRun run = sweep_runs(c, hull).back();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "froude_run_case_frame";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "case.yaml") << tank_case_text(c, hull, tank, run, "hull.stl");
+  const CaseConfig frame = run_case_frame(dir.string());
+  EXPECT_DOUBLE_EQ(frame.smoothing_length(), 1.5 * run.dp);
+  EXPECT_DOUBLE_EQ(frame.rho0, 1025.0);
+  ASSERT_TRUE(frame.domain.has_value());
+  EXPECT_TRUE(frame.domain->mirror_lo[1]); // the half tank: its centre plane at ymin
+  EXPECT_EQ(frame.domain->mirror_count(), 1);
+  std::filesystem::remove_all(dir);
 }
 
 // The equilibrium search's steps on residuals linear in heave and trim: the start at Savitsky's
@@ -498,7 +539,7 @@ TEST(TowHull, DeadriseRule) {
 
 } // namespace
 
-// Wetted lengths and the stagnation line (issue 15) on a synthetic bottom: the demo's prismatic
+// Wetted lengths and the stagnation line on a synthetic bottom: the demo's prismatic
 // hull (b = 0.2 m, 20 deg) wetted aft of a stagnation line from (x, |y|) = (0.5, 0) to (0.3, 0.1)
 // plus a 0.03 m whisker-spray band ahead of it, the pressure peaking on the line.
 TEST(PlaningBottom, WettedLengthsAndStagnationLineOfASyntheticBottom) {

@@ -74,7 +74,7 @@ TEST(TowChain, TinyTowRunsReportsAndResumes) {
   // (+8 % measured at dp = 0.04 m after 1 s, docs/validation.md; 25 % allowed for this 0.3 s run.)
   EXPECT_NEAR(std::stod(h["wetted_area_m2"]), std::stod(h["mesh_wetted_surface_m2"]),
               0.25 * std::stod(h["mesh_wetted_surface_m2"]));
-  // The wetted surface and spray (issue 15) from the window's snapshots: the maps beside the run,
+  // The wetted surface and spray from the window's snapshots: the maps beside the run,
   // the keel wetted length on the hull (0.8 m long) and at least the chine's, lambda from them.
   for (const char* f : {"hull_surface.csv", "stagnation.csv", "planing.csv", "spray.csv"})
     EXPECT_TRUE(fs::exists(out / "runs/V2.0000-dp0.04" / f)) << f;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The three parametric hull families (issue 4): written as STL, checked, floated and filled with
+# The three parametric hull families: written as STL, checked, floated and filled with
 # particles at dp = 0.01 m (ParaView files), and drawn for docs/hulls.md.
 #   tools/hulls.sh [OUT_DIR]   (default runs/hulls; about 10 s)
 set -euo pipefail

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Scaling model of froude's partitioned runs (issue 17; docs/performance.md "Many ranks").
+"""Scaling model of froude's partitioned runs (docs/performance.md "Many ranks").
 
 A step on P ranks takes  t = t_compute + t_halo + t_reduce  with
   t_compute = (N / P) / rate                       the rank's own particles at its rate
@@ -45,7 +45,7 @@ def worked_example():
     n, steps, columns = 24.0e6, 1.613e5, 213
     print("Worked example: C1, 7 m/s, dp 0.006 m (24.0 M particles, 161,300 steps, 213 cell columns)\n")
     for label, rate, link_in, link_out, per_node in [
-        ("GPUs (6.9e8 particle-steps/s each, the issue 16 target; not measured)", 6.9e8,
+        ("GPUs (6.9e8 particle-steps/s each, the device backend's target; not measured)", 6.9e8,
          "NVLink 4 (H100, in a node)", "InfiniBand NDR 400 Gb/s", 8),
         ("CPU nodes (2 x 32 cores at 1.13e6 particle-steps/s per core, measured here per core)", 64 * 1.13e6,
          "InfiniBand HDR 200 Gb/s", "InfiniBand HDR 200 Gb/s", 1),

@@ -355,7 +355,7 @@ def cmd_plot(a):
     fig.tight_layout()
     fig.savefig(os.path.join(a.img, "planing-plate.png"), dpi=110)
     if a.profiles:
-        pressure_profiles(a.profiles, os.path.join(a.img, "planing-plate-pressure.png"))
+        pressure_profiles(a.profiles, os.path.join(a.img, a.profiles_file))
 
 
 def pressure_profiles(runs, path):
@@ -413,6 +413,7 @@ def main():
     pl.add_argument("img")
     pl.add_argument("--sweep-per-draft", type=float, default=2.0)
     pl.add_argument("--profiles", nargs="*", default=[], help="runs whose pressure along the bottom to draw")
+    pl.add_argument("--profiles-file", default="planing-plate-pressure.png", help="the file (in IMG) they are drawn to")
     pl.set_defaults(func=cmd_plot)
     a = ap.parse_args()
     a.func(a)

@@ -1,6 +1,6 @@
 """Bar chart of docs/performance.md: particle-steps/s of the two DualSPHysics twins on each
 instruction set and thread count, from the table bench/run_benchmarks.sh prints, beside the
-DualSPHysics v5.4 ranges quoted in issue 3 and the 3x targets.
+DualSPHysics v5.4 ranges (docs/performance.md) and the 3x targets.
 Usage: /usr/bin/python3 tools/plot_performance.py TABLE.txt OUT.png"""
 import re
 import sys
@@ -8,7 +8,7 @@ import sys
 import matplotlib.pyplot as plt
 
 table, out = sys.argv[1], sys.argv[2]
-# DualSPHysics v5.4, Symplectic, same cases and machine type (issue 3): threads -> (low, high).
+# DualSPHysics v5.4, Symplectic, same cases and machine type: threads -> (low, high).
 DSPH = {"dambreak-2d-dsph": {2: (1.15, 1.60), 1: (0.68, 0.86)},
         "dambreak-3d-dsph": {2: (0.17, 0.27), 1: (0.14, 0.14)}}
 TARGET = {"dambreak-2d-dsph": 4.5, "dambreak-3d-dsph": 0.8}
@@ -38,7 +38,7 @@ for ax, (case, rs) in zip(axes if len(rows) > 1 else [axes], rows.items()):
     ax.axhline(TARGET[case], color="k", ls="--", lw=1, label=f"target {TARGET[case]} M (3 x DualSPHysics, 2 threads)")
     ax.set_xticks(list(x), labels, fontsize=7)
     ax.set_ylabel("particle-steps/s (millions)")
-    ax.set_title(f"{case}\nfroude: median and range of 3 runs; DualSPHysics: range in issue 3", fontsize=10)
+    ax.set_title(f"{case}\nfroude: median and range of 3 runs; DualSPHysics v5.4: range", fontsize=10)
     ax.legend(fontsize=8)
 fig.tight_layout()
 fig.savefig(out, dpi=110)

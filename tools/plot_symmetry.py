@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Half tank against whole tank (issue 14): the rig's drag, the hull's pitch and heave over time
+"""Half tank against whole tank: the rig's drag, the hull's pitch and heave over time
 for a tow run built as its half (tank.symmetry: true) and as the whole tank.
 
 Usage: MPLBACKEND=Agg /usr/bin/python3 tools/plot_symmetry.py HALF_RUN_DIR WHOLE_RUN_DIR OUT.png

@@ -3,7 +3,7 @@
 per dp, Savitsky beside), the time series of every run with the averaging window shaded, the SPH
 hydrostatic test and the grid convergence; per resistance run, the hull bottom seen from below
 coloured by pressure with the wetted region and the stagnation line, a top view of the free
-surface and the spray coloured by height, and a perspective view of them (issue 15).
+surface and the spray coloured by height, and a perspective view of them.
 Usage: plot_tow.py DIR (writes DIR/plots/*.png).
 Run with /usr/bin/python3 and MPLBACKEND=Agg (Debian's matplotlib)."""
 import csv

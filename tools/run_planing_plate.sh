@@ -2,9 +2,10 @@
 # The 2-D planing plate against the linear planing theory (docs/validation.md "The 2-D planing
 # plate"): DBC and mDBC at 2, 3 and 5 particles in the trailing edge's draft (10 deg), the stand-off
 # against the stream speed (2 particles, U / sqrt(g l) 0.8 to 1.25), still water at 2 and 3, 4 deg at 2 particles, and
-# the tow's mDBC settings at 2 and 3 (10 deg) and 2 (4 deg); the table
+# the tow's mDBC settings at 2 and 3 (10 deg) and 2 (4 deg), and DBC and the tow's mDBC at 8 (10 deg,
+# about an hour each); the table
 # (RUNS_DIR/results.csv, results.md) and the plots.
-#   tools/run_planing_plate.sh [RUNS_DIR]   (default runs/planing-plate; about 2 hours on 2 cores)
+#   tools/run_planing_plate.sh [RUNS_DIR]   (default runs/planing-plate; about 4 hours on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-runs/planing-plate}
@@ -31,7 +32,12 @@ for n in 2 3; do
   one 10 $n mdbc no_slip 1 "--tow-defaults --dry-velocity wall"
 done
 one 4 2 mdbc free_slip 1 --tow-defaults
+# eight particles in the draft (the seed's rule), 10 deg
+one 10 8 mdbc free_slip 1 --tow-defaults
+one 10 8 dbc free_slip 1
 $py tools/planing_plate.py analyse "$runs"/t*/ > "$runs/results.csv"
 $py tools/planing_plate.py table "$runs/results.csv" > "$runs/results.md"
 MPLBACKEND=Agg $py tools/planing_plate.py plot "$runs/results.csv" docs/img \
   --profiles "$runs"/t10-n[35]-{dbc,mdbc}-free_slip-F1
+MPLBACKEND=Agg $py tools/planing_plate.py plot "$runs/results.csv" docs/img --profiles-file planing-plate-pressure-n8.png \
+  --profiles "$runs"/t10-n8-dbc-free_slip-F1 "$runs"/t10-n8-mdbc-free_slip-F1-tow-defaults

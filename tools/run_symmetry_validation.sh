@@ -1,5 +1,5 @@
 #!/bin/bash
-# Half tank against whole tank (issue 14, docs/validation.md "Symmetry planes"): the demo tow at
+# Half tank against whole tank (docs/validation.md "Symmetry planes"): the demo tow at
 # dp = 0.04 and 0.03 m built as its half (tank.symmetry: true) and whole, then the comparison plot.
 # About 6 minutes on 2 cores. Usage: tools/run_symmetry_validation.sh [FROUDE_BINARY]
 set -euo pipefail

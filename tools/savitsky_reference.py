@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""An independent implementation of the Savitsky (1964) long form and whisker spray of issue 4,
+"""An independent implementation of the Savitsky (1964) long form and whisker spray,
 written separately from src/froude/towtank/savitsky.cpp (bisection on every equation, Python
 floats), used to produce tests/data/savitsky/gpph-long-form.csv, the cross-check of the C++ code.
 
@@ -58,7 +58,7 @@ def long_form(V, b, m, lcg, vcg, beta, eps=0.0, f=0.0, rho=1000.0, nu=1e-6, g=9.
 
 
 if __name__ == "__main__":
-    print("# Savitsky long form (issue 4) for the Generic Prismatic Planing Hull: beam 0.6274 m, 101.51 kg,")
+    print("# Savitsky long form for the Generic Prismatic Planing Hull: beam 0.6274 m, 101.51 kg,")
     print("# LCG 0.8439 m, VCG 0.1379 m, deadrise 17.2 deg, rho 1000, nu 1e-6, g 9.81; by tools/savitsky_reference.py")
     print("speed_mps,trim_deg,lambda,resistance_N,spray_resistance_N")
     for V in (5.56, 6.67, 7.78, 8.89, 10.01, 11.12, 12.24):

@@ -1,4 +1,4 @@
-# Benchmark twin of DualSPHysics' 2-D dam break (issue 3): dp = 0.01 m, column 1 x 2 m
+# Benchmark twin of DualSPHysics' 2-D dam break: dp = 0.01 m, column 1 x 2 m
 # (20,000 fluid particles), tank 4 m long with one layer of DBC wall particles on the bottom,
 # left and right walls up to 3 m (1,001 boundary particles), Wendland, h = 1.0 sqrt(2) dp,
 # artificial viscosity 0.02, Fourtakas delta 0.1, coefsound 20, CFL 0.2, Symplectic.

@@ -1,4 +1,4 @@
-# Benchmark twin of DualSPHysics' 3-D dam break (issue 3): dp = 0.01 m, tank 1.6 x 0.67 x 0.4 m
+# Benchmark twin of DualSPHysics' 3-D dam break: dp = 0.01 m, tank 1.6 x 0.67 x 0.4 m
 # (walls bottom and four sides), water 0.4 x 0.67 x 0.3 m in the corner at the origin, a hollow
 # square column 0.12 x 0.12 x 0.45 m at x = 0.9, y = 0.24 (walls on its sides and top),
 # h = 1.0 sqrt(3) dp, Wendland, alpha 0.1, Fourtakas delta 0.1, coefsound 20, CFL 0.2, Symplectic.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "froude/neighbours/near_point.hpp"
 #include "froude/sph/kernels.hpp"
 
 namespace froude {
@@ -47,37 +48,30 @@ GhostSample interpolate(const Kernel& kern, const ParticleStore& s, const CellGr
   double a[4][4] = {}, b[kGhostFields][4] = {};
   double shepard[kGhostFields] = {}, wsum = 0;
   GhostSample out;
-  const double r2max = prm.support() * prm.support();
   const double mass = prm.mass_fluid;
-  const int ix = grid.coord(0, g[0]), iy = dim == 3 ? grid.coord(1, g[1]) : 0, iz = grid.coord(2, g[2]);
-  const std::size_t nb = s.boundary_count();
-  for_each_neighbour_row(grid, ix, iy, iz, cells.begin.data(), nb, [&](std::size_t j0, std::size_t j1, const CellImage& im) {
-    for (std::size_t j = j0; j < j1; ++j) {
-      if (s.kind[j] != std::uint8_t(ParticleKind::fluid) || im.is_itself(s.x[j], s.y[j], s.z[j])) continue;
-      const double r[3] = {im.position(0, s.x[j]) - g[0], dim == 3 ? im.position(1, s.y[j]) - g[1] : 0.0,
-                           im.position(2, s.z[j]) - g[2]};
-      const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-      if (r2 >= r2max) continue;
-      const double dist = std::sqrt(r2);
-      const double vol = mass / double(s.rho[j]);
-      const double w = double(kern.w(float(dist))) * vol;
-      const double fgrad = dist > 0 ? double(kern.grad_factor(float(dist))) * vol : 0.0;
-      const double f[kGhostFields] = {im.sign[0] * s.vx[j], im.sign[1] * s.vy[j], im.sign[2] * s.vz[j], s.rho[j]};
-      a[0][0] += w;
-      for (int p = 0; p < dim; ++p) {
-        const double rp = r[axes[p]];
-        a[0][1 + p] += rp * w;
-        a[1 + p][0] += fgrad * rp;
-        for (int q = 0; q < dim; ++q) a[1 + p][1 + q] += r[axes[q]] * fgrad * rp;
-      }
-      for (int q = 0; q < kGhostFields; ++q) {
-        b[q][0] += f[q] * w;
-        for (int p = 0; p < dim; ++p) b[q][1 + p] += f[q] * fgrad * r[axes[p]];
-        shepard[q] += f[q] * w;
-      }
-      wsum += w;
-      ++out.neighbours;
+  for_each_near_point(grid, cells.begin.data(), s.boundary_count(), s.x.data(), s.y.data(), s.z.data(), g,
+                      prm.support(), [&](std::size_t j, const double* d, double r2, const CellImage& im) {
+    if (s.kind[j] != std::uint8_t(ParticleKind::fluid)) return; // not open-boundary buffers
+    const double r[3] = {-d[0], -d[1], -d[2]}; // from the point to the particle
+    const double dist = std::sqrt(r2);
+    const double vol = mass / double(s.rho[j]);
+    const double w = double(kern.w(float(dist))) * vol;
+    const double fgrad = dist > 0 ? double(kern.grad_factor(float(dist))) * vol : 0.0;
+    const double f[kGhostFields] = {im.sign[0] * s.vx[j], im.sign[1] * s.vy[j], im.sign[2] * s.vz[j], s.rho[j]};
+    a[0][0] += w;
+    for (int p = 0; p < dim; ++p) {
+      const double rp = r[axes[p]];
+      a[0][1 + p] += rp * w;
+      a[1 + p][0] += fgrad * rp;
+      for (int q = 0; q < dim; ++q) a[1 + p][1 + q] += r[axes[q]] * fgrad * rp;
     }
+    for (int q = 0; q < kGhostFields; ++q) {
+      b[q][0] += f[q] * w;
+      for (int p = 0; p < dim; ++p) b[q][1 + p] += f[q] * fgrad * r[axes[p]];
+      shepard[q] += f[q] * w;
+    }
+    wsum += w;
+    ++out.neighbours;
   });
   if (out.neighbours == 0) return out;
   out.kernel_sum = wsum;
@@ -120,9 +114,9 @@ CorrectedValue corrected_density(const sph::KernelMoments& m, int dim, double de
 
 GhostSample corrected_interpolation(const ParticleStore& s, const CellGrid& grid, const CellRanges& fluid_cells,
                                     const PhysicsParams& prm, const double point[3], double det_threshold) {
-  if (prm.kernel == sph::KernelType::wendland)
-    return interpolate(sph::WendlandKernel::make(prm.dim, prm.h), s, grid, fluid_cells, prm, point, det_threshold);
-  return interpolate(sph::CubicSplineKernel::make(prm.dim, prm.h), s, grid, fluid_cells, prm, point, det_threshold);
+  return sph::with_kernel(prm.kernel, prm.dim, prm.h, [&](const auto& kern) {
+    return interpolate(kern, s, grid, fluid_cells, prm, point, det_threshold);
+  });
 }
 
 } // namespace froude

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "froude/boundaries/corrected_interpolation.hpp"
-#include "froude/gauges/gauges.hpp"
+#include "froude/boundaries/fluid_sampling.hpp"
 
 namespace froude {
 namespace {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "froude/neighbours/near_point.hpp"
 #include "froude/sph/kernels.hpp"
 
 namespace froude {
@@ -11,23 +12,21 @@ namespace {
 // kernel support, images included; d = r_j - r_i as the image sits.
 template <class F>
 void for_neighbours(const Simulation& sim, std::size_t i, F&& f) {
-  const CellGrid& g = sim.grid();
   const ParticleStore& s = sim.particles();
-  const double r2max = sim.params().support() * sim.params().support();
-  const int ix = g.coord(0, s.x[i]), iy = g.dim == 3 ? g.coord(1, s.y[i]) : 0, iz = g.coord(2, s.z[i]);
-  auto visit = [&](std::size_t b0, std::size_t b1, const CellImage& im) {
-    for (std::size_t j = b0; j < b1; ++j) {
-      // The particle itself (a periodic image of it lies a period away, beyond the support); its
-      // mirror image is a neighbour unless it lies on the plane.
-      if ((j == i && !im.mirrored) || im.is_itself(s.x[j], s.y[j], s.z[j])) continue;
-      const double d[3] = {im.position(0, s.x[j]) - s.x[i], g.dim == 3 ? im.position(1, s.y[j]) - s.y[i] : 0.0,
-                           im.position(2, s.z[j]) - s.z[i]};
-      const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-      if (r2 < r2max && r2 > 0) f(j, d, r2);
-    }
+  const double p[3] = {s.x[i], s.y[i], s.z[i]};
+  auto visit = [&](std::size_t j, const double* dp, double r2, const CellImage& im) {
+    // The particle itself (a periodic image of it lies a period away, beyond the support); its
+    // mirror image is a neighbour unless it lies on the plane (the query skips that one).
+    if ((j == i && !im.mirrored) || !(r2 > 0)) return;
+    const double d[3] = {-dp[0], -dp[1], -dp[2]};
+    f(j, d, r2);
   };
-  for_each_neighbour_row(g, ix, iy, iz, sim.fluid_cells().begin.data(), s.fluid_begin(), visit);
-  if (s.boundary_count() > 0) for_each_neighbour_row(g, ix, iy, iz, sim.wall_cells().begin.data(), 0, visit);
+  const double radius = sim.params().support();
+  for_each_near_point(sim.grid(), sim.fluid_cells().begin.data(), s.fluid_begin(), s.x.data(), s.y.data(), s.z.data(),
+                      p, radius, visit);
+  if (s.boundary_count() > 0)
+    for_each_near_point(sim.grid(), sim.wall_cells().begin.data(), 0, s.x.data(), s.y.data(), s.z.data(), p, radius,
+                        visit);
 }
 
 template <class Kernel>
@@ -74,8 +73,7 @@ FreeSurface detect_free_surface(const Simulation& sim, const FreeSurfaceOptions&
   out.divergence.assign(n, 0.f);
   out.nx.assign(n, 0.f); out.ny.assign(n, 0.f); out.nz.assign(n, 0.f);
   const PhysicsParams& prm = sim.params();
-  if (prm.kernel == sph::KernelType::wendland) detect(sim, sph::WendlandKernel::make(prm.dim, prm.h), o, out);
-  else detect(sim, sph::CubicSplineKernel::make(prm.dim, prm.h), o, out);
+  sph::with_kernel(prm.kernel, prm.dim, prm.h, [&](const auto& kern) { detect(sim, kern, o, out); });
   return out;
 }
 

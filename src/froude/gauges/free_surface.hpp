@@ -1,5 +1,5 @@
 #pragma once
-// Free-surface particles (issue 15): a fluid particle is at the free surface when its kernel
+// Free-surface particles: a fluid particle is at the free surface when its kernel
 // support is not filled with matter on one side. Two tests, after Marrone et al. (2010, CMAME
 // 199, "Fast free-surface detection and level-set function definition in SPH solvers"):
 //   1. the divergence of position, div r_i = sum_j (r_j - r_i) . grad_i W_ij V_j over fluid and

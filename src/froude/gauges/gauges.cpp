@@ -3,37 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "froude/sph/kernels.hpp"
 
 namespace froude {
 namespace {
-
-// Calls f(b, r, image) for every fluid particle b (or its periodic or mirror image) within the
-// kernel support of point p.
-template <class F>
-void for_fluid_near(const FluidField& field, const double p[3], F&& f) {
-  const CellGrid& g = field.grid;
-  const ParticleStore& s = field.particles;
-  const std::size_t nb = s.boundary_count();
-  const double r2max = field.params.support() * field.params.support();
-  const int ix = g.coord(0, p[0]), iy = g.dim == 3 ? g.coord(1, p[1]) : 0, iz = g.coord(2, p[2]);
-  for_each_neighbour_row(g, ix, iy, iz, field.cells.begin.data(), nb,
-                         [&](std::size_t b0, std::size_t b1, const CellImage& im) {
-    for (std::size_t b = b0; b < b1; ++b) {
-      if (s.kind[b] != std::uint8_t(ParticleKind::fluid)) continue; // not open-boundary buffers
-      if (im.is_itself(s.x[b], s.y[b], s.z[b])) continue;
-      const double dx = p[0] - im.position(0, s.x[b]), dy = g.dim == 3 ? p[1] - im.position(1, s.y[b]) : 0.0;
-      const double dz = p[2] - im.position(2, s.z[b]);
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 < r2max) f(b, std::sqrt(r2), im);
-    }
-  });
-}
-
-float kernel_w(const PhysicsParams& prm, float r) {
-  if (prm.kernel == sph::KernelType::wendland) return sph::WendlandKernel::make(prm.dim, prm.h).w(r);
-  return sph::CubicSplineKernel::make(prm.dim, prm.h).w(r);
-}
 
 class PressureGauge final : public Gauge {
 public:
@@ -112,45 +84,6 @@ public:
 };
 
 } // namespace
-
-PointSample sample_point(const FluidField& field, const double p[3]) {
-  PointSample out;
-  const PhysicsParams& prm = field.params;
-  const ParticleStore& s = field.particles;
-  double wp = 0, wv[3] = {0, 0, 0};
-  for_fluid_near(field, p, [&](std::size_t b, double r, const CellImage& im) {
-    const double wvol = double(kernel_w(prm, float(r))) * prm.mass_fluid / s.rho[b];
-    out.fraction += wvol;
-    wp += wvol * prm.eos.pressure(s.rho[b]);
-    wv[0] += wvol * im.sign[0] * s.vx[b]; wv[1] += wvol * im.sign[1] * s.vy[b]; wv[2] += wvol * im.sign[2] * s.vz[b];
-  });
-  // Below a fluid fraction of 0.1 the point is dry: pressure 0 rather than a lone particle's value.
-  if (out.fraction >= 0.1) {
-    out.pressure = wp / out.fraction;
-    for (int a = 0; a < 3; ++a) out.velocity[a] = wv[a] / out.fraction;
-  }
-  return out;
-}
-
-double water_level(const FluidField& field, double x, double y, double z_min, double z_max, double spacing) {
-  const int n = std::max(1, int(std::ceil((z_max - z_min) / spacing)));
-  bool wet_seen = false;
-  double prev_f = 0, prev_z = z_min;
-  for (int i = 0; i <= n; ++i) {
-    const double z = std::min(z_min + i * spacing, z_max);
-    const double p[3] = {x, y, z};
-    const double f = sample_point(field, p).fraction;
-    if (f >= 0.5) {
-      wet_seen = true;
-    } else if (wet_seen) {
-      // Linear interpolation of the 0.5 crossing between the last wet and this dry sample.
-      return prev_z + (prev_f - 0.5) / (prev_f - f) * (z - prev_z);
-    }
-    prev_f = f;
-    prev_z = z;
-  }
-  return wet_seen ? z_max : z_min;
-}
 
 std::vector<double> floor_particles_x(const Simulation& sim, double z_floor, double band) {
   const ParticleStore& s = sim.particles();

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "froude/boundaries/fluid_sampling.hpp"
 #include "froude/gauges/gauge_spec.hpp"
 #include "froude/solver/simulation.hpp"
 
@@ -36,33 +37,13 @@ private:
 
 std::vector<std::unique_ptr<Gauge>> make_gauges(const std::vector<GaugeSpec>& specs, const GaugeFrame& f);
 
-// The fluid particles and the neighbour structure they are sorted into: what point sampling
-// needs (a Simulation, or the open boundaries in the middle of a step).
-struct FluidField {
-  const ParticleStore& particles;
-  const CellGrid& grid;
-  const CellRanges& cells;
-  const PhysicsParams& params;
-  static FluidField of(const Simulation& sim) {
-    return {sim.particles(), sim.grid(), sim.fluid_cells(), sim.params()};
-  }
-};
-
-// Kernel-interpolated fluid quantities at a point (also used by tests and tools). Only particles
-// of kind fluid count (not open-boundary buffers).
-struct PointSample {
-  double fraction = 0;    // sum_b W V_b over fluid particles
-  double pressure = 0;    // Shepard-normalised pressure (Pa), 0 where dry
-  double velocity[3] = {0, 0, 0};
-};
-PointSample sample_point(const FluidField& f, const double p[3]);
-inline PointSample sample_point(const Simulation& sim, const double p[3]) { return sample_point(FluidField::of(sim), p); }
-
-// Highest z on the vertical line (x, y) where the fluid fraction reaches 0.5, following the water
-// column up from z_min (splashes separated from it by a dry gap are ignored); z_min where dry.
-double water_level(const FluidField& f, double x, double y, double z_min, double z_max, double spacing);
+// The fluid of a Simulation for point sampling (boundaries/fluid_sampling.hpp).
+inline FluidField fluid_field(const Simulation& sim) {
+  return {sim.particles(), sim.grid(), sim.fluid_cells(), sim.params()};
+}
+inline PointSample sample_point(const Simulation& sim, const double p[3]) { return sample_point(fluid_field(sim), p); }
 inline double water_level(const Simulation& sim, double x, double y, double z_min, double z_max, double spacing) {
-  return water_level(FluidField::of(sim), x, y, z_min, z_max, spacing);
+  return water_level(fluid_field(sim), x, y, z_min, z_max, spacing);
 }
 
 // Largest x of fluid particles connected to the water body along the floor (z below z_floor +

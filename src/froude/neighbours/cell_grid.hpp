@@ -61,12 +61,18 @@ struct CellImage {
   float sign[3] = {1.f, 1.f, 1.f};
   bool mirrored = false; // some sign is -1
   FROUDE_HD double position(int axis, double x) const { return double(sign[axis]) * x + shift[axis]; }
-  // Whether the image of a particle at (x, y, z) is the particle itself: it lies on the mirror
-  // plane(s), as a body particle on the centre plane of a body the plane cuts does. Such a
-  // particle is one particle of the whole problem, not two: its image must be skipped.
+  // Whether this mirror image of a particle at (x, y, z) is a particle already seen: it lies on
+  // every plane the image reflects it across (as a body particle on the centre plane of a body the
+  // plane cuts does), so the reflection leaves it where it was, and the row with the same shifts
+  // unreflected holds it (that row is visited too: a mirror row is the boundary row itself). Such a
+  // particle is one particle of the whole problem, not two: its image must be skipped, also where
+  // it is seen across a periodic seam at the same time.
   FROUDE_HD bool is_itself(double x, double y, double z) const {
-    return mirrored && std::fabs(position(0, x) - x) < kOnPlane && std::fabs(position(1, y) - y) < kOnPlane &&
-           std::fabs(position(2, z) - z) < kOnPlane;
+    if (!mirrored) return false;
+    const double p[3] = {x, y, z};
+    for (int a = 0; a < 3; ++a)
+      if (sign[a] < 0.f && !(std::fabs(double(sign[a]) * p[a] + shift[a] - p[a]) < kOnPlane)) return false;
+    return true;
   }
   static constexpr double kOnPlane = 2e-9; // m: twice the distance to the plane
 };

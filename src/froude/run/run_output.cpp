@@ -73,28 +73,14 @@ namespace {
 // 2, 4 or 8 copies), boundary particles first as in the store; `source` gets each output
 // particle's index in the store, so that per-particle fields follow.
 ParticleStore with_mirror_images(const ParticleStore& s, const Domain& d, std::vector<std::size_t>& source) {
-  std::vector<int> axes;
-  double plane[3] = {0, 0, 0};
-  for (int a = 0; a < 3; ++a)
-    if (d.mirror_lo[a] || d.mirror_hi[a]) {
-      axes.push_back(a);
-      plane[a] = d.mirror_lo[a] ? d.lo[a] : d.hi[a];
-    }
   ParticleStore out;
   source.clear();
-  const std::size_t copies = std::size_t(1) << axes.size(), nb = s.boundary_count();
+  const std::size_t copies = std::size_t(1) << d.mirror_count(), nb = s.boundary_count();
   auto add = [&](std::size_t i, std::size_t image) {
     double x[3] = {s.x[i], s.y[i], s.z[i]};
     float v[3] = {s.vx[i], s.vy[i], s.vz[i]};
-    bool itself = image != 0; // a particle on the planes it is reflected across is written once
-    for (std::size_t k = 0; k < axes.size(); ++k)
-      if (image >> k & 1u) {
-        const int a = axes[k];
-        itself = itself && std::fabs(x[a] - plane[a]) < 0.5 * CellImage::kOnPlane;
-        x[a] = 2 * plane[a] - x[a];
-        v[a] = -v[a];
-      }
-    if (itself) return false;
+    // A particle on the planes it is reflected across is written once.
+    if (image != 0 && !d.mirror_image(image, x, v, 0.5 * CellImage::kOnPlane)) return false;
     out.x.push_back(x[0]); out.y.push_back(x[1]); out.z.push_back(x[2]);
     out.vx.push_back(v[0]); out.vy.push_back(v[1]); out.vz.push_back(v[2]);
     out.rho.push_back(s.rho[i]); out.id.push_back(s.id[i]); out.kind.push_back(s.kind[i]);

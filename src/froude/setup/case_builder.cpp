@@ -55,51 +55,6 @@ double imposed_speed(const CaseConfig& c) {
   return u;
 }
 
-PhysicsParams derive_physics(const CaseConfig& c, double depth) {
-  PhysicsParams p;
-  p.dim = c.dim;
-  p.dp = c.dp;
-  p.h = c.coefh > 0 ? c.coefh * std::sqrt(double(c.dim)) * c.dp : c.h_over_dp * c.dp;
-  p.kernel = c.kernel;
-  const double g = std::sqrt(c.gravity[0] * c.gravity[0] + c.gravity[1] * c.gravity[1] + c.gravity[2] * c.gravity[2]);
-  const double uref = std::max({std::sqrt(g * depth), c.reference_speed, imposed_speed(c)});
-  const double c0 = c.coefsound * uref;
-  if (!(c0 > 0))
-    throw InputError(fmt::format("{}: key 'physics.reference_speed': expected a positive speed when there "
-                                 "is no gravity (c0 = coefsound x reference speed)", c.file));
-  p.eos = sph::TaitEos::make(c.rho0, c0, c.gamma);
-  for (int a = 0; a < 3; ++a) p.gravity[a] = float(c.gravity[a]);
-  const double vol = std::pow(c.dp, c.dim);
-  p.mass_fluid = float(c.rho0 * vol);
-  p.mass_boundary = float(c.rho0 * vol);
-  p.viscosity = c.viscosity;
-  p.alpha = float(c.alpha);
-  p.nu = float(c.nu);
-  p.wall_viscosity_factor = float(c.wall_viscosity_factor);
-  p.boundary = c.boundary;
-  p.wall_slip = c.wall_slip;
-  p.mdbc_clone = c.mdbc_clone;
-  p.mdbc_dry_moves_with_fluid = c.mdbc_dry_moves_with_fluid;
-  p.mdbc_floor_request = float(c.mdbc_pressure_floor);
-  p.eta2 = float(0.01 * p.h * p.h);
-  p.morris_no_slip = c.morris_no_slip && c.viscosity == ViscosityType::laminar;
-  p.wall_viscosity_normal_only = c.wall_viscosity_normal_only;
-  p.diffusion = c.diffusion;
-  p.delta = float(c.delta);
-  p.diffusion_with_walls = c.diffusion_with_walls;
-  p.integrator = c.integrator;
-  p.backend = c.backend;
-  p.verlet_euler_every = c.verlet_euler_every;
-  p.cfl = c.cfl;
-  p.dtmin = c.dtmin;
-  p.fixed_dt = c.fixed_dt;
-  p.rho_min = float(c.rho_min);
-  p.rho_max = float(c.rho_max);
-  p.stop_on_density_limits = c.stop_on_density_limits;
-  p.stop_on_dt_below_min = c.stop_on_dt_below_min;
-  return p;
-}
-
 // Hydrostatic density below the initial surface: P = rho0 |g_z| (z_s - z), rho from Tait.
 void set_hydrostatic(const PhysicsParams& p, double z_surface, std::vector<ParticleRecord>& rs) {
   const double gz = std::fabs(double(p.gravity[2]));
@@ -162,6 +117,51 @@ void check_joint_points(const CaseConfig& c, const Domain& d) {
 }
 
 } // namespace
+
+PhysicsParams derive_physics(const CaseConfig& c, double depth) {
+  PhysicsParams p;
+  p.dim = c.dim;
+  p.dp = c.dp;
+  p.h = c.smoothing_length();
+  p.kernel = c.kernel;
+  const double g = std::sqrt(c.gravity[0] * c.gravity[0] + c.gravity[1] * c.gravity[1] + c.gravity[2] * c.gravity[2]);
+  const double uref = std::max({std::sqrt(g * depth), c.reference_speed, imposed_speed(c)});
+  const double c0 = c.coefsound * uref;
+  if (!(c0 > 0))
+    throw InputError(fmt::format("{}: key 'physics.reference_speed': expected a positive speed when there "
+                                 "is no gravity (c0 = coefsound x reference speed)", c.file));
+  p.eos = sph::TaitEos::make(c.rho0, c0, c.gamma);
+  for (int a = 0; a < 3; ++a) p.gravity[a] = float(c.gravity[a]);
+  const double vol = std::pow(c.dp, c.dim);
+  p.mass_fluid = float(c.rho0 * vol);
+  p.mass_boundary = float(c.rho0 * vol);
+  p.viscosity = c.viscosity;
+  p.alpha = float(c.alpha);
+  p.nu = float(c.nu);
+  p.wall_viscosity_factor = float(c.wall_viscosity_factor);
+  p.boundary = c.boundary;
+  p.wall_slip = c.wall_slip;
+  p.mdbc_clone = c.mdbc_clone;
+  p.mdbc_dry_moves_with_fluid = c.mdbc_dry_moves_with_fluid;
+  p.mdbc_floor_request = float(c.mdbc_pressure_floor);
+  p.eta2 = float(0.01 * p.h * p.h);
+  p.morris_no_slip = c.morris_no_slip && c.viscosity == ViscosityType::laminar;
+  p.wall_viscosity_normal_only = c.wall_viscosity_normal_only;
+  p.diffusion = c.diffusion;
+  p.delta = float(c.delta);
+  p.diffusion_with_walls = c.diffusion_with_walls;
+  p.integrator = c.integrator;
+  p.backend = c.backend;
+  p.verlet_euler_every = c.verlet_euler_every;
+  p.cfl = c.cfl;
+  p.dtmin = c.dtmin;
+  p.fixed_dt = c.fixed_dt;
+  p.rho_min = float(c.rho_min);
+  p.rho_max = float(c.rho_max);
+  p.stop_on_density_limits = c.stop_on_density_limits;
+  p.stop_on_dt_below_min = c.stop_on_dt_below_min;
+  return p;
+}
 
 BuiltCase build_case(const CaseConfig& c_in) {
   // Open boundaries' default buffer: enough layers to cover the kernel support, plus one.

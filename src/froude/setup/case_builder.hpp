@@ -28,4 +28,8 @@ struct BuiltCase {
 
 BuiltCase build_case(const CaseConfig& c);
 
+// The constants a step needs, from the case's physics; depth is the H of c0 = coefsound
+// max(sqrt(g H), reference_speed, the imposed speeds). build_case calls it with the fluid's depth.
+PhysicsParams derive_physics(const CaseConfig& c, double depth);
+
 } // namespace froude

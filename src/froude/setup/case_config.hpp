@@ -1,6 +1,7 @@
 #pragma once
 // The validated content of a case file, in SI units (degrees never appear here).
 #include <array>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -9,9 +10,11 @@
 #include "froude/geometry/mesh_particles.hpp"
 #include "froude/geometry/stl_mesh.hpp"
 
-#include "froude/sph/physics_params.hpp"
+#include "froude/boundaries/open_boundary.hpp"
 #include "froude/gauges/gauge_spec.hpp"
-#include "froude/solver/simulation.hpp"
+#include "froude/neighbours/domain.hpp"
+#include "froude/solver/floating_bodies.hpp"
+#include "froude/sph/physics_params.hpp"
 
 namespace froude {
 
@@ -142,6 +145,9 @@ struct CaseConfig {
   // Key `continue_from`: a run folder whose newest checkpoint's flow this run starts from, with
   // its own bodies (run/continued_flow.hpp); relative to the case file's folder. Empty: none.
   std::string continue_from;
+
+  // The smoothing length: coefh sqrt(dim) dp where coefh is given, else h_over_dp dp.
+  double smoothing_length() const { return coefh > 0 ? coefh * std::sqrt(double(dim)) * dp : h_over_dp * dp; }
 };
 
 } // namespace froude

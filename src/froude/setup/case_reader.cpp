@@ -184,24 +184,66 @@ GaugeSpec read_gauge(const CaseConfig& c, const YAML::Node& node, const std::str
   return g;
 }
 
+void read_dimensions_and_dp(CaseConfig& c, YamlFields& f) {
+  c.dim = f.integer("dimensions", 2, 2);
+  if (c.dim != 2 && c.dim != 3) f.fail("dimensions", "2 or 3");
+  c.dp = f.positive("dp", 0.01);
+}
+
+// Keys domain, periodic and symmetry: the region, its periodic axes and its mirror faces.
+void read_domain(CaseConfig& c, YamlFields& f) {
+  if (f.has("domain")) {
+    YamlFields d(f.child("domain"), "domain", c.file);
+    Domain dom;
+    read_point(d, "min", c.dim, dom.lo);
+    read_point(d, "max", c.dim, dom.hi);
+    if (c.dim == 2) { dom.lo[1] = -1; dom.hi[1] = 1; }
+    for (int a = 0; a < 3; ++a)
+      if (!(dom.hi[a] > dom.lo[a])) d.fail("max", "a corner above 'min' on every axis");
+    d.reject_unknown();
+    c.domain = dom;
+  }
+  if (f.has("periodic")) {
+    if (!c.domain) f.fail("periodic", "a 'domain' too: the period is its extent along each periodic axis");
+    for (const auto& axis : f.texts("periodic")) {
+      const int a = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
+      if (a < 0 || (a == 1 && c.dim == 2)) f.fail("periodic", c.dim == 2 ? "axes among x, z" : "axes among x, y, z");
+      c.domain->periodic[a] = true;
+    }
+  }
+  if (f.has("symmetry")) {
+    if (!c.domain) f.fail("symmetry", "a 'domain' too: its faces are the mirror planes");
+    for (const auto& face : f.texts("symmetry")) {
+      const int a = face.size() == 4 && (face[0] == 'x' || face[0] == 'y') ? face[0] - 'x' : -1;
+      const bool lo = face.substr(1) == "min", hi = face.substr(1) == "max";
+      if (a < 0 || (!lo && !hi) || (a == 1 && c.dim == 2))
+        f.fail("symmetry", c.dim == 2 ? "faces among xmin, xmax" : "faces among xmin, xmax, ymin, ymax");
+      if (c.domain->periodic[a])
+        f.fail("symmetry", fmt::format("faces of axes that are not periodic ({} is)", "xyz"[a]));
+      (lo ? c.domain->mirror_lo : c.domain->mirror_hi)[a] = true;
+    }
+  }
+}
+
+// The physics keys over a fresh CaseConfig: each default is the struct's own (case_config.hpp).
 void read_physics(CaseConfig& c, const YAML::Node& node) {
   YamlFields f(node, "physics", c.file);
   const std::string kernel = f.choice("kernel", "wendland", {"wendland", "cubic"});
   c.kernel = kernel == "wendland" ? sph::KernelType::wendland : sph::KernelType::cubic_spline;
   if (f.has("coefh") && f.has("h_over_dp")) f.fail("h_over_dp", "either coefh or h_over_dp, not both");
   c.coefh = f.has("coefh") ? f.positive("coefh", 1) : 0;
-  c.h_over_dp = f.positive("h_over_dp", 2.0);
-  c.rho0 = f.positive("rho0", 1000);
-  c.gamma = f.positive("gamma", 7);
-  c.coefsound = f.positive("coefsound", 10);
-  c.reference_speed = f.non_negative("reference_speed", 0);
-  c.reference_depth = f.non_negative("reference_depth", 0);
+  c.h_over_dp = f.positive("h_over_dp", c.h_over_dp);
+  c.rho0 = f.positive("rho0", c.rho0);
+  c.gamma = f.positive("gamma", c.gamma);
+  c.coefsound = f.positive("coefsound", c.coefsound);
+  c.reference_speed = f.non_negative("reference_speed", c.reference_speed);
+  c.reference_depth = f.non_negative("reference_depth", c.reference_depth);
   if (f.has("gravity")) read_point(f, "gravity", c.dim, c.gravity);
   const std::string visc = f.choice("viscosity", "artificial", {"artificial", "laminar"});
   c.viscosity = visc == "artificial" ? ViscosityType::artificial : ViscosityType::laminar;
-  c.alpha = f.non_negative("alpha", 0.01);
-  c.nu = f.non_negative("nu", 1e-6);
-  c.wall_viscosity_factor = f.non_negative("wall_viscosity_factor", 1.0);
+  c.alpha = f.non_negative("alpha", c.alpha);
+  c.nu = f.non_negative("nu", c.nu);
+  c.wall_viscosity_factor = f.non_negative("wall_viscosity_factor", c.wall_viscosity_factor);
   c.boundary = f.choice("boundary", "dbc", {"dbc", "mdbc"}) == "mdbc" ? BoundaryModel::mdbc : BoundaryModel::dbc;
   if (f.has("wall_slip") && c.boundary != BoundaryModel::mdbc) f.fail("wall_slip", "no wall_slip without boundary: mdbc");
   const std::string slip = f.choice("wall_slip", "free_slip", {"free_slip", "no_slip", "own"});
@@ -225,20 +267,20 @@ void read_physics(CaseConfig& c, const YAML::Node& node) {
   c.diffusion = ddt == "fourtakas" ? DiffusionType::fourtakas
               : ddt == "none"      ? DiffusionType::none
                                    : DiffusionType::molteni_colagrossi;
-  c.delta = f.non_negative("delta", 0.1);
-  c.diffusion_with_walls = f.boolean("diffusion_with_walls", false);
+  c.delta = f.non_negative("delta", c.delta);
+  c.diffusion_with_walls = f.boolean("diffusion_with_walls", c.diffusion_with_walls);
   const std::string integ = f.choice("integrator", "symplectic", {"symplectic", "verlet"});
   c.integrator = integ == "symplectic" ? IntegratorType::symplectic : IntegratorType::verlet;
-  c.verlet_euler_every = f.integer("verlet_euler_every", 40, 1);
-  c.cfl = f.positive("cfl", 0.2);
+  c.verlet_euler_every = f.integer("verlet_euler_every", c.verlet_euler_every, 1);
+  c.cfl = f.positive("cfl", c.cfl);
   if (c.cfl > 1) f.fail("cfl", "a CFL number in (0, 1]");
-  c.dtmin = f.positive("dtmin", 1e-9);
-  c.fixed_dt = f.non_negative("fixed_dt", 0);
+  c.dtmin = f.positive("dtmin", c.dtmin);
+  c.fixed_dt = f.non_negative("fixed_dt", c.fixed_dt);
   c.rho_min = f.positive("rho_min", 0.7 * c.rho0);
   c.rho_max = f.positive("rho_max", 1.3 * c.rho0);
   if (!(c.rho_max > c.rho_min)) f.fail("rho_max", "a value above rho_min");
-  c.hydrostatic_fluid = f.boolean("hydrostatic_fluid", true);
-  c.hydrostatic_walls = f.boolean("hydrostatic_walls", false);
+  c.hydrostatic_fluid = f.boolean("hydrostatic_fluid", c.hydrostatic_fluid);
+  c.hydrostatic_walls = f.boolean("hydrostatic_walls", c.hydrostatic_walls);
   f.reject_unknown();
 }
 
@@ -368,44 +410,12 @@ CaseConfig parse_root(const YAML::Node& root, const std::string& file) {
   c.file = file;
   YamlFields f(root, "", file);
   c.name = f.text("name", "case");
-  c.dim = f.integer("dimensions", 2, 2);
-  if (c.dim != 2 && c.dim != 3) f.fail("dimensions", "2 or 3");
-  c.dp = f.positive("dp", 0.01);
+  read_dimensions_and_dp(c, f);
   c.end_time = f.positive("end_time", 1.0);
   c.output_interval = f.non_negative("output_interval", 0.1);
   c.lattice = f.choice("lattice", "centred", {"centred", "nodes"}) == "centred" ? Lattice::centred : Lattice::nodes;
   if (f.has("lattice_origin")) read_point(f, "lattice_origin", c.dim, c.lattice_origin);
-  if (f.has("domain")) {
-    YamlFields d(f.child("domain"), "domain", file);
-    Domain dom;
-    read_point(d, "min", c.dim, dom.lo);
-    read_point(d, "max", c.dim, dom.hi);
-    if (c.dim == 2) { dom.lo[1] = -1; dom.hi[1] = 1; }
-    for (int a = 0; a < 3; ++a)
-      if (!(dom.hi[a] > dom.lo[a])) d.fail("max", "a corner above 'min' on every axis");
-    d.reject_unknown();
-    c.domain = dom;
-  }
-  if (f.has("periodic")) {
-    if (!c.domain) f.fail("periodic", "a 'domain' too: the period is its extent along each periodic axis");
-    for (const auto& axis : f.texts("periodic")) {
-      const int a = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
-      if (a < 0 || (a == 1 && c.dim == 2)) f.fail("periodic", c.dim == 2 ? "axes among x, z" : "axes among x, y, z");
-      c.domain->periodic[a] = true;
-    }
-  }
-  if (f.has("symmetry")) {
-    if (!c.domain) f.fail("symmetry", "a 'domain' too: its faces are the mirror planes");
-    for (const auto& face : f.texts("symmetry")) {
-      const int a = face.size() == 4 && (face[0] == 'x' || face[0] == 'y') ? face[0] - 'x' : -1;
-      const bool lo = face.substr(1) == "min", hi = face.substr(1) == "max";
-      if (a < 0 || (!lo && !hi) || (a == 1 && c.dim == 2))
-        f.fail("symmetry", c.dim == 2 ? "faces among xmin, xmax" : "faces among xmin, xmax, ymin, ymax");
-      if (c.domain->periodic[a])
-        f.fail("symmetry", fmt::format("faces of axes that are not periodic ({} is)", "xyz"[a]));
-      (lo ? c.domain->mirror_lo : c.domain->mirror_hi)[a] = true;
-    }
-  }
+  read_domain(c, f);
   if (f.has("output")) {
     YamlFields o(f.child("output"), "output", file);
     c.output_mirror = o.boolean("mirror", false);
@@ -505,6 +515,31 @@ std::string read_case_text(const std::string& path) {
 
 CaseConfig read_case(const std::string& path, const std::vector<std::string>& overrides) {
   return parse_case(read_case_text(path), path, overrides);
+}
+
+CaseConfig read_case_physics(const YAML::Node& physics, const std::string& file, int dim, double dp) {
+  CaseConfig c;
+  c.file = file;
+  c.dim = dim;
+  c.dp = dp;
+  read_yaml(file, [&] {
+    read_physics(c, physics && !physics.IsNull() ? physics : YAML::Node(YAML::NodeType::Map));
+    return 0;
+  });
+  return c;
+}
+
+CaseConfig read_case_frame(const std::string& path) {
+  const YAML::Node root = load_yaml_map(read_case_text(path), path, "case", {});
+  return read_yaml(path, [&] {
+    CaseConfig c;
+    c.file = path;
+    YamlFields f(root, "", path);
+    read_dimensions_and_dp(c, f);
+    read_domain(c, f);
+    read_physics(c, f.has("physics") ? f.child("physics") : YAML::Node(YAML::NodeType::Map));
+    return c;
+  });
 }
 
 } // namespace froude

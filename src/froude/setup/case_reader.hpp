@@ -14,6 +14,14 @@ namespace froude {
 // `overrides` are "dotted.key=value" strings (the CLI's --set), applied before validation; the
 // value is read as YAML, so lists like [0, 0, -9.81] work.
 CaseConfig read_case(const std::string& path, const std::vector<std::string>& overrides = {});
+// The physics keys of a case (the map under `physics`; null: none) read as a case of `dim`
+// dimensions and spacing dp would read them, everything else at its default: what a tow file's
+// physics means before the tow writes its cases. Throws InputError naming `file` and the key.
+CaseConfig read_case_physics(const YAML::Node& physics, const std::string& file, int dim, double dp);
+// The frame of a case file: its dimensions, dp, domain (periodic axes, mirror faces) and physics,
+// read and checked as read_case does; the other keys are neither read nor checked (what the tow's
+// analysis reads back from a run's generated case, without loading its meshes).
+CaseConfig read_case_frame(const std::string& path);
 // The file's text; throws InputError if it cannot be read.
 std::string read_case_text(const std::string& path);
 // Applies one "dotted.key=value" assignment to a YAML tree (used for tow files too); throws

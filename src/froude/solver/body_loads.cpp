@@ -7,6 +7,7 @@
 #include <limits>
 #include <vector>
 
+#include "froude/neighbours/near_point.hpp"
 #include "froude/sph/mdbc_terms.hpp"
 #include "froude/sph/pair_terms.hpp"
 
@@ -17,21 +18,12 @@ namespace {
 // (x, y, z); d = point - particle, periodic and mirror images included (CellImage).
 template <class Visit>
 void for_fluid_near(const Simulation& sim, double x, double y, double z, double radius, Visit&& visit) {
-  const CellGrid& g = sim.grid();
   const ParticleStore& s = sim.particles();
-  const double r2max = radius * radius;
-  const int ix = g.coord(0, x), iy = g.dim == 3 ? g.coord(1, y) : 0, iz = g.coord(2, z);
-  for_each_neighbour_row(g, ix, iy, iz, sim.fluid_cells().begin.data(), s.fluid_begin(),
-                         [&](std::size_t first, std::size_t last, const CellImage& im) {
-                           for (std::size_t k = first; k < last; ++k) {
-                             if (im.is_itself(s.x[k], s.y[k], s.z[k])) continue;
-                             const double dx = x - im.position(0, s.x[k]);
-                             const double dy = g.dim == 3 ? y - im.position(1, s.y[k]) : 0.0;
-                             const double dz = z - im.position(2, s.z[k]);
-                             const double r2 = dx * dx + dy * dy + dz * dz;
-                             if (r2 <= r2max) visit(k, dx, dy, dz, r2, im);
-                           }
-                         });
+  const double p[3] = {x, y, z};
+  for_each_near_point(sim.grid(), sim.fluid_cells().begin.data(), s.fluid_begin(), s.x.data(), s.y.data(), s.z.data(),
+                      p, radius, [&](std::size_t k, const double* d, double r2, const CellImage& im) {
+    visit(k, d[0], d[1], d[2], r2, im);
+  });
 }
 
 template <class Kernel>
@@ -147,8 +139,7 @@ BodyLoads body_loads(const Simulation& sim, std::size_t body, const PointFilter&
   BodyLoads L;
   if (!sim.bodies() || body >= sim.bodies()->size()) return L;
   const PhysicsParams& prm = sim.params();
-  if (prm.kernel == sph::KernelType::wendland) body_loads_with(sim, body, sph::WendlandKernel::make(prm.dim, prm.h), owns, L);
-  else body_loads_with(sim, body, sph::CubicSplineKernel::make(prm.dim, prm.h), owns, L);
+  sph::with_kernel(prm.kernel, prm.dim, prm.h, [&](const auto& kern) { body_loads_with(sim, body, kern, owns, L); });
   // A body cut by mirror planes: the whole body's loads (its samples and particles are one side's).
   const std::vector<int>& axes = sim.bodies()->spec().bodies[body].mirror_axes;
   complete_by_symmetry(L.pressure, nullptr, axes);

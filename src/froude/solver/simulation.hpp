@@ -12,6 +12,7 @@
 #include "froude/boundaries/mdbc.hpp"
 #include "froude/boundaries/open_boundary.hpp"
 #include "froude/neighbours/cell_grid.hpp"
+#include "froude/neighbours/domain.hpp"
 #include "froude/particles/particle_store.hpp"
 #include "froude/solver/floating_bodies.hpp"
 #include "froude/solver/subdomain_link.hpp"
@@ -19,23 +20,6 @@
 
 namespace froude {
 namespace device { class Engine; }
-
-// The region the particles live in. Fluid leaving it along a plain axis is excluded; along a
-// periodic axis it re-enters on the other side (the period is hi - lo); at a mirror face (a
-// symmetry plane) it is reflected back, and every particle near the face interacts with the
-// mirror images of its neighbours.
-struct Domain {
-  double lo[3] = {0, 0, 0};
-  double hi[3] = {1, 1, 1};
-  bool periodic[3] = {false, false, false};
-  bool mirror_lo[3] = {false, false, false}; // the face at lo is a mirror plane (xmin, ymin, zmin)
-  bool mirror_hi[3] = {false, false, false}; // the face at hi is (xmax, ymax, zmax)
-  bool any_mirror() const {
-    for (int a = 0; a < 3; ++a)
-      if (mirror_lo[a] || mirror_hi[a]) return true;
-    return false;
-  }
-};
 
 // Wall-clock seconds spent in each phase of the step loop.
 struct PhaseTimes {

@@ -74,4 +74,12 @@ struct CubicSplineKernel {
   }
 };
 
+// Calls f with the kernel of the given type made for (dim, h): the one place a host loop picks
+// its kernel, so that each loop is compiled for the kernel it runs (no switch per pair).
+template <class F>
+decltype(auto) with_kernel(KernelType type, int dim, double h, F&& f) {
+  if (type == KernelType::wendland) return f(WendlandKernel::make(dim, h));
+  return f(CubicSplineKernel::make(dim, h));
+}
+
 } // namespace froude::sph

@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <utility>
 
 #include "froude/io/atomic_file.hpp"
 #include "froude/io/input_error.hpp"
+#include "froude/setup/case_reader.hpp"
 
 namespace froude {
 namespace {
@@ -39,7 +41,7 @@ double rounded(double target, double unit) { return std::max(unit, std::round(ta
 std::string pt(const double* p) { return fmt::format("[{:.10g}, {:.10g}, {:.10g}]", p[0], p[1], p[2]); }
 
 // The physics section: the tow tank's defaults, then the tow file's overrides over them.
-std::string physics_text(const TowConfig& c, double speed) {
+YAML::Node physics_node(const TowConfig& c, double speed) {
   YAML::Node p(YAML::NodeType::Map);
   p["kernel"] = "wendland";
   p["h_over_dp"] = 2.0;
@@ -72,36 +74,30 @@ std::string physics_text(const TowConfig& c, double speed) {
     if (!given["mdbc_pressure_floor"]) p["mdbc_pressure_floor"] = 0.0;
     if (!given["mdbc_dry_velocity"]) p["mdbc_dry_velocity"] = "fluid";
   }
+  return p;
+}
+
+std::string physics_text(const TowConfig& c, double speed) {
   YAML::Emitter e;
   e.SetDoublePrecision(10);
-  e << YAML::Flow << p;
+  e << YAML::Flow << physics_node(c, speed);
   return e.c_str();
 }
 
 } // namespace
 
-double tow_physics_number(const TowConfig& c, const std::string& key, double fallback) {
-  if (!c.physics || !c.physics.IsMap() || !c.physics[key]) return fallback;
-  try {
-    return c.physics[key].as<double>();
-  } catch (const YAML::Exception&) {
-    throw InputError(fmt::format("{}: key 'physics.{}': expected a number", c.file, key));
-  }
-}
+CaseConfig tow_case_physics(const TowConfig& c) { return read_case_physics(physics_node(c, 0), c.file, 3, 1.0); }
 
 double gravity_of(const TowConfig& c) {
-  if (!c.physics || !c.physics.IsMap() || !c.physics["gravity"]) return 9.81;
-  try {
-    const auto g = c.physics["gravity"].as<std::vector<double>>();
-    if (g.size() == 3 && g[2] < 0 && g[0] == 0 && g[1] == 0) return -g[2];
-  } catch (const YAML::Exception&) {
-  }
+  const CaseConfig p = tow_case_physics(c);
+  if (p.gravity[2] < 0 && p.gravity[0] == 0 && p.gravity[1] == 0) return -p.gravity[2];
   throw InputError(fmt::format("{}: key 'physics.gravity': a towing tank needs vertical gravity [0, 0, -g]", c.file));
 }
 
-double tow_h_over_dp(const TowConfig& c) {
-  const double coefh = tow_physics_number(c, "coefh", 0);
-  return coefh > 0 ? coefh * std::sqrt(3.0) : tow_physics_number(c, "h_over_dp", 2.0);
+double tow_h_over_dp(const TowConfig& c) { return tow_case_physics(c).smoothing_length(); }
+
+CaseConfig run_case_frame(const std::string& run_dir) {
+  return read_case_frame((std::filesystem::path(run_dir) / "case.yaml").string());
 }
 
 void HullPlacement::to_hull(const double w[3], double out[3], bool vector) const {
@@ -194,7 +190,7 @@ SavitskyPoint tow_savitsky(const TowConfig& c, const TowHullModel& hull, double 
   in.lcg = c.hull.cog[0];
   in.vcg = c.hull.cog[2];
   in.deadrise_deg = hull.deadrise / kDeg;
-  in.rho = tow_physics_number(c, "rho0", 1000);
+  in.rho = tow_case_physics(c).rho0;
   in.nu = c.nu;
   in.g = gravity_of(c);
   in.spray = true;

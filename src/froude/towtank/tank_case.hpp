@@ -9,8 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "froude/towtank/tow_config.hpp"
+#include "froude/setup/case_config.hpp"
 #include "froude/sph/physics_params.hpp"
+#include "froude/towtank/tow_config.hpp"
 #include "froude/towtank/savitsky.hpp"
 #include "froude/towtank/tow_hull.hpp"
 
@@ -57,7 +58,15 @@ TankLayout layout_tank(const TowConfig& c, const TowHullModel& hull);
 
 // The speeds of the sweep (m/s): as given, or from the Froude numbers with the static L_WL.
 std::vector<double> sweep_speeds(const TowConfig& c, const TowHullModel& hull);
+// The tow's physics (its defaults, then the tow file's `physics` over them) read as a case reads
+// its physics: the one source of the tow's rho0, g and h before its cases are written. InputError
+// naming the tow file and the key where a key is wrong.
+CaseConfig tow_case_physics(const TowConfig& c);
+// g (m/s^2) of the tow's physics; InputError unless gravity is vertical [0, 0, -g].
 double gravity_of(const TowConfig& c);
+// The frame of a run folder's generated case (its case.yaml: dimensions, dp, domain with its
+// mirror faces, physics): what the analysis of that run takes its physics and mirror planes from.
+CaseConfig run_case_frame(const std::string& run_dir);
 
 // Every run of the sweep: the hydrostatic test per dp first, then speed x dp (coarse first).
 std::vector<TowRun> sweep_runs(const TowConfig& c, const TowHullModel& hull);
@@ -85,7 +94,7 @@ struct HullPlacement {
   void to_hull(const double w[3], double out[3], bool vector = false) const;
 };
 
-// The smoothing length over dp of the tow's runs (h = coefh sqrt(3) dp, or h_over_dp dp).
+// The smoothing length over dp of the tow's runs (CaseConfig::smoothing_length at dp 1).
 double tow_h_over_dp(const TowConfig& c);
 // The hydrostatic test: the static float. A resistance run: the tow's start attitude.
 HullPlacement place_hull(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank, const TowRun& run);

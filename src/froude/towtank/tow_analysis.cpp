@@ -111,7 +111,7 @@ ResistanceResult analyse_resistance(const TowConfig& c, const TowHullModel& hull
                                     const std::string& dir, const HydrostaticResult* still) {
   ResistanceResult r;
   r.run = run;
-  const double g = gravity_of(c), rho = tow_physics_number(c, "rho0", 1000);
+  const double g = gravity_of(c), rho = tow_case_physics(c).rho0;
   r.froude_number = run.speed / std::sqrt(g * hull.lwl);
   const std::string summary = io::read_file_or_empty((fs::path(dir) / "summary.json").string());
   r.status = summary_text(summary, "status");

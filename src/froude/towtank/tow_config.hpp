@@ -132,8 +132,6 @@ bool tow_uses_mdbc(const TowConfig& c);
 
 // Reads and validates a tow file; overrides are "dotted.key=value" (--set). Throws InputError
 // naming the file and key.
-// A number among the tow file's physics overrides (fallback when absent); InputError if not a number.
-double tow_physics_number(const TowConfig& c, const std::string& key, double fallback);
 
 TowConfig read_tow(const std::string& path, const std::vector<std::string>& overrides = {});
 TowConfig parse_tow(const std::string& text, const std::string& file, const std::vector<std::string>& overrides = {});

@@ -10,6 +10,7 @@
 #include "froude/geometry/mesh_transform.hpp"
 #include "froude/geometry/mesh_validation.hpp"
 #include "froude/io/input_error.hpp"
+#include "froude/towtank/tank_case.hpp"
 
 namespace froude {
 namespace {
@@ -131,7 +132,7 @@ TowHullModel make_tow_hull(const TowConfig& c) {
   r.gyration = h.gyration ? *h.gyration : std::array<double, 3>{0.35 * r.max_beam, 0.25 * r.loa, 0.25 * r.loa};
   HydrostaticsInput in;
   in.mass = h.mass;
-  in.rho = tow_physics_number(c, "rho0", 1000);
+  in.rho = tow_case_physics(c).rho0;
   for (int a = 0; a < 3; ++a) in.cog[a] = h.cog[std::size_t(a)];
   r.hydro = solve_hydrostatics(r.mesh, in, fmt::format("{}: hull", c.file));
   waterline(r.mesh, r.hydro, r.lwl, r.bwl);

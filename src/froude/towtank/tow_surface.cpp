@@ -13,6 +13,8 @@
 #include "froude/io/atomic_file.hpp"
 #include "froude/io/vtp_reader.hpp"
 #include "froude/neighbours/cell_grid.hpp"
+#include "froude/neighbours/near_point.hpp"
+#include "froude/setup/case_builder.hpp"
 #include "froude/solver/body_loads.hpp"
 #include "froude/sph/kernels.hpp"
 #include "froude/sph/mdbc_terms.hpp"
@@ -119,7 +121,22 @@ struct FluidCloud {
   CellRanges cells;
 };
 
-FluidCloud load_fluid(const std::string& file, double cell) {
+// Whether a snapshot already holds the mirror images (output.mirror): some particle lies beyond
+// a mirror plane of the run's domain.
+bool holds_images(const Domain& d, const std::vector<double>& pos, const std::vector<std::size_t>& keep) {
+  for (std::size_t i : keep)
+    for (int a = 0; a < 3; ++a) {
+      const double x = pos[3 * i + std::size_t(a)];
+      if ((d.mirror_lo[a] && x < d.lo[a] - CellImage::kOnPlane) || (d.mirror_hi[a] && x > d.hi[a] + CellImage::kOnPlane))
+        return true;
+    }
+  return false;
+}
+
+// The fluid of a snapshot, sorted into cells of at least `cell`: the whole problem, so a snapshot
+// of a half tank written without its mirror images (tank.mirror_output: false) gets them here,
+// as the run writes them, and the analysis reads the same either way.
+FluidCloud load_fluid(const std::string& file, double cell, const Domain& domain) {
   const io::VtpData d = io::read_vtp(file);
   const auto& pos = d.at("position", file).values;
   const auto& type = d.at("type", file).values;
@@ -130,28 +147,37 @@ FluidCloud load_fluid(const std::string& file, double cell) {
   const auto fs_it = d.arrays.find("free_surface");
   FluidCloud f;
   std::vector<std::size_t> keep;
-  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-  for (std::size_t i = 0; i < d.points; ++i) {
-    if (type[i] != 0) continue; // fluid only (walls, hull and buffers are not water)
-    keep.push_back(i);
-    for (int a = 0; a < 3; ++a) { lo[a] = std::min(lo[a], pos[3 * i + std::size_t(a)]); hi[a] = std::max(hi[a], pos[3 * i + std::size_t(a)]); }
-  }
+  for (std::size_t i = 0; i < d.points; ++i)
+    if (type[i] == 0) keep.push_back(i); // fluid only (walls, hull and buffers are not water)
   if (keep.empty()) return f;
+  // Each kept particle and its images: (source index, image number).
+  std::vector<std::pair<std::size_t, std::size_t>> parts;
+  const std::size_t copies = holds_images(domain, pos, keep) ? 1 : std::size_t(1) << domain.mirror_count();
+  std::vector<double> x, y, z;
+  std::vector<float> v;
+  std::vector<std::uint32_t> id;
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (std::size_t m = 0; m < copies; ++m)
+    for (std::size_t i : keep) {
+      double q[3] = {pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]};
+      float u[3] = {float(vel[3 * i]), float(vel[3 * i + 1]), float(vel[3 * i + 2])};
+      if (m != 0 && !domain.mirror_image(m, q, u, 0.5 * CellImage::kOnPlane)) continue;
+      parts.emplace_back(i, m);
+      x.push_back(q[0]); y.push_back(q[1]); z.push_back(q[2]);
+      v.insert(v.end(), u, u + 3);
+      id.push_back(std::uint32_t(ids[i]));
+      for (int a = 0; a < 3; ++a) { lo[a] = std::min(lo[a], q[a]); hi[a] = std::max(hi[a], q[a]); }
+    }
   for (int a = 0; a < 3; ++a) { lo[a] -= cell; hi[a] += cell; }
   f.grid = CellGrid::make(3, lo, hi, cell);
-  std::vector<double> x, y, z;
-  std::vector<std::uint32_t> id;
-  for (std::size_t i : keep) {
-    x.push_back(pos[3 * i]); y.push_back(pos[3 * i + 1]); z.push_back(pos[3 * i + 2]);
-    id.push_back(std::uint32_t(ids[i]));
-  }
-  // Cells in id order: the same sums whether the snapshot is one file or a partitioned run's pieces.
+  // Cells in id order (an image after its particle): the same sums whether the snapshot is one
+  // file or a partitioned run's pieces.
   CellSorter sorter;
-  sorter.sort(f.grid, x.data(), y.data(), z.data(), keep.size(), nullptr, f.cells, id.data());
+  sorter.sort(f.grid, x.data(), y.data(), z.data(), x.size(), nullptr, f.cells, id.data());
   for (std::uint32_t k : sorter.permutation()) {
-    const std::size_t i = keep[k];
+    const std::size_t i = parts[k].first;
     f.x.push_back(x[k]); f.y.push_back(y[k]); f.z.push_back(z[k]);
-    f.vx.push_back(float(vel[3 * i])); f.vy.push_back(float(vel[3 * i + 1])); f.vz.push_back(float(vel[3 * i + 2]));
+    f.vx.push_back(v[3 * k]); f.vy.push_back(v[3 * k + 1]); f.vz.push_back(v[3 * k + 2]);
     f.p.push_back(float(pr[i])); f.rho.push_back(float(rho[i]));
     f.surface.push_back(fs_it != d.arrays.end() ? std::uint8_t(fs_it->second.values[i]) : 0);
   }
@@ -161,16 +187,8 @@ FluidCloud load_fluid(const std::string& file, double cell) {
 template <class F>
 void for_fluid_near(const FluidCloud& f, const double p[3], double radius, F&& visit) {
   if (f.x.empty()) return;
-  const CellGrid& g = f.grid;
-  const double r2max = radius * radius;
-  for_each_neighbour_row(g, g.coord(0, p[0]), g.coord(1, p[1]), g.coord(2, p[2]), f.cells.begin.data(), 0,
-                         [&](std::size_t b0, std::size_t b1, const CellImage&) {
-                           for (std::size_t j = b0; j < b1; ++j) {
-                             const double dx = p[0] - f.x[j], dy = p[1] - f.y[j], dz = p[2] - f.z[j];
-                             const double r2 = dx * dx + dy * dy + dz * dz;
-                             if (r2 <= r2max) visit(j, std::sqrt(r2));
-                           }
-                         });
+  for_each_near_point(f.grid, f.cells.begin.data(), 0, f.x.data(), f.y.data(), f.z.data(), p, radius,
+                      [&](std::size_t j, const double*, double r2, const CellImage&) { visit(j, std::sqrt(r2)); });
 }
 
 std::string csv_number(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string("nan"); }
@@ -246,8 +264,11 @@ WettedLengths wetted_lengths(const PlaningBottom& b, const BottomState& s) {
 SurfaceResult analyse_surface(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank, const TowRun& run,
                               const std::string& dir, double trim_deg) {
   SurfaceResult r;
-  const double dp = run.dp, h = tow_h_over_dp(c) * dp, support = 2 * h;
-  const double rho0 = tow_physics_number(c, "rho0", 1000), m = rho0 * dp * dp * dp;
+  // The run's own physics and mirror planes (its generated case): kernel, h, particle mass, rho0, g.
+  const CaseConfig frame = run_case_frame(dir);
+  const PhysicsParams prm = derive_physics(frame, tank.depth);
+  const Domain domain = frame.domain.value_or(Domain{});
+  const double dp = run.dp, support = prm.support(), rho0 = prm.eos.rho0, m = prm.mass_fluid;
   const double half_beam = 0.5 * hull.savitsky_beam;
   // Savitsky's relations at the measured trim (Savitsky 1964, eqs. 3 and 6 there).
   const double tau = trim_deg * kDeg, beta = hull.deadrise;
@@ -267,40 +288,41 @@ SurfaceResult analyse_surface(const TowConfig& c, const TowHullModel& hull, cons
   const HullPlacement pl = place_hull(c, hull, tank, run);
   const std::string bf = (fs::path(dir) / "bodies/hull.csv").string();
   const CsvTable poses = read_csv_table(bf);
-  const sph::WendlandKernel kern = sph::WendlandKernel::make(3, float(h));
   const double calm = tank.depth;
   std::vector<double> wet_sum(ns, 0), p_sum(ns, 0), pd_sum(ns, 0);
-  const double g = gravity_of(c);
-  const float gvec[3] = {0.f, 0.f, -float(g)};
+  const double g = -prm.gravity[2];
+  const float gvec[3] = {prm.gravity[0], prm.gravity[1], prm.gravity[2]};
   std::vector<double> t_series, keel_s, chine_s, lambda_s, angle_s, whisker_s, mass_s, flux_s;
   std::map<long, double> edge;
   std::string spray_rows;
   for (std::size_t k = 0; k < snaps.size(); ++k) {
     const auto& [t, file] = snaps[k];
-    const FluidCloud f = load_fluid((fs::path(dir) / "snapshots" / file).string(), 1.04 * support);
+    const FluidCloud f = load_fluid((fs::path(dir) / "snapshots" / file).string(), prm.min_cell_side(), domain);
     const Pose pose = pose_at(poses, bf, t);
     // Hull samples to the world at this pose: w = X + R (place(p) - cog0).
     BottomState st{std::vector<double>(ns, 0), std::vector<double>(ns, 0)};
     std::vector<double> total(ns, 0);
+    sph::with_kernel(prm.kernel, 3, prm.h, [&](const auto& kern) {
 #pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < ns; ++i) {
-      double q[3], w[3];
-      pl.to_world(bottom.samples[i].p.data(), q);
-      for (int a = 0; a < 3; ++a) q[a] -= pl.cog[a];
-      for (int a = 0; a < 3; ++a) w[a] = pose.x[a] + pose.R[a][0] * q[0] + pose.R[a][1] * q[1] + pose.R[a][2] * q[2];
-      // The footprint's criterion and surface pressure, as the run's loads read them (body_loads.hpp).
-      FootprintSum sum;
-      for_fluid_near(f, w, support, [&](std::size_t j, double dist) {
-        const float d[3] = {float(w[0] - f.x[j]), float(w[1] - f.y[j]), float(w[2] - f.z[j])};
-        sum.add(double(kern.w(float(dist))) * m / double(f.rho[j]), sph::carried_pressure(f.p[j], f.rho[j], gvec, d));
-      });
-      const bool wet = sum.wet();
-      st.wet[i] = wet ? 1 : 0;
-      total[i] = wet ? sum.pressure() : 0;
-      // The hydrodynamic part (the hydrostatic head of the sample's depth below the calm water
-      // removed): the stagnation line is its ridge, also where the hull's depth dominates the total.
-      st.pressure[i] = wet ? total[i] - rho0 * g * (calm - w[2]) : 0;
-    }
+      for (std::size_t i = 0; i < ns; ++i) {
+        double q[3], w[3];
+        pl.to_world(bottom.samples[i].p.data(), q);
+        for (int a = 0; a < 3; ++a) q[a] -= pl.cog[a];
+        for (int a = 0; a < 3; ++a) w[a] = pose.x[a] + pose.R[a][0] * q[0] + pose.R[a][1] * q[1] + pose.R[a][2] * q[2];
+        // The footprint's criterion and surface pressure, as the run's loads read them (body_loads.hpp).
+        FootprintSum sum;
+        for_fluid_near(f, w, support, [&](std::size_t j, double dist) {
+          const float d[3] = {float(w[0] - f.x[j]), float(w[1] - f.y[j]), float(w[2] - f.z[j])};
+          sum.add(double(kern.w(float(dist))) * m / double(f.rho[j]), sph::carried_pressure(f.p[j], f.rho[j], gvec, d));
+        });
+        const bool wet = sum.wet();
+        st.wet[i] = wet ? 1 : 0;
+        total[i] = wet ? sum.pressure() : 0;
+        // The hydrodynamic part (the hydrostatic head of the sample's depth below the calm water
+        // removed): the stagnation line is its ridge, also where the hull's depth dominates the total.
+        st.pressure[i] = wet ? total[i] - rho0 * g * (calm - w[2]) : 0;
+      }
+    });
     for (std::size_t i = 0; i < ns; ++i) {
       wet_sum[i] += st.wet[i];
       p_sum[i] += total[i];

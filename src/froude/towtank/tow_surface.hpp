@@ -1,5 +1,5 @@
 #pragma once
-// The hull's wetted surface and the spray of a tow run (issue 15, docs/towing-tank.md), from the
+// The hull's wetted surface and the spray of a tow run (docs/towing-tank.md), from the
 // run's particle snapshots in the averaging window: the hull's surface samples (dp/2 apart) placed
 // at the body's pose of each snapshot, each wetted and given its pressure by the footprint's
 // criterion (solver/body_loads.hpp: where the fluid carries pressure onto it); on the bottom, the keel and chine wetted

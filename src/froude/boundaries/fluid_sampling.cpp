@@ -1,0 +1,66 @@
+#include "froude/boundaries/fluid_sampling.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "froude/neighbours/near_point.hpp"
+#include "froude/sph/kernels.hpp"
+
+namespace froude {
+namespace {
+
+// Calls f(b, r, image) for every fluid particle b (or its periodic or mirror image) within the
+// kernel support of point p.
+template <class F>
+void for_fluid_near(const FluidField& field, const double p[3], F&& f) {
+  const ParticleStore& s = field.particles;
+  for_each_near_point(field.grid, field.cells.begin.data(), s.boundary_count(), s.x.data(), s.y.data(), s.z.data(), p,
+                      field.params.support(), [&](std::size_t b, const double*, double r2, const CellImage& im) {
+    if (s.kind[b] == std::uint8_t(ParticleKind::fluid)) f(b, std::sqrt(r2), im); // not open-boundary buffers
+  });
+}
+
+} // namespace
+
+PointSample sample_point(const FluidField& field, const double p[3]) {
+  PointSample out;
+  const PhysicsParams& prm = field.params;
+  const ParticleStore& s = field.particles;
+  double wp = 0, wv[3] = {0, 0, 0};
+  sph::with_kernel(prm.kernel, prm.dim, prm.h, [&](const auto& kern) {
+    for_fluid_near(field, p, [&](std::size_t b, double r, const CellImage& im) {
+      const double wvol = double(kern.w(float(r))) * prm.mass_fluid / s.rho[b];
+      out.fraction += wvol;
+      wp += wvol * prm.eos.pressure(s.rho[b]);
+      wv[0] += wvol * im.sign[0] * s.vx[b]; wv[1] += wvol * im.sign[1] * s.vy[b]; wv[2] += wvol * im.sign[2] * s.vz[b];
+    });
+  });
+  // Below a fluid fraction of 0.1 the point is dry: pressure 0 rather than a lone particle's value.
+  if (out.fraction >= 0.1) {
+    out.pressure = wp / out.fraction;
+    for (int a = 0; a < 3; ++a) out.velocity[a] = wv[a] / out.fraction;
+  }
+  return out;
+}
+
+double water_level(const FluidField& field, double x, double y, double z_min, double z_max, double spacing) {
+  const int n = std::max(1, int(std::ceil((z_max - z_min) / spacing)));
+  bool wet_seen = false;
+  double prev_f = 0, prev_z = z_min;
+  for (int i = 0; i <= n; ++i) {
+    const double z = std::min(z_min + i * spacing, z_max);
+    const double p[3] = {x, y, z};
+    const double f = sample_point(field, p).fraction;
+    if (f >= 0.5) {
+      wet_seen = true;
+    } else if (wet_seen) {
+      // Linear interpolation of the 0.5 crossing between the last wet and this dry sample.
+      return prev_z + (prev_f - 0.5) / (prev_f - f) * (z - prev_z);
+    }
+    prev_f = f;
+    prev_z = z;
+  }
+  return wet_seen ? z_max : z_min;
+}
+
+} // namespace froude
