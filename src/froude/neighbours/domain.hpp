@@ -4,7 +4,26 @@
 #include <cmath>
 #include <cstddef>
 
+#include "froude/sph/host_device.hpp"
+
 namespace froude {
+
+// Along a periodic axis [lo, hi): the shift that brings a particle back in. A particle moves far
+// less than a period per step, so one shift is enough.
+FROUDE_HD double periodic_shift(double x, double lo, double hi) {
+  const double len = hi - lo;
+  return x < lo ? len : (x >= hi ? -len : 0.0);
+}
+
+// At a mirror face (lo where mirror_lo, hi where mirror_hi): a fluid particle that crossed it comes
+// back as its own image. True where it did; x is then reflected and the caller reverses the normal
+// velocity (Verlet's previous one too), so no particle is lost.
+FROUDE_HD bool reflect_at_mirror(double& x, double lo, double hi, bool mirror_lo, bool mirror_hi) {
+  const bool below = mirror_lo && x < lo, above = mirror_hi && x > hi;
+  if (!below && !above) return false;
+  x = below ? 2 * lo - x : 2 * hi - x;
+  return true;
+}
 
 // Fluid leaving it along a plain axis is excluded; along a periodic axis it re-enters on the other
 // side (the period is hi - lo); at a mirror face (a symmetry plane) it is reflected back, and every

@@ -38,16 +38,15 @@ public:
 
 private:
   struct Record {
-    ParticleRecord p;
     std::uint32_t id = 0;
-    std::uint8_t kind = 0;
-    bool ghost = false;
-    float hist[4] = {0, 0, 0, 0};
-    std::uint16_t body = 0;
-    double body_l[3] = {0, 0, 0};
+    std::uint32_t fields = 0; // which of the store's fields the record holds
+    bool ghost = false, history = false;
+    std::size_t at = 0;       // where its fields begin in data_
   };
+  void add(ParticleSet& out, const Record& r, bool wall) const;
   bool surfaces_, history_, bodies_;
   std::vector<Record> walls_, fluid_;
+  Bytes data_;
 };
 
 } // namespace froude::parallel

@@ -1,5 +1,7 @@
 #include "froude/particles/particle_store.hpp"
 
+#include <fmt/format.h>
+
 #include <stdexcept>
 
 namespace froude {
@@ -40,44 +42,36 @@ ParticleView ParticleStore::view() {
 
 void ParticleStore::permute(std::size_t begin, std::span<const std::uint32_t> perm,
                             std::vector<double>& scratch) {
-  gather_range(x, begin, perm, scratch); gather_range(y, begin, perm, scratch);
-  gather_range(z, begin, perm, scratch); gather_range(vx, begin, perm, scratch);
-  gather_range(vy, begin, perm, scratch); gather_range(vz, begin, perm, scratch);
-  gather_range(rho, begin, perm, scratch); gather_range(id, begin, perm, scratch);
-  gather_range(kind, begin, perm, scratch);
-  if (!ghost.empty()) gather_range(ghost, begin, perm, scratch);
-  if (!wall_nx.empty() && begin + perm.size() <= n_boundary_)
-    for (auto* v : {&wall_nx, &wall_ny, &wall_nz, &wall_dist}) gather_range(*v, begin, perm, scratch);
-  if (!body.empty() && begin + perm.size() <= n_boundary_) {
-    gather_range(body, begin, perm, scratch);
-    for (auto* v : {&body_lx, &body_ly, &body_lz}) gather_range(*v, begin, perm, scratch);
-  }
+  const bool in_walls = begin + perm.size() <= n_boundary_;
+  for_each_field(*this, [&](const FieldInfo& f, auto& v) {
+    if (!v.empty() && (in_walls || !walls_only(f.set))) gather_range(v, begin, perm, scratch);
+  });
 }
 
 void ParticleStore::truncate_fluid(std::size_t count) {
   const std::size_t w = size() - count;
-  for (auto* v : {&x, &y, &z}) v->resize(w);
-  for (auto* v : {&vx, &vy, &vz, &rho}) v->resize(w);
-  id.resize(w);
-  kind.resize(w);
-  if (!ghost.empty()) ghost.resize(w);
+  for_each_field(*this, [&](const FieldInfo& f, auto& v) {
+    if (!walls_only(f.set) && !v.empty()) v.resize(w);
+  });
 }
 
 std::size_t ParticleStore::bytes_per_particle() const {
-  return 3 * sizeof(double) + 4 * sizeof(float) + sizeof(std::uint32_t) + sizeof(std::uint8_t) +
-         (ghost.empty() ? 0 : sizeof(std::uint8_t));
+  std::size_t bytes = 0;
+  for_each_field(*this, [&](const FieldInfo& f, const auto& v) {
+    if (f.set == FieldSet::core || (f.set == FieldSet::ghost_marks && !v.empty())) bytes += sizeof(v[0]);
+  });
+  return bytes;
 }
 
 void ParticleStore::set_boundary_count(std::size_t nb) {
   const std::size_t n = x.size();
-  for (std::size_t len : {y.size(), z.size(), vx.size(), vy.size(), vz.size(), rho.size(), id.size(), kind.size()})
-    if (len != n) throw std::invalid_argument("particle arrays differ in length");
-  if (!ghost.empty() && ghost.size() != n) throw std::invalid_argument("particle arrays differ in length");
   if (nb > n) throw std::invalid_argument("boundary count exceeds the particle count");
-  for (std::size_t len : {wall_nx.size(), wall_ny.size(), wall_nz.size(), wall_dist.size()})
-    if (len != 0 && len != nb) throw std::invalid_argument("wall surface arrays differ from the boundary count");
-  for (std::size_t len : {body.size(), body_lx.size(), body_ly.size(), body_lz.size()})
-    if (len != 0 && len != nb) throw std::invalid_argument("body arrays differ from the boundary count");
+  for_each_field(*this, [&](const FieldInfo& f, const auto& v) {
+    const std::size_t expected = walls_only(f.set) ? nb : n;
+    if (v.size() != expected && (f.set == FieldSet::core || !v.empty()))
+      throw std::invalid_argument(fmt::format("particle array '{}' holds {} values where {} were expected", f.name,
+                                              v.size(), expected));
+  });
   n_boundary_ = nb;
 }
 

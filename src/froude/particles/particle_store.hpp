@@ -91,6 +91,54 @@ private:
   std::size_t n_boundary_ = 0;
 };
 
+// Which particles a field of the store covers, and when it is present.
+enum class FieldSet : std::uint8_t {
+  core,          // every particle, always
+  ghost_marks,   // every particle, in one sub-domain of a partitioned run only
+  wall_surfaces, // the walls only, where the case keeps their surfaces (no-slip, mDBC)
+  wall_bodies,   // the walls only, where the case has floating bodies
+};
+inline bool walls_only(FieldSet s) { return s == FieldSet::wall_surfaces || s == FieldSet::wall_bodies; }
+
+struct FieldInfo {
+  const char* name; // as checkpoints store it (under "particles/")
+  FieldSet set;
+  bool saved;       // checkpoints keep it (ghost marks belong to a partition, not to the run)
+};
+
+// The one list of the store's per-particle arrays, in checkpoint order: f(const FieldInfo&,
+// std::vector<T>&...) for each, with that array of every store given (one store, or two to copy
+// between). The store's own loops, checkpoints, the records sent between ranks and a continued
+// run all walk it, so a new array is added here (and to ParticleRecord where the builder sets it)
+// rather than in each of them. Each store is a ParticleStore, const or not.
+template <class F, class... Store>
+void for_each_field_of(F&& f, Store&... s) {
+  using enum FieldSet;
+  f(FieldInfo{"x", core, true}, s.x...);
+  f(FieldInfo{"y", core, true}, s.y...);
+  f(FieldInfo{"z", core, true}, s.z...);
+  f(FieldInfo{"vx", core, true}, s.vx...);
+  f(FieldInfo{"vy", core, true}, s.vy...);
+  f(FieldInfo{"vz", core, true}, s.vz...);
+  f(FieldInfo{"rho", core, true}, s.rho...);
+  f(FieldInfo{"id", core, true}, s.id...);
+  f(FieldInfo{"kind", core, true}, s.kind...);
+  f(FieldInfo{"wall_nx", wall_surfaces, true}, s.wall_nx...);
+  f(FieldInfo{"wall_ny", wall_surfaces, true}, s.wall_ny...);
+  f(FieldInfo{"wall_nz", wall_surfaces, true}, s.wall_nz...);
+  f(FieldInfo{"wall_dist", wall_surfaces, true}, s.wall_dist...);
+  f(FieldInfo{"body", wall_bodies, true}, s.body...);
+  f(FieldInfo{"body_lx", wall_bodies, true}, s.body_lx...);
+  f(FieldInfo{"body_ly", wall_bodies, true}, s.body_ly...);
+  f(FieldInfo{"body_lz", wall_bodies, true}, s.body_lz...);
+  f(FieldInfo{"ghost", ghost_marks, false}, s.ghost...);
+}
+
+template <class Store, class F>
+void for_each_field(Store& s, F&& f) {
+  for_each_field_of(f, s);
+}
+
 template <class T>
 void gather_range(std::vector<T>& v, std::size_t begin, std::span<const std::uint32_t> perm,
                   std::vector<double>& scratch) {

@@ -48,23 +48,9 @@ void visit_state(Ar& ar, Store& s, Clock& c, History& h, Schedule& sc, Bodies& b
   ar.scalar("open_boundaries/particles_in", c.open_boundaries.particles_in);
   ar.scalar("open_boundaries/particles_out", c.open_boundaries.particles_out);
   ar.scalar("open_boundaries/removed", c.open_boundaries.removed);
-  ar.array("particles/x", s.x);
-  ar.array("particles/y", s.y);
-  ar.array("particles/z", s.z);
-  ar.array("particles/vx", s.vx);
-  ar.array("particles/vy", s.vy);
-  ar.array("particles/vz", s.vz);
-  ar.array("particles/rho", s.rho);
-  ar.array("particles/id", s.id);
-  ar.array("particles/kind", s.kind);
-  ar.array("particles/wall_nx", s.wall_nx);
-  ar.array("particles/wall_ny", s.wall_ny);
-  ar.array("particles/wall_nz", s.wall_nz);
-  ar.array("particles/wall_dist", s.wall_dist);
-  ar.array("particles/body", s.body);
-  ar.array("particles/body_lx", s.body_lx);
-  ar.array("particles/body_ly", s.body_ly);
-  ar.array("particles/body_lz", s.body_lz);
+  for_each_field(s, [&](const FieldInfo& f, auto& v) {
+    if (f.saved) ar.array(std::string("particles/") + f.name, v);
+  });
   ar.array("bodies/state", bodies);
   ar.array("verlet/vx", h.vx);
   ar.array("verlet/vy", h.vy);

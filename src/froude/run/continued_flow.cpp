@@ -77,22 +77,15 @@ private:
   std::vector<Item> items_;
 };
 
-// Appends particle i of `from` to `to`; wall arrays only for a wall (to's boundary range).
+// Appends particle i of `from` to `to` under id; the walls' arrays only for a wall (to's boundary
+// range), a body particle's body coordinates left to be set when its body is attached.
 void append(ParticleStore& to, const ParticleStore& from, std::size_t i, std::uint32_t id, bool wall) {
-  to.x.push_back(from.x[i]); to.y.push_back(from.y[i]); to.z.push_back(from.z[i]);
-  to.vx.push_back(from.vx[i]); to.vy.push_back(from.vy[i]); to.vz.push_back(from.vz[i]);
-  to.rho.push_back(from.rho[i]);
-  to.id.push_back(id);
-  to.kind.push_back(from.kind[i]);
-  if (!wall) return;
-  if (!from.wall_nx.empty()) {
-    to.wall_nx.push_back(from.wall_nx[i]); to.wall_ny.push_back(from.wall_ny[i]);
-    to.wall_nz.push_back(from.wall_nz[i]); to.wall_dist.push_back(from.wall_dist[i]);
-  }
-  if (from.has_bodies()) {
-    to.body.push_back(from.body[i]);
-    to.body_lx.push_back(0); to.body_ly.push_back(0); to.body_lz.push_back(0); // set when attached
-  }
+  for_each_field_of([&](const FieldInfo& f, auto& w, const auto& v) {
+    if (f.set != FieldSet::ghost_marks && !v.empty() && (wall || !walls_only(f.set))) w.push_back(v[i]);
+  }, to, from);
+  to.id.back() = id;
+  if (wall && from.has_bodies())
+    for (auto* v : {&to.body_lx, &to.body_ly, &to.body_lz}) v->back() = 0;
 }
 
 bool is_body(const ParticleStore& s, std::size_t i) { return s.has_bodies() && s.body[i] != 0; }

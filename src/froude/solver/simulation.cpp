@@ -9,22 +9,31 @@
 #include <stdexcept>
 
 #include "froude/backends/device/device_engine.hpp"
-#include "froude/sph/time_integration.hpp"
+#include "froude/sph/integrator_updates.hpp"
+#include "froude/sph/particle_guard.hpp"
 
 namespace froude {
 namespace {
+
+// An integrator's update over the walls, then over the fluid: one parallel loop each, so the
+// fluid's loop carries no wall branch.
+template <class Update>
+void update_particles(const Update& u, std::size_t n) {
+  const std::size_t nb = u.c.nb;
+  if (u.c.dbc_walls) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < nb; ++i) u.wall(i);
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = nb; i < n; ++i) u.fluid(i);
+}
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Why a fluid particle is flagged after a step (exclude_); any non-zero value takes it out of the
-// neighbour structure, and the two last ones stop the run when the guard says so.
-// handed_off: a ghost, or a particle now owned by another sub-domain (not counted as excluded).
-enum Flag : std::uint8_t {
-  keep = 0, outside_domain = 1, density_limits = 2, non_finite = 3, open_boundary = 4, handed_off = 5
-};
+using enum sph::GuardFlag;
 
 } // namespace
 
@@ -200,27 +209,15 @@ void Simulation::flag_excluded() {
   exclude_.assign(n - nb, keep);
   const std::uint8_t* zone_remove = zone_remove_.size() == n - nb ? zone_remove_.data() : nullptr;
   const ParticleView p = store_.view();
-  const bool three = prm_.dim == 3;
-  const Domain d = domain_;
-  const float rmin = prm_.rho_min, rmax = prm_.rho_max;
-  const bool stop_density = prm_.stop_on_density_limits;
+  const sph::ParticleGuard guard = sph::particle_guard(prm_, domain_.lo, domain_.hi, domain_.periodic);
   int bad = 0;
 #pragma omp parallel for schedule(static) reduction(| : bad)
   for (std::size_t i = nb; i < n; ++i) {
-    const bool finite = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.z[i]) &&
-                        std::isfinite(p.vx[i]) && std::isfinite(p.vy[i]) && std::isfinite(p.vz[i]) &&
-                        std::isfinite(p.rho[i]);
-    const bool inside = (d.periodic[0] || (p.x[i] >= d.lo[0] && p.x[i] <= d.hi[0])) &&
-                        (d.periodic[2] || (p.z[i] >= d.lo[2] && p.z[i] <= d.hi[2])) &&
-                        (!three || d.periodic[1] || (p.y[i] >= d.lo[1] && p.y[i] <= d.hi[1]));
-    const bool rho_ok = p.rho[i] >= rmin && p.rho[i] <= rmax;
-    const Flag f = zone_remove && zone_remove[i - nb] ? open_boundary
-                   : !finite                          ? non_finite
-                   : !rho_ok                          ? density_limits
-                   : !inside                          ? outside_domain
-                                                      : keep;
+    const bool finite = sph::all_finite(p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i], p.rho[i]);
+    const std::uint8_t f = zone_remove && zone_remove[i - nb] ? open_boundary
+                                                              : guard.flag(p.x[i], p.y[i], p.z[i], p.rho[i], finite);
     exclude_[i - nb] = f;
-    bad |= int((f == non_finite || (f == density_limits && stop_density)) && !store_.is_ghost(i));
+    bad |= int(guard.stops(f) && !store_.is_ghost(i));
   }
 #pragma omp parallel for schedule(static) reduction(| : bad)
   for (std::size_t i = 0; i < nb; ++i) bad |= int(!std::isfinite(p.rho[i]) && !store_.is_ghost(i));
@@ -232,16 +229,13 @@ void Simulation::wrap_periodic() {
   double* pos[3] = {store_.x.data(), store_.y.data(), store_.z.data()};
   for (int a = 0; a < 3; ++a) {
     if (!grid_.periodic[a]) continue;
-    const double lo = domain_.lo[a], hi = domain_.hi[a], len = hi - lo;
+    const double lo = domain_.lo[a], hi = domain_.hi[a];
     double* q = pos[a];
-    // A particle moves far less than a period per step: one shift brings it back.
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = nb; i < n; ++i) q[i] += q[i] < lo ? len : (q[i] >= hi ? -len : 0.0);
+    for (std::size_t i = nb; i < n; ++i) q[i] += periodic_shift(q[i], lo, hi);
   }
 }
 
-// A fluid particle that crossed a mirror plane is put back as its own image: position reflected,
-// normal velocity reversed (Verlet's previous velocity too), so none is lost.
 void Simulation::reflect_at_mirrors() {
   if (!domain_.any_mirror()) return;
   const std::size_t nb = store_.boundary_count(), n = store_.size();
@@ -258,9 +252,7 @@ void Simulation::reflect_at_mirrors() {
     float* v0 = history ? vel0[a] : nullptr;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = nb; i < n; ++i) {
-      const bool below = mlo && q[i] < lo, above = mhi && q[i] > hi;
-      if (!below && !above) continue;
-      q[i] = below ? 2 * lo - q[i] : 2 * hi - q[i];
+      if (!reflect_at_mirror(q[i], lo, hi, mlo, mhi)) continue;
       v[i] = -v[i];
       if (v0) v0[i] = -v0[i];
     }
@@ -273,9 +265,8 @@ void Simulation::report_first_flagged() {
   while (i < nb && (std::isfinite(store_.rho[i]) || store_.is_ghost(i))) ++i;
   if (i == nb) {
     i = nb;
-    while (i < n && (store_.is_ghost(i) || !(exclude_[i - nb] == non_finite ||
-                                              (exclude_[i - nb] == density_limits && prm_.stop_on_density_limits))))
-      ++i;
+    const sph::ParticleGuard guard = sph::particle_guard(prm_, domain_.lo, domain_.hi, domain_.periodic);
+    while (i < n && (store_.is_ghost(i) || !guard.stops(exclude_[i - nb]))) ++i;
   }
   if (i == n) return;
   const ParticleStore& s = store_;
@@ -505,26 +496,7 @@ void Simulation::symplectic_step() {
   save_state();
   if (bodies_) bodies_->predictor(time_, dt, store_, ax_.data(), ay_.data(), az_.data(), wall_cells_);
   const std::size_t nb = store_.boundary_count();
-  std::size_t n = store_.size();
-  const float hdt = float(0.5 * dt);
-  const float gx = prm_.gravity[0], gy = prm_.gravity[1], gz = prm_.gravity[2];
-  const float rho_ref = prm_.eos.rho0;
-  ParticleView p = store_.view();
-  // DBC walls integrate their continuity; mDBC's take their density from the ghosts at each pass.
-  const bool dbc = prm_.boundary == BoundaryModel::dbc;
-#pragma omp parallel for schedule(static) if (dbc)
-  for (std::size_t i = 0; i < (dbc ? nb : 0); ++i)
-    p.rho[i] = sph::wall_density(sph::symplectic_predict_value(rho0_[i], drho_[i], hdt), rho_ref);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = nb; i < n; ++i) {
-    p.rho[i] = sph::symplectic_predict_value(rho0_[i], drho_[i], hdt);
-    p.x[i] = sph::symplectic_predict_position(x0_[i], vx0_[i], dt);
-    p.y[i] = sph::symplectic_predict_position(y0_[i], vy0_[i], dt);
-    p.z[i] = sph::symplectic_predict_position(z0_[i], vz0_[i], dt);
-    p.vx[i] = sph::symplectic_predict_value(vx0_[i], ax_[i] + gx, hdt);
-    p.vy[i] = sph::symplectic_predict_value(vy0_[i], ay_[i] + gy, hdt);
-    p.vz[i] = sph::symplectic_predict_value(vz0_[i], az_[i] + gz, hdt);
-  }
+  update_particles(sph::SymplecticPredict<double>{integrator_arrays(), update_constants(dt)}, store_.size());
   if (link_) link_->refresh_ghosts(store_); // the corrector's force pass reads the ghosts
   // The cell skin must cover the relative motion of two particles over the half step.
   const float vmax = std::max(max_fluid_speed(), bodies_ ? bodies_->max_particle_speed(store_) : 0.f);
@@ -543,30 +515,12 @@ void Simulation::symplectic_step() {
     if (link_) link_->sorted(store_);
   }
 
-  // Corrector: forces at t^(n+1/2), full step from the start-of-step state.
-  n = store_.size(); // a re-sort may have traded particles with other sub-domains
-  p = store_.view();
+  // Corrector: forces at t^(n+1/2), full step from the start-of-step state (a re-sort may have
+  // traded particles with other sub-domains: the arrays are taken again).
   compute_forces();
   t0 = Clock::now();
   if (bodies_) bodies_->corrector(time_, dt, store_, ax_.data(), ay_.data(), az_.data(), wall_cells_);
-  const float fdt = float(dt);
-#pragma omp parallel for schedule(static) if (dbc)
-  for (std::size_t i = 0; i < (dbc ? nb : 0); ++i)
-    p.rho[i] = sph::wall_density(sph::symplectic_correct_density(rho0_[i], p.rho[i], drho_[i], fdt), rho_ref);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = nb; i < n; ++i) {
-    p.rho[i] = sph::symplectic_correct_density(rho0_[i], p.rho[i], drho_[i], fdt);
-    const float vx = sph::symplectic_correct_velocity(vx0_[i], ax_[i] + gx, fdt);
-    const float vy = sph::symplectic_correct_velocity(vy0_[i], ay_[i] + gy, fdt);
-    const float vz = sph::symplectic_correct_velocity(vz0_[i], az_[i] + gz, fdt);
-    p.x[i] = sph::symplectic_correct_position(x0_[i], vx0_[i], vx, dt);
-    p.y[i] = sph::symplectic_correct_position(y0_[i], vy0_[i], vy, dt);
-    p.z[i] = sph::symplectic_correct_position(z0_[i], vz0_[i], vz, dt);
-    p.vx[i] = vx;
-    p.vy[i] = vy;
-    p.vz[i] = vz;
-  }
-  if (prm_.dim == 2) std::fill(store_.y.begin() + long(nb), store_.y.end(), 0.0);
+  update_particles(sph::SymplecticCorrect<double>{integrator_arrays(), update_constants(dt)}, store_.size());
   phase_.integration += seconds_since(t0);
 }
 
@@ -581,41 +535,27 @@ void Simulation::verlet_step() {
     ++dt_clamped_;
   }
   dt_ = dt;
-  const std::size_t nb = store_.boundary_count(), n = store_.size();
+  const std::size_t n = store_.size();
   if (vx0_.size() != n) { // first step: the previous state is the initial one
     vx0_ = store_.vx; vy0_ = store_.vy; vz0_ = store_.vz; rho0_ = store_.rho;
   }
   // Every verlet_euler_every steps an Euler step decouples the leapfrog's two solutions.
   const bool euler = prm_.verlet_euler_every > 0 && (steps_ + 1) % prm_.verlet_euler_every == 0;
   if (bodies_) bodies_->full_step(time_, dt, store_, ax_.data(), ay_.data(), az_.data(), wall_cells_);
-  const float gx = prm_.gravity[0], gy = prm_.gravity[1], gz = prm_.gravity[2];
-  const float rho_ref = prm_.eos.rho0;
-  const float fdt = float(dt), dt2 = float(2.0 * dt), hdt2 = float(0.5 * dt * dt);
-  ParticleView p = store_.view();
-  const bool dbc = prm_.boundary == BoundaryModel::dbc; // mDBC walls: density from the ghosts
-#pragma omp parallel for schedule(static) if (dbc)
-  for (std::size_t i = 0; i < (dbc ? nb : 0); ++i) {
-    const float base = euler ? p.rho[i] : rho0_[i];
-    const float rnew = sph::wall_density(sph::verlet_value(base, euler ? fdt : dt2, drho_[i]), rho_ref);
-    rho0_[i] = p.rho[i];
-    p.rho[i] = rnew;
-  }
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = nb; i < n; ++i) {
-    const float fx = ax_[i] + gx, fy = ay_[i] + gy, fz = az_[i] + gz;
-    p.x[i] = sph::verlet_position(p.x[i], p.vx[i], fx, dt, hdt2);
-    p.y[i] = sph::verlet_position(p.y[i], p.vy[i], fy, dt, hdt2);
-    p.z[i] = sph::verlet_position(p.z[i], p.vz[i], fz, dt, hdt2);
-    const float k = euler ? fdt : dt2;
-    const float vx = sph::verlet_value(euler ? p.vx[i] : vx0_[i], k, fx);
-    const float vy = sph::verlet_value(euler ? p.vy[i] : vy0_[i], k, fy);
-    const float vz = sph::verlet_value(euler ? p.vz[i] : vz0_[i], k, fz);
-    const float r = sph::verlet_value(euler ? p.rho[i] : rho0_[i], k, drho_[i]);
-    vx0_[i] = p.vx[i]; vy0_[i] = p.vy[i]; vz0_[i] = p.vz[i]; rho0_[i] = p.rho[i];
-    p.vx[i] = vx; p.vy[i] = vy; p.vz[i] = vz; p.rho[i] = r;
-  }
-  if (prm_.dim == 2) std::fill(store_.y.begin() + long(nb), store_.y.end(), 0.0);
+  update_particles(sph::VerletUpdate<double>{integrator_arrays(), update_constants(dt), euler}, n);
   phase_.integration += seconds_since(t0);
+}
+
+sph::IntegratorArrays<double> Simulation::integrator_arrays() {
+  ParticleStore& s = store_;
+  return {s.x.data(),   s.y.data(),   s.z.data(),   s.vx.data(),   s.vy.data(), s.vz.data(), s.rho.data(),
+          x0_.data(),   y0_.data(),   z0_.data(),   vx0_.data(),   vy0_.data(), vz0_.data(), rho0_.data(),
+          ax_.data(),   ay_.data(),   az_.data(),   drho_.data()};
+}
+
+sph::UpdateConstants Simulation::update_constants(double dt) const {
+  return {store_.boundary_count(), dt, prm_.gravity[0], prm_.gravity[1], prm_.gravity[2], prm_.eos.rho0,
+          prm_.boundary == BoundaryModel::dbc, prm_.dim == 2};
 }
 
 void Simulation::step() {

@@ -18,6 +18,12 @@
 #include "froude/solver/subdomain_link.hpp"
 #include "froude/sph/physics_params.hpp"
 
+namespace froude::sph {
+template <class P>
+struct IntegratorArrays;
+struct UpdateConstants;
+} // namespace froude::sph
+
 namespace froude {
 namespace device { class Engine; }
 
@@ -138,6 +144,8 @@ private:
   void report_first_flagged();
   void report_dt_below_min(double dt);
   void save_state();
+  sph::IntegratorArrays<double> integrator_arrays();
+  sph::UpdateConstants update_constants(double dt) const;
   float max_fluid_speed() const;
   double max_over_all(double v) const { return link_ ? link_->max_over_all(v) : v; }
   void agree_on_instability();

@@ -44,6 +44,8 @@ std::string pt(const double* p) { return fmt::format("[{:.10g}, {:.10g}, {:.10g}
 YAML::Node physics_node(const TowConfig& c, double speed) {
   YAML::Node p(YAML::NodeType::Map);
   p["kernel"] = "wendland";
+  // h = 2 dp, the seed's; against 1.5 the Fridsma at dp 0.019 m, 4.49 m/s trimmed 1.89 deg instead
+  // of 3.70 (Savitsky 4.44) with 80 times the resistance's scatter (docs/validation.md).
   p["h_over_dp"] = 2.0;
   p["alpha"] = 0.01;
   p["density_diffusion"] = "fourtakas";

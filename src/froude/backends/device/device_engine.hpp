@@ -15,6 +15,7 @@
 
 #include "froude/neighbours/cell_grid.hpp"
 #include "froude/particles/particle_store.hpp"
+#include "froude/sph/particle_guard.hpp"
 #include "froude/sph/physics_params.hpp"
 
 namespace froude::device {
@@ -41,8 +42,8 @@ struct HostState {
   std::vector<float>* drho = nullptr;
 };
 
-// The flags the guard sets (the same values as the CPU step's).
-enum Flag : std::uint8_t { keep = 0, outside_domain = 1, density_limits = 2, non_finite = 3 };
+// The guard's flags (sph/particle_guard.hpp), as the CPU step sets them.
+using enum sph::GuardFlag;
 
 class Engine {
 public:

@@ -22,7 +22,9 @@
 #include "froude/backends/device/device_engine.hpp"
 #include "froude/sph/fluid_pair.hpp"
 #include "froude/sph/kernels.hpp"
-#include "froude/sph/time_integration.hpp"
+#include "froude/sph/integrator_updates.hpp"
+#include "froude/sph/particle_guard.hpp"
+#include "froude/neighbours/domain.hpp"
 
 namespace froude::device::FROUDE_DEVICE_NS {
 namespace {
@@ -209,88 +211,6 @@ struct SpeedSquared {
   FROUDE_HD float operator()(Index i) const { return vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]; }
 };
 
-// The arrays the integrators change, and the start-of-step (Symplectic) or previous-step
-// (Verlet) state.
-struct State {
-  float *x, *y, *z; // offsets from the cell corner (x0: from the same corner)
-  float *vx, *vy, *vz, *rho;
-  float *x0, *y0, *z0;
-  float *vx0, *vy0, *vz0, *rho0;
-  const float *ax, *ay, *az, *drho;
-};
-
-struct SymplecticPredict {
-  State s;
-  Index nb;
-  double dt;
-  float hdt, gx, gy, gz, rho_ref;
-  FROUDE_HD void operator()(Index i) const {
-    if (i < nb) {
-      s.rho[i] = sph::wall_density(sph::symplectic_predict_value(s.rho0[i], s.drho[i], hdt), rho_ref);
-      return;
-    }
-    s.rho[i] = sph::symplectic_predict_value(s.rho0[i], s.drho[i], hdt);
-    s.x[i] = float(sph::symplectic_predict_position(s.x0[i], s.vx0[i], dt));
-    s.y[i] = float(sph::symplectic_predict_position(s.y0[i], s.vy0[i], dt));
-    s.z[i] = float(sph::symplectic_predict_position(s.z0[i], s.vz0[i], dt));
-    s.vx[i] = sph::symplectic_predict_value(s.vx0[i], s.ax[i] + gx, hdt);
-    s.vy[i] = sph::symplectic_predict_value(s.vy0[i], s.ay[i] + gy, hdt);
-    s.vz[i] = sph::symplectic_predict_value(s.vz0[i], s.az[i] + gz, hdt);
-  }
-};
-
-struct SymplecticCorrect {
-  State s;
-  Index nb;
-  double dt;
-  float fdt, gx, gy, gz, rho_ref;
-  bool two_d;
-  FROUDE_HD void operator()(Index i) const {
-    if (i < nb) {
-      s.rho[i] = sph::wall_density(sph::symplectic_correct_density(s.rho0[i], s.rho[i], s.drho[i], fdt), rho_ref);
-      return;
-    }
-    s.rho[i] = sph::symplectic_correct_density(s.rho0[i], s.rho[i], s.drho[i], fdt);
-    const float vx = sph::symplectic_correct_velocity(s.vx0[i], s.ax[i] + gx, fdt);
-    const float vy = sph::symplectic_correct_velocity(s.vy0[i], s.ay[i] + gy, fdt);
-    const float vz = sph::symplectic_correct_velocity(s.vz0[i], s.az[i] + gz, fdt);
-    s.x[i] = float(sph::symplectic_correct_position(s.x0[i], s.vx0[i], vx, dt));
-    s.y[i] = two_d ? 0.f : float(sph::symplectic_correct_position(s.y0[i], s.vy0[i], vy, dt));
-    s.z[i] = float(sph::symplectic_correct_position(s.z0[i], s.vz0[i], vz, dt));
-    s.vx[i] = vx;
-    s.vy[i] = vy;
-    s.vz[i] = vz;
-  }
-};
-
-struct VerletUpdate {
-  State s;
-  Index nb;
-  double dt;
-  float fdt, dt2, hdt2, gx, gy, gz, rho_ref;
-  bool euler, two_d;
-  FROUDE_HD void operator()(Index i) const {
-    if (i < nb) {
-      const float base = euler ? s.rho[i] : s.rho0[i];
-      const float rnew = sph::wall_density(sph::verlet_value(base, euler ? fdt : dt2, s.drho[i]), rho_ref);
-      s.rho0[i] = s.rho[i];
-      s.rho[i] = rnew;
-      return;
-    }
-    const float fx = s.ax[i] + gx, fy = s.ay[i] + gy, fz = s.az[i] + gz;
-    s.x[i] = float(sph::verlet_position(s.x[i], s.vx[i], fx, dt, hdt2));
-    s.y[i] = two_d ? 0.f : float(sph::verlet_position(s.y[i], s.vy[i], fy, dt, hdt2));
-    s.z[i] = float(sph::verlet_position(s.z[i], s.vz[i], fz, dt, hdt2));
-    const float k = euler ? fdt : dt2;
-    const float vx = sph::verlet_value(euler ? s.vx[i] : s.vx0[i], k, fx);
-    const float vy = sph::verlet_value(euler ? s.vy[i] : s.vy0[i], k, fy);
-    const float vz = sph::verlet_value(euler ? s.vz[i] : s.vz0[i], k, fz);
-    const float r = sph::verlet_value(euler ? s.rho[i] : s.rho0[i], k, s.drho[i]);
-    s.vx0[i] = s.vx[i]; s.vy0[i] = s.vy[i]; s.vz0[i] = s.vz[i]; s.rho0[i] = s.rho[i];
-    s.vx[i] = vx; s.vy[i] = vy; s.vz[i] = vz; s.rho[i] = r;
-  }
-};
-
 // Periodic axes: one shift brings a particle back (it moves far less than a period per step).
 // A wrapped particle takes the cell it lands in at once, so its offsets stay of cell size (a
 // period's shift stored in a float offset would cost the precision the offsets are for).
@@ -307,8 +227,7 @@ struct WrapPeriodic {
     bool moved = false;
     for (int a = 0; a < 3; ++a) {
       if (!periodic[a]) continue;
-      const double len = hi[a] - lo[a];
-      const double shift = p[a] < lo[a] ? len : (p[a] >= hi[a] ? -len : 0.0);
+      const double shift = periodic_shift(p[a], lo[a], hi[a]);
       moved = moved || shift != 0.0;
       p[a] += shift;
     }
@@ -332,10 +251,9 @@ struct ReflectAtMirror {
   FROUDE_HD void operator()(Index i) const {
     double o[3];
     corners.of(cell[i], o);
-    const double x = o[axis] + q[i];
-    const bool below = mlo && x < lo, above = mhi && x > hi;
-    if (!below && !above) return;
-    q[i] = float((below ? 2 * lo - x : 2 * hi - x) - o[axis]);
+    double x = o[axis] + q[i];
+    if (!reflect_at_mirror(x, lo, hi, mlo, mhi)) return;
+    q[i] = float(x - o[axis]);
     v[i] = -v[i];
     if (v0) v0[i] = -v0[i];
   }
@@ -349,23 +267,15 @@ struct FlagParticle {
   const float *vx, *vy, *vz, *rho;
   std::uint8_t* flag; // indexed from nb
   Index nb;
-  double lo[3], hi[3];
-  bool periodic[3], three, stop_density;
-  float rmin, rmax;
+  sph::ParticleGuard guard;
   FROUDE_HD int operator()(Index i) const {
     if (i < nb) return std::isfinite(rho[i]) ? 0 : 1;
     double o[3];
     corners.of(cell[i], o);
-    const double px = o[0] + x[i], py = o[1] + y[i], pz = o[2] + z[i];
-    const bool finite = std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(z[i]) && std::isfinite(vx[i]) &&
-                        std::isfinite(vy[i]) && std::isfinite(vz[i]) && std::isfinite(rho[i]);
-    const bool inside = (periodic[0] || (px >= lo[0] && px <= hi[0])) &&
-                        (periodic[2] || (pz >= lo[2] && pz <= hi[2])) &&
-                        (!three || periodic[1] || (py >= lo[1] && py <= hi[1]));
-    const bool rho_ok = rho[i] >= rmin && rho[i] <= rmax;
-    const std::uint8_t f = !finite ? non_finite : !rho_ok ? density_limits : !inside ? outside_domain : keep;
+    const bool finite = sph::all_finite(x[i], y[i], z[i], vx[i], vy[i], vz[i], rho[i]);
+    const std::uint8_t f = guard.flag(o[0] + x[i], o[1] + y[i], o[2] + z[i], rho[i], finite);
     flag[i - nb] = f;
-    return (f == non_finite || (f == density_limits && stop_density)) ? 1 : 0;
+    return guard.stops(f) ? 1 : 0;
   }
 };
 
@@ -528,7 +438,12 @@ private:
     thrust::copy(d.begin(), d.end(), h.begin());
   }
 
-  State state() {
+  // A Simulation does not hand an mDBC case to the device, so its walls are DBC walls.
+  sph::UpdateConstants constants(double dt) const {
+    return {nb_, dt, prm_.gravity[0], prm_.gravity[1], prm_.gravity[2], prm_.eos.rho0, true, prm_.dim == 2};
+  }
+
+  sph::IntegratorArrays<float> state() {
     return {raw(x_), raw(y_), raw(z_), raw(vx_), raw(vy_), raw(vz_), raw(rho_),
             raw(x0_), raw(y0_), raw(z0_), raw(vx0_), raw(vy0_), raw(vz0_), raw(rho0_),
             raw(ax_), raw(ay_), raw(az_), raw(drho_)};
@@ -608,10 +523,8 @@ private:
     double dt = time_step();
     if (!accept_dt(dt, r)) return;
     x0_ = x_; y0_ = y_; z0_ = z_; vx0_ = vx_; vy0_ = vy_; vz0_ = vz_; rho0_ = rho_;
-    const float g[3] = {prm_.gravity[0], prm_.gravity[1], prm_.gravity[2]};
-    const float rho_ref = prm_.eos.rho0;
     thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), n_,
-                       SymplecticPredict{state(), nb_, dt, float(0.5 * dt), g[0], g[1], g[2], rho_ref});
+                       sph::SymplecticPredict<float>{state(), constants(dt)});
     const SpeedSquared v2{raw(vx_), raw(vy_), raw(vz_)};
     const float vmax = std::sqrt(thrust::transform_reduce(thrust::device, thrust::counting_iterator<Index>(nb_),
                                                           thrust::counting_iterator<Index>(n_), v2, 0.f, MaxOf{}));
@@ -622,7 +535,7 @@ private:
     }
     forces();
     thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), n_,
-                       SymplecticCorrect{state(), nb_, dt, float(dt), g[0], g[1], g[2], rho_ref, prm_.dim == 2});
+                       sph::SymplecticCorrect<float>{state(), constants(dt)});
   }
 
   void verlet(StepReport& r, std::int64_t steps_done) {
@@ -634,10 +547,8 @@ private:
       have_history_ = true;
     }
     const bool euler = prm_.verlet_euler_every > 0 && (steps_done + 1) % prm_.verlet_euler_every == 0;
-    const float g[3] = {prm_.gravity[0], prm_.gravity[1], prm_.gravity[2]};
     thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), n_,
-                       VerletUpdate{state(), nb_, dt, float(dt), float(2.0 * dt), float(0.5 * dt * dt), g[0], g[1],
-                                    g[2], prm_.eos.rho0, euler, prm_.dim == 2});
+                       sph::VerletUpdate<float>{state(), constants(dt), euler});
   }
 
   void wrap_and_reflect() {
@@ -667,14 +578,8 @@ private:
   // Flags every fluid particle; true when the run must stop.
   bool flag() {
     flag_.resize(n_ - nb_);
-    FlagParticle f{raw(x_), raw(y_), raw(z_), raw(cell_), Corners{grid_}, raw(vx_), raw(vy_), raw(vz_), raw(rho_),
-                   raw(flag_), nb_,
-                   {}, {}, {}, prm_.dim == 3, prm_.stop_on_density_limits, prm_.rho_min, prm_.rho_max};
-    for (int a = 0; a < 3; ++a) {
-      f.lo[a] = grid_.plane_lo[a];
-      f.hi[a] = grid_.plane_hi[a];
-      f.periodic[a] = grid_.periodic[a];
-    }
+    const FlagParticle f{raw(x_), raw(y_), raw(z_), raw(cell_), Corners{grid_}, raw(vx_), raw(vy_), raw(vz_), raw(rho_),
+                         raw(flag_), nb_, sph::particle_guard(prm_, grid_.plane_lo, grid_.plane_hi, grid_.periodic)};
     const int bad = thrust::transform_reduce(thrust::device, thrust::counting_iterator<Index>(0),
                                              thrust::counting_iterator<Index>(n_), f, 0, thrust::plus<int>());
     return bad > 0;
