@@ -17,6 +17,7 @@
 
 #include "froude/setup/case_builder.hpp"
 #include "froude/setup/case_reader.hpp"
+#include "froude/backends/device/device_limits.hpp"
 #include "froude/io/input_error.hpp"
 #include "froude/solver/simulation.hpp"
 #include "device_test_support.hpp"
@@ -93,16 +94,25 @@ TEST(DeviceBackend, GuardStopsLikeTheCpuBackend) {
   EXPECT_EQ(cpu.instability()->id, dev.instability()->id);
 }
 
-// What the device backend does not run yet is refused at the case, with the key named.
-TEST(DeviceBackend, RefusesBodiesAndOpenBoundaries) {
-  for (const char* rel : {"cases/floating-box-2d.yaml", "cases/channel-2d.yaml"}) {
+// What the device backend does not run yet is refused at the case, with the key and the limit
+// named: the one message of device_limit for each.
+TEST(DeviceBackend, RefusesBodiesOpenBoundariesAndMdbc) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> refused = {
+      {{"cases/floating-box-2d.yaml", "backend=device"}, "does not run floating bodies yet"},
+      {{"cases/channel-2d.yaml", "backend=device"}, "does not run open boundaries yet"},
+      {{"cases/dambreak-2d.yaml", "backend=device", "physics.boundary=mdbc"}, "does not run mDBC"}};
+  for (const auto& [args, message] : refused) {
     try {
-      read_case(std::string(FROUDE_SOURCE_DIR) + "/" + rel, {"backend=device"});
-      ADD_FAILURE() << rel << " accepted";
+      read_case(std::string(FROUDE_SOURCE_DIR) + "/" + args[0], {args.begin() + 1, args.end()});
+      ADD_FAILURE() << args[0] << " accepted";
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("backend"), std::string::npos) << e.what();
+      const std::string what = e.what();
+      EXPECT_NE(what.find("key 'backend'"), std::string::npos) << what;
+      EXPECT_NE(what.find(message), std::string::npos) << what;
     }
   }
+  EXPECT_EQ(device::device_limit({}), "");
+  EXPECT_EQ(device::device_limit({false, false, false, 3}), "the device backend does not run on several ranks yet");
 }
 
 // A run continued from the state a checkpoint holds (the host copy, its clock and the Verlet

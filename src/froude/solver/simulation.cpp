@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "froude/backends/device/device_engine.hpp"
+#include "froude/backends/device/device_limits.hpp"
 #include "froude/sph/integrator_updates.hpp"
 #include "froude/sph/particle_guard.hpp"
 
@@ -97,12 +98,13 @@ Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Doma
                        const SimulationClock& clock_in, VerletHistory history, std::vector<OpenBoundarySpec> zones,
                        const BodySystemSpec* bodies, const std::vector<double>& body_state, SubdomainLink* link)
     : prm_(prm), store_(std::move(store)), domain_(domain), isa_(cpu::detect_isa()), link_(link) {
-  if (link_ && prm_.backend == BackendKind::device)
-    throw std::invalid_argument("a partitioned run does not take the device backend yet");
+  if (prm_.backend == BackendKind::device) {
+    const std::string limit = device::device_limit({bodies && !bodies->bodies.empty(), !zones.empty(),
+                                                    prm_.boundary == BoundaryModel::mdbc, link_ ? 2 : 1});
+    if (!limit.empty()) throw std::invalid_argument(limit);
+  }
   if (link_ && store_.ghost.size() != store_.size())
     throw std::invalid_argument("a sub-domain's store must mark its ghosts");
-  if (prm_.boundary == BoundaryModel::mdbc && prm_.backend == BackendKind::device)
-    throw std::invalid_argument("modified dynamic boundaries (mDBC) run on the CPU backend only");
   const bool fresh = clock_in.steps == 0 && clock_in.open_boundaries.next_id == 0;
   const SimulationClock clock = fresh ? fresh_clock(store_) : clock_in;
   if (store_.has_bodies() != (bodies != nullptr && !bodies->bodies.empty()))
@@ -144,8 +146,6 @@ Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Doma
   // values they had: the same fluid state).
   if (!zones_.empty()) zones_.assign_buffers(store_, grid_, fluid_cells_, time_);
   if (prm_.backend == BackendKind::device) {
-    if (bodies_ || !zones_.empty())
-      throw std::invalid_argument("the device backend does not run floating bodies or open boundaries yet");
     device::EngineStart st{&prm_, &grid_, skin_, &store_};
     if (vx0_.size() == store_.size()) { st.vx0 = &vx0_; st.vy0 = &vy0_; st.vz0 = &vz0_; st.rho0 = &rho0_; }
     device_ = device::make_engine(st);

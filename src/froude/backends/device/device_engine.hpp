@@ -71,8 +71,8 @@ struct EngineStart {
 // Whether a CUDA build is linked in and a GPU is present (its name in `name`).
 bool cuda_available(std::string* name = nullptr);
 // Which build runs: the CUDA one when a GPU is present, else the OpenMP one (automatic), or the
-// one named (cuda without a GPU throws std::runtime_error). Floating bodies and open boundaries
-// are not run by the device backend: the case reader and Simulation refuse them before this.
+// one named (cuda without a GPU throws std::runtime_error). What device_limit (device_limits.hpp)
+// refuses is refused before this.
 enum class DeviceSystem { automatic, openmp, cuda };
 std::unique_ptr<Engine> make_engine(const EngineStart& start, DeviceSystem system = DeviceSystem::automatic);
 
