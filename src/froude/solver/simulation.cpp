@@ -554,8 +554,7 @@ sph::IntegratorArrays<double> Simulation::integrator_arrays() {
 }
 
 sph::UpdateConstants Simulation::update_constants(double dt) const {
-  return {store_.boundary_count(), dt, prm_.gravity[0], prm_.gravity[1], prm_.gravity[2], prm_.eos.rho0,
-          prm_.boundary == BoundaryModel::dbc, prm_.dim == 2};
+  return sph::update_constants(prm_, store_.boundary_count(), dt);
 }
 
 void Simulation::step() {

@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "froude/sph/host_device.hpp"
+#include "froude/sph/physics_params.hpp"
 #include "froude/sph/time_integration.hpp"
 
 namespace froude::sph {
@@ -29,6 +30,13 @@ struct UpdateConstants {
   float gx, gy, gz, rho_ref;
   bool dbc_walls, two_d;
 };
+
+// The constants of one step of dt for a run with these physics and nb walls: one builder for both
+// backends (the device is never handed an mDBC case, so its walls are DBC's by the same rule).
+inline UpdateConstants update_constants(const PhysicsParams& prm, std::size_t nb, double dt) {
+  return {nb, dt, prm.gravity[0], prm.gravity[1], prm.gravity[2], prm.eos.rho0, prm.boundary == BoundaryModel::dbc,
+          prm.dim == 2};
+}
 
 // Symplectic predictor (seed eq. 8-9): half a step from the start-of-step state.
 template <class P>

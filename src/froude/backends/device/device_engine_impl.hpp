@@ -438,10 +438,7 @@ private:
     thrust::copy(d.begin(), d.end(), h.begin());
   }
 
-  // A Simulation does not hand an mDBC case to the device, so its walls are DBC walls.
-  sph::UpdateConstants constants(double dt) const {
-    return {nb_, dt, prm_.gravity[0], prm_.gravity[1], prm_.gravity[2], prm_.eos.rho0, true, prm_.dim == 2};
-  }
+  sph::UpdateConstants constants(double dt) const { return sph::update_constants(prm_, nb_, dt); }
 
   sph::IntegratorArrays<float> state() {
     return {raw(x_), raw(y_), raw(z_), raw(vx_), raw(vy_), raw(vz_), raw(rho_),
