@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "froude/backends/cpu/cpu_backend.hpp"
 #include "froude/gauges/free_surface.hpp"
 #include "froude/setup/case_builder.hpp"
 #include "froude/setup/case_reader.hpp"
@@ -77,7 +78,7 @@ void BM_Interactions(benchmark::State& state) {
   std::vector<float> ax(n), ay(n), az(n), drho(n);
   std::uint64_t pairs = 0;
   for (auto _ : state) {
-    pairs += sim.pair_pass(isa, {ax.data(), ay.data(), az.data(), drho.data()}).pairs;
+    pairs += dynamic_cast<froude::cpu::CpuBackend&>(sim.backend()).pair_pass(isa, {ax.data(), ay.data(), az.data(), drho.data()}).pairs;
     benchmark::DoNotOptimize(ax.data());
   }
   state.SetItemsProcessed(state.iterations() * std::int64_t(n));

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "froude/backends/cpu/cpu_backend.hpp"
 #include "froude/backends/cpu/interactions.hpp"
 #include "froude/setup/case_builder.hpp"
 #include "froude/setup/case_reader.hpp"
@@ -39,7 +40,7 @@ struct Pass {
 Pass interactions(Simulation& sim, cpu::Isa isa) {
   const std::size_t n = sim.particles().size();
   Pass r{std::vector<float>(n), std::vector<float>(n), std::vector<float>(n), std::vector<float>(n), {}};
-  r.stats = sim.pair_pass(isa, {r.ax.data(), r.ay.data(), r.az.data(), r.drho.data()});
+  r.stats = dynamic_cast<froude::cpu::CpuBackend&>(sim.backend()).pair_pass(isa, {r.ax.data(), r.ay.data(), r.az.data(), r.drho.data()});
   return r;
 }
 

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "froude/backends/cpu/cpu_backend.hpp"
 #include "froude/gauges/gauges.hpp"
 #include "froude/setup/body_builder.hpp"
 #include "froude/io/input_error.hpp"
@@ -117,7 +118,7 @@ struct Sums {
 Sums pass(Simulation& sim) {
   const std::size_t n = sim.particles().size();
   std::vector<float> ax(n), ay(n), az(n), dr(n);
-  sim.pair_pass(cpu::Isa::generic, {ax.data(), ay.data(), az.data(), dr.data()});
+  dynamic_cast<froude::cpu::CpuBackend&>(sim.backend()).pair_pass(cpu::Isa::generic, {ax.data(), ay.data(), az.data(), dr.data()});
   Sums r;
   for (std::size_t i = 0; i < n; ++i) r.by_id[sim.particles().id[i]] = {ax[i], ay[i], az[i], dr[i]};
   return r;

@@ -9,7 +9,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "froude/backends/backend.hpp"
 #include "froude/backends/cpu/interactions.hpp"
+#include "froude/boundaries/mdbc_counts.hpp"
 #include "froude/boundaries/moments_at_points.hpp"
 #include "froude/neighbours/cell_grid.hpp"
 #include "froude/particles/particle_store.hpp"
@@ -45,18 +47,6 @@ struct MdbcBodyFrame {
   double omega[3] = {0, 0, 0};   // angular velocity
   // The acceleration of the body point at world position p.
   void point_acceleration(const double p[3], double out[3]) const;
-};
-
-// Per boundary particle: the velocity the fluid's continuity and viscous terms see.
-struct BoundaryVelocities {
-  std::vector<float> vx, vy, vz;
-};
-
-struct MdbcCounts {
-  std::uint64_t first_order = 0; // ghosts with the corrected value
-  std::uint64_t shepard = 0;     // ghosts with a near-singular matrix: Shepard's value
-  std::uint64_t dry = 0;         // ghosts outside the fluid (or particles with no interface)
-  std::uint64_t dry_in_fluid = 0; // of those, particles moving with the fluid around them
 };
 
 // The correction and the buffers it reuses from step to step (ghost positions, the moments at

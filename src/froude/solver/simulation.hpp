@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "froude/backends/cpu/interactions.hpp"
-#include "froude/boundaries/mdbc.hpp"
+#include "froude/backends/backend.hpp"
+#include "froude/boundaries/mdbc_counts.hpp"
 #include "froude/boundaries/open_boundary.hpp"
 #include "froude/neighbours/cell_grid.hpp"
 #include "froude/neighbours/domain.hpp"
@@ -18,14 +18,8 @@
 #include "froude/solver/subdomain_link.hpp"
 #include "froude/sph/physics_params.hpp"
 
-namespace froude::sph {
-template <class P>
-struct IntegratorArrays;
-struct UpdateConstants;
-} // namespace froude::sph
-
 namespace froude {
-namespace device { class Engine; }
+class MdbcBoundaries;
 
 // Wall-clock seconds spent in each phase of the step loop.
 struct PhaseTimes {
@@ -45,12 +39,6 @@ struct SimulationClock {
   OpenBoundaryCounters open_boundaries; // ids and in/out counts of the open boundaries
 };
 
-// Verlet's previous-step velocity and density, in particle order (empty for Symplectic, which
-// carries nothing from one step to the next).
-struct VerletHistory {
-  std::vector<float> vx, vy, vz, rho;
-};
-
 // What stopped a run that went unstable: the first offending particle (lowest index) or, for a
 // time step below dtmin, the particle with the largest acceleration.
 struct Instability {
@@ -64,6 +52,9 @@ struct Instability {
   double position[3] = {0, 0, 0}; // where the particle is (or started the step, if not finite)
 };
 
+// The step sequence over one backend (backends/backend.hpp): the CPU loops or the device engine,
+// as PhysicsParams::backend says. The features between the stages (floating bodies, open
+// boundaries, mDBC, a partitioned run's link) work on the backend's host arrays.
 class Simulation {
 public:
   // zones: the open boundaries (their counters are taken from `clock` when resuming); bodies:
@@ -99,84 +90,64 @@ public:
   // (since this object was made): the rest is the cell blocks' corners and padding.
   double lane_use() const { return lanes_here_ > 0 ? double(pairs_here_) / double(lanes_here_) : 0.0; }
   const PhaseTimes& phase_times() const { return phase_; }
-  const char* instruction_set() const { return device_ ? "device" : cpu::isa_name(isa_); }
+  const char* instruction_set() const { return backend_->instruction_set(); }
   // "cpu" or "device", and the device's name ("openmp" for the device backend's CPU build).
-  const char* backend_name() const { return device_ ? "device" : "cpu"; }
-  std::string device_name() const;
+  const char* backend_name() const { return backend_->name(); }
+  std::string device_name() const { return backend_->device_name(); }
+  // The backend the steps run on (tests and benchmarks reach the CPU backend's own pair pass
+  // through it).
+  Backend& backend() { return *backend_; }
+  const Backend& backend() const { return *backend_; }
 
   const PhysicsParams& params() const { return prm_; }
   const Domain& domain() const { return domain_; }
   // With the device backend these copy the device's state to the host first (only when a step
   // has run since the last copy): output, gauges and checkpoints read the host copy.
-  const ParticleStore& particles() const { sync_host(); return store_; }
+  const ParticleStore& particles() const { return *host().store; }
   const CellGrid& grid() const { return grid_; }
-  const CellRanges& fluid_cells() const { sync_host(); return fluid_cells_; }
-  const CellRanges& wall_cells() const { return wall_cells_; }
+  const CellRanges& fluid_cells() const { return *host().fluid_cells; }
+  const CellRanges& wall_cells() const { return *host().wall_cells; }
   const OpenBoundaries& open_boundaries() const { return zones_; }
   const FloatingBodies* bodies() const { return bodies_.get(); }
   // mDBC: the ghost nodes of the last force pass (corrected, Shepard, dry), and the boundary
   // velocities the pair terms saw (empty with DBC).
   const MdbcCounts& mdbc_counts() const { return mdbc_counts_; }
-  const BoundaryVelocities& boundary_velocities() const { return wall_v_; }
+  const BoundaryVelocities& boundary_velocities() const { return *host().wall_v; }
   // Pressure of every particle from its density (computed on demand, for output and gauges).
   std::vector<float> pressures() const;
   // Working memory per particle of the whole solver (store, integrator, neighbour structure).
   double bytes_per_particle() const;
-  // One pass of the pair interactions over the current state on the given instruction set, into
-  // `out` (size() entries each); changes nothing else. The force evaluation of every step uses
-  // it; tests and benchmarks compare instruction sets with it.
-  cpu::InteractionStats pair_pass(cpu::Isa isa, const cpu::InteractionOutput& out);
 
 private:
-  void device_step();
-  void sync_host() const;
-  void sort_fluid();
-  void sort_walls();
-  void compute_forces();
+  HostArrays host() const { return backend_->host_arrays(); }
   void correct_boundaries();
+  void compute_forces();
   double compute_dt() const;
+  bool accept_dt(double& dt);
   void symplectic_step();
   void verlet_step();
-  void wrap_periodic();
-  void reflect_at_mirrors();
+  void resort_inside_step();
+  void after_step();
+  void sort_fluid(bool carry_start);
   void update_open_boundaries();
   void flag_excluded();
   void report_first_flagged();
   void report_dt_below_min(double dt);
-  void save_state();
-  sph::IntegratorArrays<double> integrator_arrays();
-  sph::UpdateConstants update_constants(double dt) const;
-  float max_fluid_speed() const;
   double max_over_all(double v) const { return link_ ? link_->max_over_all(v) : v; }
   void agree_on_instability();
-  void hand_over(const CarriedState& carried);
+  void hand_over(bool carry_start);
 
   PhysicsParams prm_;
-  ParticleStore store_;
   Domain domain_;
-  cpu::Isa isa_;
   CellGrid grid_;
   double skin_ = 0;          // cell side minus kernel support
-
-  CellSorter fluid_sorter_;
-  CellRanges fluid_cells_;
-  CellRanges wall_cells_;
-  std::vector<double> scratch_;
-  std::vector<std::uint8_t> exclude_; // per fluid particle: a Flag
+  std::unique_ptr<Backend> backend_;
   OpenBoundaries zones_;
   std::unique_ptr<FloatingBodies> bodies_;
-  CellSorter wall_sorter_;
   std::vector<std::uint8_t> zone_remove_; // per fluid particle: removed by an open boundary
-  BoundaryVelocities wall_v_;             // mDBC: per wall particle, for the pair terms
-  MdbcBoundaries mdbc_;
+  std::unique_ptr<MdbcBoundaries> mdbc_;  // mDBC's buffers (null with DBC)
   MdbcCounts mdbc_counts_;
-
-  // Forces of the last evaluation.
-  std::vector<float> ax_, ay_, az_, drho_;
-  cpu::InteractionStats stats_;
-  // Integrator state kept in particle order: Symplectic start-of-step state, Verlet previous step.
-  std::vector<double> x0_, y0_, z0_;
-  std::vector<float> vx0_, vy0_, vz0_, rho0_;
+  PassStats stats_;                       // of the last pair pass
 
   double time_ = 0;
   double dt_ = 0;
@@ -187,9 +158,6 @@ private:
   std::uint64_t pairs_here_ = 0, lanes_here_ = 0; // not checkpointed: lane_use() of this run
   PhaseTimes phase_;
   std::optional<Instability> instability_;
-  // The device backend (null: the CPU loops) and whether the host copy is behind it.
-  std::unique_ptr<device::Engine> device_;
-  mutable bool host_stale_ = false;
   SubdomainLink* link_ = nullptr; // one sub-domain of a partitioned run (null: the whole domain)
 };
 

@@ -2,13 +2,14 @@
 #include "froude/backends/device/device_engine.hpp"
 
 #include <stdexcept>
+#include <vector>
 
 namespace froude::device {
 
-namespace omp { std::unique_ptr<Engine> make_device_engine(const EngineStart& start, std::string name); }
+namespace omp { std::unique_ptr<Backend> make_device_engine(const EngineStart& start, std::string name); }
 #if defined(FROUDE_HAVE_CUDA)
 namespace cuda {
-std::unique_ptr<Engine> make_device_engine(const EngineStart& start, std::string name);
+std::unique_ptr<Backend> make_device_engine(const EngineStart& start, std::string name);
 bool gpu_present(std::string* name);
 } // namespace cuda
 #endif
@@ -22,7 +23,21 @@ bool cuda_available(std::string* name) {
 #endif
 }
 
-std::unique_ptr<Engine> make_engine(const EngineStart& start, DeviceSystem system) {
+std::unique_ptr<Backend> make_backend(const PhysicsParams& prm, const CellGrid& grid, double skin, ParticleStore store,
+                                      VerletHistory previous, DeviceSystem system) {
+  // The walls are fixed on the device (floating bodies are refused): sorted by cell once, on the
+  // host, with Verlet's previous step following them.
+  CellSorter walls;
+  CellRanges wall_cells;
+  std::vector<double> scratch;
+  previous.check(store.size());
+  const std::size_t nb = store.boundary_count();
+  walls.sort(grid, store.x.data(), store.y.data(), store.z.data(), nb, nullptr, wall_cells, store.id.data());
+  store.permute(0, walls.permutation(), scratch);
+  if (!previous.vx.empty())
+    for (auto* v : {&previous.vx, &previous.vy, &previous.vz, &previous.rho})
+      gather_range(*v, 0, walls.permutation(), scratch);
+  const EngineStart start{&prm, &grid, skin, &store, &wall_cells, &previous};
   std::string gpu;
   if (system != DeviceSystem::openmp && cuda_available(&gpu)) {
 #if defined(FROUDE_HAVE_CUDA)

@@ -20,11 +20,11 @@
 #include <type_traits>
 
 #include "froude/backends/device/device_engine.hpp"
+#include "froude/neighbours/domain.hpp"
 #include "froude/sph/fluid_pair.hpp"
 #include "froude/sph/kernels.hpp"
 #include "froude/sph/integrator_updates.hpp"
 #include "froude/sph/particle_guard.hpp"
-#include "froude/neighbours/domain.hpp"
 
 namespace froude::device::FROUDE_DEVICE_NS {
 namespace {
@@ -348,11 +348,12 @@ struct ToPositions {
   }
 };
 
-class DeviceEngine final : public Engine {
+class DeviceEngine final : public Backend {
 public:
   DeviceEngine(const EngineStart& st, std::string name)
-      : prm_(*st.prm), grid_(*st.grid), skin_(st.skin), name_(std::move(name)) {
-    const ParticleStore& s = *st.store;
+      : prm_(*st.prm), grid_(*st.grid), skin_(st.skin), name_(std::move(name)), host_(std::move(*st.store)),
+        host_wall_cells_(std::move(*st.wall_cells)) {
+    const ParticleStore& s = host_;
     nb_ = s.boundary_count();
     n_ = s.size();
     upload_positions(s);
@@ -361,8 +362,9 @@ public:
     surfaces_ = !s.wall_nx.empty() && nb_ > 0 &&
                 ((prm_.viscosity == ViscosityType::laminar && prm_.morris_no_slip) || prm_.wall_viscosity_normal_only);
     if (surfaces_) { upload(nx_, s.wall_nx); upload(ny_, s.wall_ny); upload(nz_, s.wall_nz); upload(d_, s.wall_dist); }
-    if (st.vx0 && !st.vx0->empty()) {
-      upload(vx0_, *st.vx0); upload(vy0_, *st.vy0); upload(vz0_, *st.vz0); upload(rho0_, *st.rho0);
+    if (!st.previous->vx.empty()) {
+      upload(vx0_, st.previous->vx); upload(vy0_, st.previous->vy); upload(vz0_, st.previous->vz);
+      upload(rho0_, st.previous->rho);
       have_history_ = true;
     }
     const std::uint32_t ncell = std::uint32_t(grid_.cell_count());
@@ -371,37 +373,112 @@ public:
     thrust::lower_bound(thrust::device, cell_.begin(), cell_.begin() + long(nb_), thrust::counting_iterator<std::uint32_t>(0),
                         thrust::counting_iterator<std::uint32_t>(ncell + 1), wall_begin_.begin());
     flag_.assign(n_ - nb_, keep);
-    sort_fluid(false);
+    stale_ = true;
   }
 
+  const char* name() const override { return "device"; }
+  const char* instruction_set() const override { return "device"; }
   std::string device_name() const override { return name_; }
-  std::size_t size() const override { return n_; }
 
-  StepReport step(std::int64_t steps_done) override {
-    StepReport r;
-    pairs_ = 0;
-    if (prm_.integrator == IntegratorType::symplectic) symplectic(r);
-    else verlet(r, steps_done);
-    r.pairs = pairs_;
-    if (r.outcome != StepReport::Outcome::ok) return r;
-    wrap_and_reflect();
-    if (flag()) { r.outcome = StepReport::Outcome::flagged; return r; }
-    r.excluded = sort_fluid(false);
-    return r;
+  HostArrays host_arrays() const override {
+    if (stale_) download();
+    stale_ = false;
+    return {&host_, &host_fluid_cells_, &host_wall_cells_, &host_exclude_, &host_x0_, &host_y0_, &host_z0_,
+            &host_vx0_, &host_vy0_, &host_vz0_, &host_rho0_, &host_ax_, &host_ay_, &host_az_, &host_drho_, &host_wall_v_};
   }
 
-  void download(const HostState& h) override {
-    ParticleStore& s = *h.store;
-    const std::size_t nb_host = s.boundary_count();
-    positions(x_, y_, z_, s.x, s.y, s.z);
-    down(s.vx, vx_); down(s.vy, vy_); down(s.vz, vz_); down(s.rho, rho_);
-    down(s.id, id_); down(s.kind, kind_);
-    if (nb_host != nb_) s.set_boundary_count(nb_);
-    if (h.fluid_cells) down(h.fluid_cells->begin, fluid_begin_);
-    if (h.exclude) down(*h.exclude, flag_);
-    if (h.x0 && x0_.size() == n_) positions(x0_, y0_, z0_, *h.x0, *h.y0, *h.z0);
-    if (h.vx0 && vx0_.size() == n_) { down(*h.vx0, vx0_); down(*h.vy0, vy0_); down(*h.vz0, vz0_); down(*h.rho0, rho0_); }
-    if (h.ax && ax_.size() == n_) { down(*h.ax, ax_); down(*h.ay, ay_); down(*h.az, az_); down(*h.drho, drho_); }
+  // The walls are fixed on the device: floating bodies are refused (device_limits.hpp).
+  void sort_walls() override {}
+
+  // Open boundaries are refused on the device: there is never a zone's removal to apply.
+  bool flag_particles(const std::uint8_t*) override {
+    stale_ = true;
+    flag_.resize(n_ - nb_);
+    const FlagParticle f{raw(x_), raw(y_), raw(z_), raw(cell_), Corners{grid_}, raw(vx_), raw(vy_), raw(vz_), raw(rho_),
+                         raw(flag_), nb_, sph::particle_guard(prm_, grid_.plane_lo, grid_.plane_hi, grid_.periodic)};
+    const int bad = thrust::transform_reduce(thrust::device, thrust::counting_iterator<Index>(0),
+                                             thrust::counting_iterator<Index>(n_), f, 0, thrust::plus<int>());
+    return bad > 0;
+  }
+
+  void keep_all() override { thrust::fill(flag_.begin(), flag_.end(), std::uint8_t(keep)); }
+
+  std::size_t sort_fluid(bool carry_start) override {
+    stale_ = true;
+    return sort(carry_start);
+  }
+
+  // Partitioned runs are refused on the device: no column to skip.
+  PassStats pair_pass(const std::uint8_t*) override {
+    stale_ = true;
+    forces();
+    return {visc_max_, pairs_, pairs_}; // every pair evaluated is in the support: no SIMD lanes
+  }
+
+  float max_force_squared() const override {
+    const ForceSquared f2{raw(ax_), raw(ay_), raw(az_), prm_.gravity[0], prm_.gravity[1], prm_.gravity[2]};
+    return thrust::transform_reduce(thrust::device, thrust::counting_iterator<Index>(nb_),
+                                    thrust::counting_iterator<Index>(n_), f2, 0.f, MaxOf{});
+  }
+
+  float max_fluid_speed() const override {
+    const SpeedSquared v2{raw(vx_), raw(vy_), raw(vz_)};
+    return std::sqrt(thrust::transform_reduce(thrust::device, thrust::counting_iterator<Index>(nb_),
+                                              thrust::counting_iterator<Index>(n_), v2, 0.f, MaxOf{}));
+  }
+
+  void save_start() override {
+    stale_ = true;
+    x0_ = x_; y0_ = y_; z0_ = z_; vx0_ = vx_; vy0_ = vy_; vz0_ = vz_; rho0_ = rho_;
+  }
+
+  void update(UpdateStage stage, double dt) override {
+    stale_ = true;
+    const sph::UpdateConstants c = sph::update_constants(prm_, nb_, dt);
+    const auto first = thrust::counting_iterator<Index>(0);
+    switch (stage) {
+      case UpdateStage::symplectic_predict:
+        thrust::for_each_n(thrust::device, first, n_, sph::SymplecticPredict<float>{state(), c});
+        break;
+      case UpdateStage::symplectic_correct:
+        thrust::for_each_n(thrust::device, first, n_, sph::SymplecticCorrect<float>{state(), c});
+        break;
+      case UpdateStage::verlet:
+      case UpdateStage::verlet_euler:
+        if (!have_history_) { // first step: the previous state is the initial one
+          vx0_ = vx_; vy0_ = vy_; vz0_ = vz_; rho0_ = rho_;
+          have_history_ = true;
+        }
+        thrust::for_each_n(thrust::device, first, n_, sph::VerletUpdate<float>{state(), c, stage == UpdateStage::verlet_euler});
+        break;
+    }
+  }
+
+  void wrap_periodic() override {
+    if (!grid_.periodic[0] && !grid_.periodic[1] && !grid_.periodic[2]) return;
+    stale_ = true;
+    WrapPeriodic w{raw(x_), raw(y_), raw(z_), raw(cell_), Corners{grid_}, {}, {}, {}};
+    for (int a = 0; a < 3; ++a) {
+      w.periodic[a] = grid_.periodic[a];
+      w.lo[a] = grid_.plane_lo[a];
+      w.hi[a] = grid_.plane_hi[a];
+    }
+    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(nb_), n_ - nb_, w);
+  }
+
+  void reflect_at_mirrors() override {
+    dvec<float>* pos[3] = {&x_, &y_, &z_};
+    dvec<float>* vel[3] = {&vx_, &vy_, &vz_};
+    dvec<float>* vel0[3] = {&vx0_, &vy0_, &vz0_};
+    const bool history = prm_.integrator == IntegratorType::verlet && vx0_.size() == n_;
+    for (int a = 0; a < 3; ++a) {
+      if (!grid_.mirrored(a)) continue;
+      stale_ = true;
+      thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(nb_), n_ - nb_,
+                         ReflectAtMirror{raw(*pos[a]), raw(*vel[a]), history ? raw(*vel0[a]) : nullptr, raw(cell_),
+                                         Corners{grid_}, a, grid_.mirror_lo[a], grid_.mirror_hi[a], grid_.plane_lo[a],
+                                         grid_.plane_hi[a]});
+    }
   }
 
   double bytes_per_particle() const override {
@@ -415,6 +492,21 @@ public:
   }
 
 private:
+  // The host copy of everything the stages keep (the walls' surfaces and the wall ranges never
+  // change, so they stay as uploaded).
+  void download() const {
+    ParticleStore& s = host_;
+    positions(x_, y_, z_, s.x, s.y, s.z);
+    down(s.vx, vx_); down(s.vy, vy_); down(s.vz, vz_); down(s.rho, rho_);
+    down(s.id, id_); down(s.kind, kind_);
+    if (s.boundary_count() != nb_) s.set_boundary_count(nb_);
+    down(host_fluid_cells_.begin, fluid_begin_);
+    down(host_exclude_, flag_);
+    if (x0_.size() == n_) positions(x0_, y0_, z0_, host_x0_, host_y0_, host_z0_);
+    if (vx0_.size() == n_) { down(host_vx0_, vx0_); down(host_vy0_, vy0_); down(host_vz0_, vz0_); down(host_rho0_, rho0_); }
+    if (ax_.size() == n_) { down(host_ax_, ax_); down(host_ay_, ay_); down(host_az_, az_); down(host_drho_, drho_); }
+  }
+
   template <class T>
   static void upload(dvec<T>& d, const std::vector<T>& h) { d.assign(h.begin(), h.end()); }
   // Positions cross to the device as double and live there as cell + float offset.
@@ -437,8 +529,6 @@ private:
     h.resize(d.size());
     thrust::copy(d.begin(), d.end(), h.begin());
   }
-
-  sph::UpdateConstants constants(double dt) const { return sph::update_constants(prm_, nb_, dt); }
 
   sph::IntegratorArrays<float> state() {
     return {raw(x_), raw(y_), raw(z_), raw(vx_), raw(vy_), raw(vz_), raw(rho_),
@@ -480,106 +570,8 @@ private:
       else pair_pass_with<3>(sph::CubicSplineKernel::make(3, prm_.h));
     }
     std::uint32_t* counts = pairs_per();
-    pairs_ += thrust::reduce(thrust::device, counts, counts + n_, std::uint64_t(0), SumOf{});
+    pairs_ = thrust::reduce(thrust::device, counts, counts + n_, std::uint64_t(0), SumOf{});
     visc_max_ = thrust::reduce(thrust::device, visc(), visc() + n_, 0.f, MaxOf{});
-  }
-
-  // Seed eq. 10 (as Simulation::compute_dt).
-  double time_step() {
-    if (prm_.fixed_dt > 0) return prm_.fixed_dt;
-    const ForceSquared f2{raw(ax_), raw(ay_), raw(az_), prm_.gravity[0], prm_.gravity[1], prm_.gravity[2]};
-    const float f2max = thrust::transform_reduce(thrust::device, thrust::counting_iterator<Index>(nb_),
-                                                 thrust::counting_iterator<Index>(n_), f2, 0.f, MaxOf{});
-    const float vmax = visc_max_;
-    const double h = prm_.h;
-    const double fmax = std::sqrt(double(f2max));
-    const double dt_f = fmax > 0 ? std::sqrt(h / fmax) : std::numeric_limits<double>::infinity();
-    const double dt_cv = h / (double(prm_.eos.c0) + double(vmax));
-    double dt = prm_.cfl * std::min(dt_f, dt_cv);
-    if (prm_.viscosity == ViscosityType::laminar && prm_.nu > 0) dt = std::min(dt, 0.125 * h * h / double(prm_.nu));
-    return dt;
-  }
-
-  // The guard on dt; false when the step must not be taken.
-  bool accept_dt(double& dt, StepReport& r) {
-    if (dt < prm_.dtmin || !std::isfinite(dt)) {
-      if (prm_.stop_on_dt_below_min || !std::isfinite(dt)) {
-        r.outcome = StepReport::Outcome::dt_below_min;
-        r.dt = dt;
-        return false;
-      }
-      dt = prm_.dtmin;
-      r.clamped = true;
-    }
-    r.dt = dt;
-    return true;
-  }
-
-  void symplectic(StepReport& r) {
-    forces();
-    double dt = time_step();
-    if (!accept_dt(dt, r)) return;
-    x0_ = x_; y0_ = y_; z0_ = z_; vx0_ = vx_; vy0_ = vy_; vz0_ = vz_; rho0_ = rho_;
-    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), n_,
-                       sph::SymplecticPredict<float>{state(), constants(dt)});
-    const SpeedSquared v2{raw(vx_), raw(vy_), raw(vz_)};
-    const float vmax = std::sqrt(thrust::transform_reduce(thrust::device, thrust::counting_iterator<Index>(nb_),
-                                                          thrust::counting_iterator<Index>(n_), v2, 0.f, MaxOf{}));
-    // The cell skin must cover the relative motion of two particles over the half step.
-    if (2.0 * 0.5 * dt * double(vmax) > skin_) {
-      thrust::fill(flag_.begin(), flag_.end(), std::uint8_t(keep));
-      sort_fluid(true);
-    }
-    forces();
-    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), n_,
-                       sph::SymplecticCorrect<float>{state(), constants(dt)});
-  }
-
-  void verlet(StepReport& r, std::int64_t steps_done) {
-    forces();
-    double dt = time_step();
-    if (!accept_dt(dt, r)) return;
-    if (!have_history_) { // first step: the previous state is the initial one
-      vx0_ = vx_; vy0_ = vy_; vz0_ = vz_; rho0_ = rho_;
-      have_history_ = true;
-    }
-    const bool euler = prm_.verlet_euler_every > 0 && (steps_done + 1) % prm_.verlet_euler_every == 0;
-    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), n_,
-                       sph::VerletUpdate<float>{state(), constants(dt), euler});
-  }
-
-  void wrap_and_reflect() {
-    dvec<float>* pos[3] = {&x_, &y_, &z_};
-    dvec<float>* vel[3] = {&vx_, &vy_, &vz_};
-    dvec<float>* vel0[3] = {&vx0_, &vy0_, &vz0_};
-    const bool history = prm_.integrator == IntegratorType::verlet && vx0_.size() == n_;
-    const auto first = thrust::counting_iterator<Index>(nb_);
-    if (grid_.periodic[0] || grid_.periodic[1] || grid_.periodic[2]) {
-      WrapPeriodic w{raw(x_), raw(y_), raw(z_), raw(cell_), Corners{grid_}, {}, {}, {}};
-      for (int a = 0; a < 3; ++a) {
-        w.periodic[a] = grid_.periodic[a];
-        w.lo[a] = grid_.plane_lo[a];
-        w.hi[a] = grid_.plane_hi[a];
-      }
-      thrust::for_each_n(thrust::device, first, n_ - nb_, w);
-    }
-    for (int a = 0; a < 3; ++a) {
-      const double lo = grid_.plane_lo[a], hi = grid_.plane_hi[a];
-      if (grid_.mirror_lo[a] || grid_.mirror_hi[a])
-        thrust::for_each_n(thrust::device, first, n_ - nb_,
-                           ReflectAtMirror{raw(*pos[a]), raw(*vel[a]), history ? raw(*vel0[a]) : nullptr, raw(cell_),
-                                           Corners{grid_}, a, grid_.mirror_lo[a], grid_.mirror_hi[a], lo, hi});
-    }
-  }
-
-  // Flags every fluid particle; true when the run must stop.
-  bool flag() {
-    flag_.resize(n_ - nb_);
-    const FlagParticle f{raw(x_), raw(y_), raw(z_), raw(cell_), Corners{grid_}, raw(vx_), raw(vy_), raw(vz_), raw(rho_),
-                         raw(flag_), nb_, sph::particle_guard(prm_, grid_.plane_lo, grid_.plane_hi, grid_.periodic)};
-    const int bad = thrust::transform_reduce(thrust::device, thrust::counting_iterator<Index>(0),
-                                             thrust::counting_iterator<Index>(n_), f, 0, thrust::plus<int>());
-    return bad > 0;
   }
 
   template <class T>
@@ -595,7 +587,7 @@ private:
   // Counting order by cell (stable: the order does not depend on the thread count), flagged
   // particles last and dropped; carry_start also reorders the Symplectic start-of-step state.
   // Returns the particles dropped.
-  std::size_t sort_fluid(bool carry_start) {
+  std::size_t sort(bool carry_start) {
     const Index m = n_ - nb_;
     const std::uint32_t ncell = std::uint32_t(grid_.cell_count());
     key_.resize(m);
@@ -646,11 +638,20 @@ private:
   dvec<std::uint32_t> id_, perm_, key_, fluid_begin_, wall_begin_;
   dvec<std::uint32_t> cell_; // per particle: the cell it was last sorted into (its offsets' origin)
   dvec<std::uint8_t> kind_, flag_;
+  // The host copy (host_arrays()), refreshed when a stage has run since the last copy.
+  mutable ParticleStore host_;
+  mutable CellRanges host_fluid_cells_;
+  CellRanges host_wall_cells_;
+  mutable std::vector<std::uint8_t> host_exclude_;
+  mutable std::vector<double> host_x0_, host_y0_, host_z0_;
+  mutable std::vector<float> host_vx0_, host_vy0_, host_vz0_, host_rho0_, host_ax_, host_ay_, host_az_, host_drho_;
+  mutable BoundaryVelocities host_wall_v_; // empty: mDBC is refused on the device
+  mutable bool stale_ = true;
 };
 
 } // namespace
 
-std::unique_ptr<Engine> make_device_engine(const EngineStart& start, std::string name) {
+std::unique_ptr<Backend> make_device_engine(const EngineStart& start, std::string name) {
   return std::make_unique<DeviceEngine>(start, std::move(name));
 }
 

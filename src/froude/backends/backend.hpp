@@ -1,0 +1,105 @@
+#pragma once
+// The backend interface: the stages of a time step over the particle state a backend holds. The
+// step sequence (which stage when, the time step, the clock, the instability reports) is
+// Simulation's and is written once; a backend only runs stages. Two backends implement it: the
+// CPU loops (backends/cpu/cpu_backend.hpp) and the device engine (backends/device/, one Thrust
+// source for CUDA and for CPU threads). The features that run on the host between stages
+// (floating bodies, open boundaries, mDBC, the links of a partitioned run) work on host_arrays();
+// a backend that cannot hand them over live is refused those features (device_limits.hpp).
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "froude/neighbours/cell_grid.hpp"
+#include "froude/particles/particle_store.hpp"
+
+namespace froude {
+
+// Per boundary particle: the velocity the fluid's continuity and viscous terms see (mDBC sets it
+// from the ghost nodes; empty with DBC, where a wall particle's own velocity is used).
+struct BoundaryVelocities {
+  std::vector<float> vx, vy, vz;
+};
+
+// Verlet's previous-step velocity and density, in particle order (empty for Symplectic, which
+// carries nothing from one step to the next, and before Verlet's first step).
+struct VerletHistory {
+  std::vector<float> vx, vy, vz, rho;
+  // Throws std::invalid_argument unless it is empty or holds n particles in every array.
+  void check(std::size_t n) const {
+    if (vx.empty()) return;
+    if (vx.size() != n || vy.size() != n || vz.size() != n || rho.size() != n)
+      throw std::invalid_argument("Verlet history does not match the particle count");
+  }
+};
+
+// What one pair pass found.
+struct PassStats {
+  float max_visc_dt = 0.f;   // max_ab |h v_ab . r_ab| / (r^2 + eta^2)   (seed eq. 10)
+  std::uint64_t pairs = 0;   // neighbour interactions evaluated (within the support)
+  std::uint64_t lanes = 0;   // candidates evaluated (SIMD lanes and padding; = pairs on the device)
+};
+
+// The integrator's update stages (sph/integrator_updates.hpp).
+enum class UpdateStage { symplectic_predict, symplectic_correct, verlet, verlet_euler };
+
+// The host's view of everything a backend keeps per particle, in particle order (walls first).
+// On the CPU these are the arrays the stages run on; on the device a copy refreshed on request.
+struct HostArrays {
+  ParticleStore* store = nullptr;
+  CellRanges* fluid_cells = nullptr;           // ranges offset from the walls' count
+  const CellRanges* wall_cells = nullptr;      // ranges offset from 0
+  std::vector<std::uint8_t>* exclude = nullptr; // per fluid particle: the guard's flag (sph::GuardFlag)
+  std::vector<double>*x0 = nullptr, *y0 = nullptr, *z0 = nullptr;              // Symplectic start of step
+  std::vector<float>*vx0 = nullptr, *vy0 = nullptr, *vz0 = nullptr, *rho0 = nullptr; // and Verlet's previous step
+  std::vector<float>*ax = nullptr, *ay = nullptr, *az = nullptr, *drho = nullptr;     // the last pair pass
+  BoundaryVelocities* wall_v = nullptr;        // mDBC's boundary velocities, in wall order
+};
+
+class Backend {
+public:
+  virtual ~Backend() = default;
+  // "cpu" or "device"; the instruction set of the pair loops ("device" on the device); the
+  // device's name (the GPU's, "openmp" for the CPU build; empty on the CPU backend).
+  virtual const char* name() const = 0;
+  virtual const char* instruction_set() const = 0;
+  virtual std::string device_name() const = 0;
+
+  // The host arrays, current: the device backend copies its state first when a stage has run
+  // since the last copy (writing the copy changes nothing there).
+  virtual HostArrays host_arrays() const = 0;
+
+  // Sorts the walls by cell (after floating bodies moved them), carrying their integrator state.
+  virtual void sort_walls() = 0;
+  // The guard: flags every fluid particle (and drops those in zone_remove, one byte per fluid
+  // particle, null for none); true when a flagged particle must stop the run.
+  virtual bool flag_particles(const std::uint8_t* zone_remove) = 0;
+  // Every fluid particle kept at the next sort (a re-sort inside a step).
+  virtual void keep_all() = 0;
+  // Sorts the fluid by cell, dropping the flagged particles; carry_start also reorders the
+  // Symplectic start-of-step state (Verlet's previous step always follows). Returns the particles
+  // lost: dropped, less those an open boundary removed or another sub-domain took.
+  virtual std::size_t sort_fluid(bool carry_start) = 0;
+  // One pass of the pair terms over the current state into the force arrays. skip_column: per
+  // cell column along x, 1 where the cells hold only ghosts of a partitioned run (null: none).
+  virtual PassStats pair_pass(const std::uint8_t* skip_column) = 0;
+  // The largest |a + g|^2 over the fluid this backend owns (not ghosts), of the last pass.
+  virtual float max_force_squared() const = 0;
+  // The largest fluid speed it owns.
+  virtual float max_fluid_speed() const = 0;
+  // Keeps the current state as the Symplectic start of step.
+  virtual void save_start() = 0;
+  // One update of the integrator over every particle with step dt (Verlet's first step takes the
+  // current state as the previous one).
+  virtual void update(UpdateStage stage, double dt) = 0;
+  // Fluid that crossed a periodic face comes back through the other; fluid that crossed a mirror
+  // plane comes back as its image.
+  virtual void wrap_periodic() = 0;
+  virtual void reflect_at_mirrors() = 0;
+  // Working memory per particle (the store, the integrator, the neighbour structure).
+  virtual double bytes_per_particle() const = 0;
+};
+
+} // namespace froude
