@@ -9,7 +9,7 @@
 
 #include "froude/neighbours/near_point.hpp"
 #include "froude/sph/mdbc_terms.hpp"
-#include "froude/sph/pair_terms.hpp"
+#include "froude/sph/fluid_pair.hpp"
 
 namespace froude {
 namespace {
@@ -30,7 +30,8 @@ template <class Kernel>
 void split_forces(const Simulation& sim, std::size_t body, const Kernel& kern, BodyLoads& L) {
   const PhysicsParams& prm = sim.params();
   const ParticleStore& s = sim.particles();
-  const float h = float(prm.h), eta2 = prm.eta2, mb = prm.mass_fluid, ma = prm.mass_boundary;
+  const sph::PairConstants k = sph::make_pair_constants(prm);
+  const float ma = prm.mass_boundary;
   const double support = prm.support();
   std::vector<std::size_t> mine;
   for (std::size_t a = 0; a < s.boundary_count(); ++a)
@@ -41,32 +42,30 @@ void split_forces(const Simulation& sim, std::size_t body, const Kernel& kern, B
   // With mDBC the pair terms saw the slip mode's velocity of the boundary particles, not their own.
   const BoundaryVelocities& bv = sim.boundary_velocities();
   const bool slip = bv.vx.size() == s.boundary_count();
+  const bool laminar = prm.viscosity == ViscosityType::laminar;
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t i = 0; i < mine.size(); ++i) {
     const std::size_t a = mine[i];
-    const float rhoa = s.rho[a], ira = 1.f / rhoa, pa = prm.eos.pressure(rhoa);
-    const float vxa = slip ? bv.vx[a] : s.vx[a], vya = slip ? bv.vy[a] : s.vy[a], vza = slip ? bv.vz[a] : s.vz[a];
+    const float rhoa = s.rho[a];
+    sph::PairParticle t{0.f, 0.f, 0.f, slip ? bv.vx[a] : s.vx[a], prm.dim == 3 ? (slip ? bv.vy[a] : s.vy[a]) : 0.f,
+                        slip ? bv.vz[a] : s.vz[a], rhoa, 1.f / rhoa, prm.eos.pressure(rhoa)};
     std::array<double, 6> acc{};
-    for_fluid_near(sim, s.x[a], s.y[a], s.z[a], support, [&](std::size_t k, double dx, double dy, double dz, double r2, const CellImage& im) {
+    for_fluid_near(sim, s.x[a], s.y[a], s.z[a], support, [&](std::size_t j, double dx, double dy, double dz, double r2, const CellImage& im) {
       wet[i] = 1;
-      const float rhob = s.rho[k], irb = 1.f / rhob;
-      const float fw = kern.grad_factor(float(std::sqrt(r2)));
-      const float dvx = vxa - im.sign[0] * s.vx[k];
-      const float dvy = prm.dim == 3 ? vya - im.sign[1] * s.vy[k] : 0.f;
-      const float dvz = vza - im.sign[2] * s.vz[k];
-      const float vr = float(dvx * dx + dvy * dy + dvz * dz);
-      const sph::PairReciprocals inv = sph::pair_reciprocals(float(r2), eta2, rhoa, rhob);
-      const float cp = sph::pressure_coefficient(pa, prm.eos.pressure(rhob), ira, irb, mb);
-      const double d[3] = {dx, dy, dz}, dv[3] = {dvx, dvy, dvz};
-      // The viscous terms between fluid and boundary particles carry the wall factor, as in the step.
-      const float vfac = prm.wall_viscosity_factor;
-      if (prm.viscosity == ViscosityType::laminar) {
-        const float lc = sph::laminar_viscosity_coefficient(float(r2), inv.r2eta, inv.rho_sum, fw, prm.nu, mb);
-        for (std::size_t c = 0; c < 3; ++c) { acc[c] += cp * fw * d[c]; acc[c + 3] += vfac * lc * dv[c]; }
-      } else {
-        const float cv = sph::artificial_viscosity_coefficient(vr, inv.r2eta, inv.rho_sum, h, prm.alpha,
-                                                               float(prm.eos.c0), mb);
-        for (std::size_t c = 0; c < 3; ++c) { acc[c] += cp * fw * d[c]; acc[c + 3] += vfac * cv * fw * d[c]; }
+      const float rhob = s.rho[j];
+      const sph::PairParticle b{0.f, 0.f, 0.f, im.sign[0] * s.vx[j], prm.dim == 3 ? im.sign[1] * s.vy[j] : 0.f,
+                                im.sign[2] * s.vz[j], rhob, 1.f / rhob, prm.eos.pressure(rhob)};
+      const sph::PairGeometry g{float(dx), float(dy), float(dz), float(r2), kern.grad_factor(float(std::sqrt(r2)))};
+      // The step's own composition of the terms for a fluid neighbour of a wall particle (the
+      // walls' viscosity factor); only the momentum is kept, split into its pressure and viscous parts (Dim 3: in 2-D the y
+      // components are zeros).
+      const sph::FluidPairTerms p =
+          laminar ? sph::fluid_pair_terms<3, true, true, false, false>(k, k.m_fluid, 0.f, 0.f, g, t, b)
+                  : sph::fluid_pair_terms<3, false, true, false, false>(k, k.m_fluid, 0.f, 0.f, g, t, b);
+      const double d[3] = {dx, dy, dz}, dv[3] = {p.dvx, p.dvy, p.dvz};
+      for (std::size_t c = 0; c < 3; ++c) {
+        acc[c] += p.cp * g.fw * d[c];
+        acc[c + 3] += laminar ? p.cv * dv[c] : p.cv * g.fw * d[c];
       }
     });
     f[i] = acc;

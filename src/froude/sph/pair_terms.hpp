@@ -8,7 +8,8 @@
 // once: 1/rho of each particle (once per particle, not per pair) and, per pair, one reciprocal
 // shared by 1/(r^2 + eta^2) and 1/(rho_a + rho_b) (pair_reciprocals). The terms take the two
 // reciprocals as plain floats: an aggregate passed to a function inside an `omp simd` loop becomes
-// addressable before inlining, and GCC 12 then runs the loop one lane at a time (it did, 3x slower).
+// addressable before inlining, and GCC 12 then runs the loop one lane at a time (it did, 3x slower),
+// unless the function is forced inline (FROUDE_HD_INLINE, as fluid_pair.hpp's composition is).
 #include "froude/sph/host_device.hpp"
 
 namespace froude::sph {

@@ -12,6 +12,7 @@
 
 #include "froude/backends/cpu/interactions.hpp"
 #include "froude/sph/eos.hpp"
+#include "froude/sph/fluid_pair.hpp"
 #include "froude/sph/pair_constants.hpp"
 #include "froude/sph/pair_terms.hpp"
 
@@ -249,7 +250,7 @@ struct LaneSums {
 };
 
 // Contributions of a block of neighbours to fluid particle a (position relative to the same
-// corner). FromWall selects the wall mass and viscosity factor and drops density diffusion
+// corner), each lane's from sph::fluid_pair_terms (the one composition of the pair terms). FromWall selects the wall mass and viscosity factor and drops density diffusion
 // unless diffusion_with_walls is set. NoSlip (walls only) scales the laminar term's velocity
 // difference by Morris et al.'s (1997) beta = 1 + min(4, d_b / d_a): the wall velocity
 // extrapolated behind the surface (d: distances to the wall surface, from the block's normal and
@@ -274,12 +275,9 @@ Target make_target(const ParticleView& p, std::size_t a, const double o[3], cons
 template <int Dim, bool Laminar, bool FromWall, bool NoSlip, bool NormalOnly, class Kernel>
 [[gnu::always_inline]] inline void fluid_from_block(const Constants& k, const Kernel& kern, const Block& blk, const Target& t,
                              ChunkList& reach, Sums& s) {
-  static_assert(Laminar || !NoSlip, "the Morris no-slip belongs to the laminar viscosity");
   const float mb = FromWall ? k.m_wall : k.m_fluid;
-  const float vfac = FromWall ? k.wall_visc : 1.f;
-  // The viscosity model is a template parameter (the other model's terms would be a tenth of the
-  // loop's instructions); the density diffusion options enter as 0/1 weights rather than
-  // branches, so the loop has no control flow and vectorises.
+  // The density diffusion options enter as 0/1 weights rather than branches, so the loop has no
+  // control flow and vectorises.
   const float w_diff = (k.diffusion != DiffusionType::none && (!FromWall || k.diffusion_with_walls)) ? 1.f : 0.f;
   const float w_hyd = k.diffusion == DiffusionType::fourtakas ? 1.f : 0.f;
   // Local copies: loop-invariant scalars and restrict pointers the vectoriser can rely on.
@@ -290,10 +288,8 @@ template <int Dim, bool Laminar, bool FromWall, bool NoSlip, bool NormalOnly, cl
   const float* __restrict bp = blk.p.data();
   const float* __restrict bnx = blk.nx.data(); const float* __restrict bny = blk.ny.data();
   const float* __restrict bnz = blk.nz.data(); const float* __restrict bd = blk.d.data();
-  const float dmin = 0.05f * k.dp; // d_a floor: a particle at (or behind) the surface gets beta = 1.5
   const Kernel kl = kern;
-  const float r2max = k.r2max, eta2 = k.eta2, h = k.h, alpha = k.alpha, c0 = k.c0, nu = k.nu, dhc2 = k.dhc2;
-  const float rho0 = k.rho0, inv_b = k.inv_b, inv_gamma = k.inv_gamma, gx = k.g[0], gy = k.g[1], gz = k.g[2];
+  const float r2max = k.r2max;
   const float xa = t.x, ya = t.y, za = t.z, vxa = t.vx, vya = t.vy, vza = t.vz;
   const float rhoa = t.rho, ira = t.ir, pa = t.p;
   LaneSums ls;
@@ -302,45 +298,20 @@ template <int Dim, bool Laminar, bool FromWall, bool NoSlip, bool NormalOnly, cl
   const std::size_t lanes = for_lanes_in_reach<Dim>(blk, xa, ya, za, r2max, reach,
                                                     [&](std::size_t l, std::size_t j) __attribute__((always_inline)) {
     const LaneGeometry lg = lane_geometry<Dim>(kl, xa, ya, za, bx[j], by[j], bz[j], r2max);
-    const float dx = lg.dx, dy = lg.dy, dz = lg.dz, r2 = lg.r2, fw = lg.fw;
-    const bool in = lg.in;
-    const float dvx = vxa - bvx[j], dvy = Dim == 3 ? vya - bvy[j] : 0.f, dvz = vza - bvz[j];
-    const float vr = dvx * dx + dvy * dy + dvz * dz;
-    const float rhob = brho[j], irb = bir[j];
-    const sph::PairReciprocals inv = sph::pair_reciprocals(r2, eta2, rhoa, rhob);
-    const float ir2e = inv.r2eta, irs = inv.rho_sum;
-    const float vdt = std::fabs(h * vr * ir2e);
-    const float vmax = lv[l], vin = in ? vdt : 0.f;
+    sph::PairParticle b{0.f, 0.f, 0.f, bvx[j], Dim == 3 ? bvy[j] : 0.f, bvz[j], brho[j], bir[j], bp[j]};
+    if constexpr (NoSlip || NormalOnly) { b.nx = bnx[j]; b.ny = bny[j]; b.nz = bnz[j]; b.d = bd[j]; }
+    const sph::PairGeometry g{lg.dx, lg.dy, lg.dz, lg.r2, lg.fw};
+    const sph::FluidPairTerms f = sph::fluid_pair_terms<Dim, Laminar, FromWall, NoSlip, NormalOnly>(
+        k, mb, w_diff, w_hyd, g, {xa, ya, za, vxa, vya, vza, rhoa, ira, pa}, b);
+    const float vmax = lv[l], vin = lg.in ? f.vdt : 0.f;
     lv[l] = vin > vmax ? vin : vmax; // on values: std::max on references is a select of addresses
-    float vr_visc = vr, dvx_v = dvx, dvy_v = dvy, dvz_v = dvz;
-    if constexpr (NormalOnly) {
-      const float dvn = dvx * bnx[j] + dvy * bny[j] + dvz * bnz[j];
-      vr_visc = dvn * (dx * bnx[j] + dy * bny[j] + dz * bnz[j]);
-      dvx_v = dvn * bnx[j]; dvy_v = dvn * bny[j]; dvz_v = dvn * bnz[j];
-    }
-    if constexpr (Laminar) {
-      const float coef = sph::pressure_coefficient(pa, bp[j], ira, irb, mb);
-      float beta = 1.f;
-      if constexpr (NoSlip) {
-        const float da = dx * bnx[j] + dy * bny[j] + dz * bnz[j] - bd[j];
-        beta = 1.f + std::min(4.f, bd[j] / std::max(da, dmin));
-      }
-      const float lc = vfac * beta * sph::laminar_viscosity_coefficient(r2, ir2e, irs, fw, nu, mb);
-      lx[l] += coef * fw * dx + lc * dvx_v;
-      ly[l] += coef * fw * dy + lc * dvy_v;
-      lz[l] += coef * fw * dz + lc * dvz_v;
-    } else {
-      const float coef = sph::pressure_coefficient(pa, bp[j], ira, irb, mb) +
-                         vfac * sph::artificial_viscosity_coefficient(vr_visc, ir2e, irs, h, alpha, c0, mb);
-      lx[l] += coef * fw * dx;
-      ly[l] += coef * fw * dy;
-      lz[l] += coef * fw * dz;
-    }
-    const float gr = gx * dx + gy * dy + gz * dz;
-    const float rho_h = w_hyd * sph::hydrostatic_density_difference(gr, rho0, inv_b, inv_gamma);
-    lr[l] += sph::continuity_term(fw * vr, rhoa, irb, mb) +
-             w_diff * sph::density_diffusion_term(dhc2, rhoa, rhob, irb, rho_h, fw, r2, ir2e, mb);
-    lc_[l] += in ? 1u : 0u;
+    float fx, fy, fz;
+    sph::fluid_pair_acceleration<Laminar>(f, g, fx, fy, fz);
+    lx[l] += fx;
+    ly[l] += fy;
+    lz[l] += fz;
+    lr[l] += f.ar;
+    lc_[l] += lg.in ? 1u : 0u;
   });
   ls.fold_into(s, lanes);
 }
@@ -354,21 +325,20 @@ template <int Dim, class Kernel>
   const float* __restrict bvy = blk.vy.data(); const float* __restrict bvz = blk.vz.data();
   const float* __restrict bir = blk.ir.data();
   const Kernel kl = kern;
-  const float r2max = k.r2max, eta2 = k.eta2, h = k.h, mf = k.m_fluid;
+  const float r2max = k.r2max;
   const float xa = t.x, ya = t.y, za = t.z, vxa = t.vx, vya = t.vy, vza = t.vz, rhoa = t.rho;
   LaneSums ls;
   float* __restrict lr = ls.ar; float* __restrict lv = ls.visc; unsigned* __restrict lc_ = ls.cnt;
   const std::size_t lanes = for_lanes_in_reach<Dim>(blk, xa, ya, za, r2max, reach,
                                                     [&](std::size_t l, std::size_t j) __attribute__((always_inline)) {
     const LaneGeometry lg = lane_geometry<Dim>(kl, xa, ya, za, bx[j], by[j], bz[j], r2max);
-    const float dx = lg.dx, dy = lg.dy, dz = lg.dz, r2 = lg.r2, fw = lg.fw;
-    const bool in = lg.in;
-    const float vr = (vxa - bvx[j]) * dx + (Dim == 3 ? (vya - bvy[j]) * dy : 0.f) + (vza - bvz[j]) * dz;
-    const float vdt = std::fabs(h * vr / (r2 + eta2)); // the one division of this loop
-    const float vmax = lv[l], vin = in ? vdt : 0.f;
+    const sph::WallPairTerms w = sph::wall_pair_terms<Dim>(
+        k, {lg.dx, lg.dy, lg.dz, lg.r2, lg.fw}, {xa, ya, za, vxa, vya, vza, rhoa, 0.f, 0.f},
+        {0.f, 0.f, 0.f, bvx[j], Dim == 3 ? bvy[j] : 0.f, bvz[j], 0.f, bir[j], 0.f});
+    const float vmax = lv[l], vin = lg.in ? w.vdt : 0.f;
     lv[l] = vin > vmax ? vin : vmax; // on values: std::max on references is a select of addresses
-    lr[l] += sph::continuity_term(fw * vr, rhoa, bir[j], mf);
-    lc_[l] += in ? 1u : 0u;
+    lr[l] += w.ar;
+    lc_[l] += lg.in ? 1u : 0u;
   });
   ls.fold_into(s, lanes);
 }

@@ -161,6 +161,11 @@ struct PairPass {
     });
   }
 
+  template <sph::NeighbourModel M>
+  FROUDE_HD void walls(const int ic[3], const double o[3], const sph::PairParticle& t, sph::PairSums& s) const {
+    for_each_pair(ic, o, t, wall_begin, 0, [&](const sph::PairParticle& q) { sph::add_fluid_pair<Dim, M>(k, kern, t, q, s); });
+  }
+
   FROUDE_HD void operator()(Index a) const {
     const std::uint32_t c = p.cell[a];
     const int rest = int(c / std::uint32_t(g.n[0]));
@@ -182,12 +187,18 @@ struct PairPass {
     // Fluid neighbours: the full momentum and continuity for a fluid target, DBC continuity for
     // a wall target.
     for_each_pair(ic, o, t, fluid_begin, nb, [&](const sph::PairParticle& q) {
-      if (fluid_target) sph::add_fluid_pair<Dim>(k, kern, t, q, sph::NeighbourModel::fluid, s);
+      if (fluid_target) sph::add_fluid_pair<Dim, sph::NeighbourModel::fluid>(k, kern, t, q, s);
       else sph::add_wall_pair<Dim>(k, kern, t, q, s);
     });
-    if (fluid_target && nb > 0)
-      for_each_pair(ic, o, t, wall_begin, 0,
-                    [&](const sph::PairParticle& q) { sph::add_fluid_pair<Dim>(k, kern, t, q, wall_model, s); });
+    // Wall neighbours under the pass's wall model, chosen once per target rather than per pair.
+    if (fluid_target && nb > 0) {
+      using sph::NeighbourModel;
+      switch (wall_model) {
+        case NeighbourModel::wall_normal_only: walls<NeighbourModel::wall_normal_only>(ic, o, t, s); break;
+        case NeighbourModel::wall_no_slip: walls<NeighbourModel::wall_no_slip>(ic, o, t, s); break;
+        default: walls<NeighbourModel::wall>(ic, o, t, s); break;
+      }
+    }
     ax[a] = fluid_target ? s.ax : 0.f;
     ay[a] = fluid_target ? s.ay : 0.f;
     az[a] = fluid_target ? s.az : 0.f;
