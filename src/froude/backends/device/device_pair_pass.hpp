@@ -1,0 +1,154 @@
+#pragma once
+// The device engine's pair pass (included by device_engine_impl.hpp, once per device system).
+#include "froude/backends/device/device_common.hpp"
+
+namespace froude::device::FROUDE_DEVICE_NS {
+namespace {
+
+// Read-only view of the particle arrays a pass needs.
+struct Particles {
+  const float *x, *y, *z; // offsets from the corner of `cell`
+  const float *vx, *vy, *vz, *rho;
+  const float *nx, *ny, *nz, *d; // wall surfaces (null without)
+  const std::uint32_t* cell;      // per particle: the cell it was sorted into
+};
+
+// The pair pass: every particle gathers over the 3 x 3 (x 3) cells around the cell it was sorted
+// into, neighbours seen through the CellImage of their row (periodic shift, mirror reflection),
+// positions relative to the target's cell corner in float, as the CPU blocks hold them.
+template <int Dim, class Kernel>
+struct PairPass {
+  sph::PairConstants k;
+  Kernel kern;
+  CellGrid g;
+  Index nb;
+  Particles p;
+  const std::uint32_t* fluid_begin; // ranges offset from nb
+  const std::uint32_t* wall_begin;  // ranges offset from 0
+  sph::NeighbourModel wall_model;
+  float margin; // how far a particle may have left its cell since the sort (the skin)
+  float *ax, *ay, *az, *drho, *visc;
+  std::uint32_t* pairs;
+
+  // A neighbour's position relative to the target's cell corner: `base` (per neighbour cell: the
+  // image of that cell's corner, less the target's corner) plus its own offset, reflected where
+  // the image is mirrored. False: the image is the particle itself (on a mirror plane).
+  FROUDE_HD bool place(Index b, const CellImage& im, const float base[3], const double cb[3], sph::PairParticle& q) const {
+    q.x = base[0] + im.sign[0] * p.x[b];
+    q.y = Dim == 3 ? base[1] + im.sign[1] * p.y[b] : 0.f;
+    q.z = base[2] + im.sign[2] * p.z[b];
+    return !im.mirrored || !im.is_itself(cb[0] + p.x[b], Dim == 3 ? cb[1] + p.y[b] : 0.0, cb[2] + p.z[b]);
+  }
+  FROUDE_HD static bool within(const sph::PairParticle& t, const sph::PairParticle& q, float r2max) {
+    const float dx = t.x - q.x, dy = Dim == 3 ? t.y - q.y : 0.f, dz = t.z - q.z;
+    const float r2 = dx * dx + dy * dy + dz * dz;
+    return r2 < r2max && r2 > 1e-18f;
+  }
+  FROUDE_HD void complete(Index b, const CellImage& im, sph::PairParticle& q) const {
+    q.vx = im.sign[0] * p.vx[b];
+    q.vy = Dim == 3 ? im.sign[1] * p.vy[b] : 0.f;
+    q.vz = im.sign[2] * p.vz[b];
+    q.rho = p.rho[b];
+    q.ir = 1.f / q.rho;
+    q.p = k.eos.pressure(q.rho);
+    if (p.nx && b < nb) {
+      q.nx = im.sign[0] * p.nx[b];
+      q.ny = Dim == 3 ? im.sign[1] * p.ny[b] : 0.f;
+      q.nz = im.sign[2] * p.nz[b];
+      q.d = p.d[b];
+    }
+  }
+
+  // The image of neighbour cell `cell` seen from the target's corner `o`, and the cell's corner.
+  FROUDE_HD void cell_base(const int cell[3], const CellImage& im, const double o[3], float base[3], double cb[3]) const {
+    Corners{g}.of_cell(cell, cb);
+    for (int ax3 = 0; ax3 < 3; ++ax3) base[ax3] = float(double(im.sign[ax3]) * cb[ax3] + im.shift[ax3] - o[ax3]);
+  }
+
+  // Whether any particle of a neighbour cell can lie within the support of the target: the
+  // distance from the target to the cell's image box, widened by the margin. In 3-D this skips
+  // about half the corner cells and a quarter of the edge cells (29 % of the candidates).
+  FROUDE_HD bool in_reach(const sph::PairParticle& t, const float base[3], const CellImage& im) const {
+    const float tp[3] = {t.x, t.y, t.z};
+    float d2 = 0.f;
+    for (int ax3 = 0; ax3 < 3; ++ax3) {
+      if (Dim == 2 && ax3 == 1) continue;
+      const float far = base[ax3] + im.sign[ax3] * float(g.cell[ax3]);
+      const float lo = (base[ax3] < far ? base[ax3] : far) - margin;
+      const float hi = (base[ax3] < far ? far : base[ax3]) + margin;
+      const float d = tp[ax3] < lo ? lo - tp[ax3] : (tp[ax3] > hi ? tp[ax3] - hi : 0.f);
+      d2 += d * d;
+    }
+    return d2 < k.r2max;
+  }
+
+  // Calls add(q) for every particle of the range set (`begin`, offset `base`) within the support
+  // of target t (in the cell ic with corner o), as the target's cell sees it.
+  template <class Add>
+  FROUDE_HD void for_each_pair(const int ic[3], const double o[3], const sph::PairParticle& t,
+                               const std::uint32_t* begin, Index base, Add&& add) const {
+    for_each_neighbour_cell(g, ic[0], ic[1], ic[2], begin, base,
+                            [&](Index b0, Index b1, const CellImage& im, const int cell[3]) {
+      float corner[3];
+      double cb[3];
+      cell_base(cell, im, o, corner, cb);
+      if (!in_reach(t, corner, im)) return;
+      for (Index b = b0; b < b1; ++b) {
+        sph::PairParticle q;
+        if (!place(b, im, corner, cb, q) || !within(t, q, k.r2max)) continue;
+        complete(b, im, q);
+        add(q);
+      }
+    });
+  }
+
+  template <sph::NeighbourModel M>
+  FROUDE_HD void walls(const int ic[3], const double o[3], const sph::PairParticle& t, sph::PairSums& s) const {
+    for_each_pair(ic, o, t, wall_begin, 0, [&](const sph::PairParticle& q) { sph::add_fluid_pair<Dim, M>(k, kern, t, q, s); });
+  }
+
+  FROUDE_HD void operator()(Index a) const {
+    const std::uint32_t c = p.cell[a];
+    const int rest = int(c / std::uint32_t(g.n[0]));
+    const int ic[3] = {int(c % std::uint32_t(g.n[0])), rest % g.n[1], rest / g.n[1]};
+    double o[3];
+    Corners{g}.of_cell(ic, o);
+    sph::PairParticle t;
+    t.x = p.x[a];
+    t.y = Dim == 3 ? p.y[a] : 0.f;
+    t.z = p.z[a];
+    t.vx = p.vx[a];
+    t.vy = Dim == 3 ? p.vy[a] : 0.f;
+    t.vz = p.vz[a];
+    t.rho = p.rho[a];
+    t.ir = 1.f / t.rho;
+    t.p = k.eos.pressure(t.rho);
+    sph::PairSums s;
+    const bool fluid_target = a >= nb;
+    // Fluid neighbours: the full momentum and continuity for a fluid target, DBC continuity for
+    // a wall target.
+    for_each_pair(ic, o, t, fluid_begin, nb, [&](const sph::PairParticle& q) {
+      if (fluid_target) sph::add_fluid_pair<Dim, sph::NeighbourModel::fluid>(k, kern, t, q, s);
+      else sph::add_wall_pair<Dim>(k, kern, t, q, s);
+    });
+    // Wall neighbours under the pass's wall model, chosen once per target rather than per pair.
+    if (fluid_target && nb > 0) {
+      using sph::NeighbourModel;
+      switch (wall_model) {
+        case NeighbourModel::wall_normal_only: walls<NeighbourModel::wall_normal_only>(ic, o, t, s); break;
+        case NeighbourModel::wall_no_slip: walls<NeighbourModel::wall_no_slip>(ic, o, t, s); break;
+        default: walls<NeighbourModel::wall>(ic, o, t, s); break;
+      }
+    }
+    ax[a] = fluid_target ? s.ax : 0.f;
+    ay[a] = fluid_target ? s.ay : 0.f;
+    az[a] = fluid_target ? s.az : 0.f;
+    drho[a] = s.ar;
+    visc[a] = s.visc;
+    pairs[a] = s.pairs;
+  }
+};
+
+
+} // namespace
+} // namespace froude::device::FROUDE_DEVICE_NS
