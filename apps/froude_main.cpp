@@ -280,6 +280,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   towc->add_option("--only-dp", only_dp, "run only this dp (m) of the sweep")->check(CLI::PositiveNumber);
   towc->add_option("--set", tow.overrides, "override a tow key: --set time.end=3 (repeatable)");
+  std::string tow_backend;
+  towc->add_option("--backend", tow_backend, "cpu or device: the backend of every run (overrides the tow's backend)")
+      ->check(CLI::IsMember({"cpu", "device"}));
   towc->add_flag("--plan", tow.plan, "print every run with particles, dt, steps, estimated wall time and disk; run nothing");
   towc->add_flag("--no-plots", no_plots, "skip the plots (results and report only)");
   CLI::App* bench = app.add_subcommand("bench", "time a fixed number of steps with no output");
@@ -297,6 +300,7 @@ int main(int argc, char** argv) {
     if (const int rc = pre.run(); rc >= 0) return rc;
     if (*savitsky) return savitsky_command(sav);
     if (*towc) {
+      if (!tow_backend.empty()) tow.overrides.push_back("backend=" + tow_backend);
       if (only_speed > 0) tow.only_speed = only_speed;
       if (only_dp > 0) tow.only_dp = only_dp;
       tow.plots = !no_plots;

@@ -6,7 +6,11 @@
 //      and 100 whole steps of the CUDA engine against the OpenMP build of the same source
 //      (which CI holds to the CPU backend): every field within 5e-4 of its scale;
 //   2. speed: milliseconds per step, particle-steps/s and device bytes per particle at the sizes
-//      asked for (--sizes 1e6,5e6,2e7).
+//      asked for (--sizes 1e6,5e6,2e7);
+//   3. the towing tank's shape (device_check_tow.hpp: half tank, moving floor, the held hull's
+//      loads and motion on the device): the CPU backend against every build over 100 steps, and
+//      the speed of the CPU backend, the device, and the device with the host copy that mDBC and
+//      the open boundaries cost once a step (--tow-sizes 1e6,5e6).
 // Writes a Markdown table (stdout and --out FILE). Exit 0 when every equivalence holds.
 #include <omp.h>
 
@@ -20,6 +24,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "device_check_tow.hpp"
+#include "froude/backends/cpu/cpu_backend.hpp"
 #include "froude/backends/cpu/interactions.hpp"
 #include "froude/backends/device/device_engine.hpp"
 #include "froude/neighbours/cell_grid.hpp"
@@ -250,6 +256,62 @@ void speed(double particles, int steps, device::DeviceSystem sys) {
        " | " + fmt("%.1f", build) + " |");
 }
 
+// 3. The towing tank's stages (device_check_tow.hpp): the CPU backend against the engine's builds
+// over `steps` whole steps (every field and the hull's drag within 5e-4 of their scales).
+std::unique_ptr<Backend> tow_backend(const check::TowShape& c, bool cpu_backend, device::DeviceSystem sys) {
+  const PhysicsParams& p = c.prm;
+  std::unique_ptr<Backend> e = cpu_backend ? std::make_unique<cpu::CpuBackend>(p, c.grid, c.store, VerletHistory{})
+                                           : device::make_backend(p, c.grid, p.min_cell_side() - p.support(), c.store, {}, sys);
+  e->flag_particles(nullptr);
+  e->sort_fluid(false);
+  return e;
+}
+
+bool tow_equivalence(double particles, int steps, bool have_cuda) {
+  const double tol = 5e-4;
+  const check::TowShape c = check::make_tow(particles);
+  line("## The towing tank's stages (" + std::to_string(c.store.size()) + " particles, " + std::to_string(steps) +
+       " steps, tolerance 5e-4 of each field's scale)");
+  line("");
+  line("| check | position (dp) | velocity | density | hull drag |");
+  line("|---|---|---|---|---|");
+  auto cpu = tow_backend(c, true, device::DeviceSystem::openmp);
+  double drag_cpu = 0;
+  for (int s = 0; s < steps; ++s) drag_cpu = check::tow_step(*cpu, c, false);
+  const ParticleStore a = *cpu->host_arrays().store;
+  std::vector<device::DeviceSystem> systems = {device::DeviceSystem::openmp};
+  if (have_cuda) systems.push_back(device::DeviceSystem::cuda);
+  bool ok = true;
+  for (auto sys : systems) {
+    auto e = tow_backend(c, false, sys);
+    double drag = 0;
+    for (int s = 0; s < steps; ++s) drag = check::tow_step(*e, c, false);
+    const Worst w = compare_states(a, *e->host_arrays().store, c.prm.dp, c.prm.eos.rho0);
+    const double dd = std::fabs(drag - drag_cpu) / std::max(std::fabs(drag_cpu), 1e-12);
+    const bool pass = w.same_count && w.position < tol && w.velocity < tol && w.density < tol && dd < tol;
+    ok = ok && pass;
+    line("| CPU backend vs " + e->device_name() + " | " + fmt("%.2e", w.position) + " | " + fmt("%.2e", w.velocity) +
+         " | " + fmt("%.2e", w.density) + " | " + fmt("%.2e", dd) + " (" + fmt("%.4g", drag_cpu) + " N) |" +
+         (pass ? "" : " FAIL"));
+  }
+  line("");
+  return ok;
+}
+
+void tow_speed(double particles, int steps, bool cpu_backend, device::DeviceSystem sys, bool host_copy) {
+  const check::TowShape c = check::make_tow(particles);
+  auto e = tow_backend(c, cpu_backend, sys);
+  for (int s = 0; s < 5; ++s) check::tow_step(*e, c, host_copy); // warm-up
+  const auto t1 = std::chrono::steady_clock::now();
+  for (int s = 0; s < steps; ++s) check::tow_step(*e, c, host_copy);
+  const double t = seconds_since(t1);
+  const double n = double(e->host_arrays().store->size());
+  const std::string who = cpu_backend ? std::string("CPU backend (") + e->instruction_set() + ")" : e->device_name();
+  line("| " + who + (host_copy ? ", host copy once a step" : "") + " | " + fmt("%.0f", n) + " | " +
+       fmt("%.3g", c.prm.dp * 1e3) + " | " + fmt("%.2f", 1e3 * t / steps) + " | " + fmt("%.3g", n * steps / t) + " | " +
+       fmt("%.1f", e->bytes_per_particle()) + " |");
+}
+
 std::vector<double> parse_sizes(const std::string& s) {
   std::vector<double> v;
   std::size_t p = 0;
@@ -265,17 +327,18 @@ std::vector<double> parse_sizes(const std::string& s) {
 } // namespace
 
 int main(int argc, char** argv) {
-  std::string sizes = "1e6,5e6,2e7", out;
+  std::string sizes = "1e6,5e6,2e7", tow_sizes = "1e6,5e6", out;
   double check_size = 1e5;
   int steps = 50;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
     if (k == "--sizes") sizes = v;
+    else if (k == "--tow-sizes") tow_sizes = v;
     else if (k == "--check-size") check_size = std::atof(v.c_str());
     else if (k == "--steps") steps = std::atoi(v.c_str());
     else if (k == "--out") out = v;
     else {
-      std::fprintf(stderr, "froude_device_check: unknown option %s (--sizes, --check-size, --steps, --out)\n", k.c_str());
+      std::fprintf(stderr, "froude_device_check: unknown option %s (--sizes, --tow-sizes, --check-size, --steps, --out)\n", k.c_str());
       return 2;
     }
   }
@@ -293,11 +356,24 @@ int main(int argc, char** argv) {
   line("|---|---|---|---|---|---|---|");
   for (double n : parse_sizes(sizes))
     speed(n, steps, have_cuda ? device::DeviceSystem::cuda : device::DeviceSystem::openmp);
+  line("");
+  const bool tow_ok = tow_equivalence(check_size, 100, have_cuda);
+  line("## The towing tank's speed (" + std::to_string(steps) + " steps after 5 warm-up; the hull's loads and motion "
+       "on the device each half step; with the host copy: what mDBC and the open boundaries add today)");
+  line("");
+  line("| backend | particles | dp (mm) | ms/step | particle-steps/s | B/particle |");
+  line("|---|---|---|---|---|---|");
+  const device::DeviceSystem sys = have_cuda ? device::DeviceSystem::cuda : device::DeviceSystem::openmp;
+  for (double n : parse_sizes(tow_sizes)) {
+    tow_speed(n, steps, true, sys, false);
+    tow_speed(n, steps, false, sys, false);
+    tow_speed(n, steps, false, sys, true);
+  }
   if (!out.empty()) {
     if (FILE* f = std::fopen(out.c_str(), "w")) {
       std::fputs(table_.c_str(), f);
       std::fclose(f);
     }
   }
-  return ok ? 0 : 1;
+  return ok && tow_ok ? 0 : 1;
 }

@@ -14,6 +14,7 @@ add_library(froude_core
   froude/backends/cpu/interactions_avx2.cpp
   froude/backends/cpu/interactions_avx512.cpp
   froude/backends/cpu/cpu_backend.cpp
+  froude/backends/cpu/cpu_backend_bodies.cpp
   froude/backends/device/device_engine.cpp
   froude/backends/device/device_engine_omp.cpp
   froude/solver/simulation.cpp

@@ -19,27 +19,19 @@ namespace froude::test {
 inline Simulation make(const BuiltCase& b, BackendKind backend) {
   PhysicsParams prm = b.physics;
   prm.backend = backend;
-  return Simulation(prm, b.particles, b.domain, b.open_boundaries, nullptr);
+  return Simulation(prm, b.particles, b.domain, b.open_boundaries, b.bodies.bodies.empty() ? nullptr : &b.bodies);
 }
 
 struct Difference {
   double position = 0, velocity = 0, density = 0; // largest difference over scale
+  double body = 0;                                 // floating bodies: largest CoG difference over dp
   double time = 0;                                 // relative
   std::size_t cpu_n = 0, device_n = 0;
   std::uint64_t cpu_pairs = 0, device_pairs = 0;
 };
 
-inline Difference compare(const BuiltCase& b, int steps) {
-  Simulation cpu = make(b, BackendKind::cpu), dev = make(b, BackendKind::device);
-  EXPECT_STREQ(dev.backend_name(), "device");
-  for (int s = 0; s < steps; ++s) {
-    cpu.step();
-    dev.step();
-    if (cpu.instability() || dev.instability()) {
-      ADD_FAILURE() << "went unstable at step " << s;
-      return {};
-    }
-  }
+// The largest differences between two runs of case b (the CPU backend's first), particle by id.
+inline Difference difference(const BuiltCase& b, const Simulation& cpu, const Simulation& dev) {
   const ParticleStore& a = cpu.particles();
   const ParticleStore& d = dev.particles();
   Difference r;
@@ -48,6 +40,10 @@ inline Difference compare(const BuiltCase& b, int steps) {
   r.cpu_pairs = cpu.interactions();
   r.device_pairs = dev.interactions();
   r.time = std::fabs(dev.time() - cpu.time()) / cpu.time();
+  for (std::size_t k = 0; cpu.bodies() && k < cpu.bodies()->size(); ++k) {
+    const bodies::BodyState bc = cpu.bodies()->state(k), bd = dev.bodies()->state(k);
+    r.body = std::max(r.body, std::hypot(bc.x[0] - bd.x[0], bc.x[1] - bd.x[1], bc.x[2] - bd.x[2]) / b.physics.dp);
+  }
   std::unordered_map<std::uint32_t, std::size_t> at;
   for (std::size_t i = 0; i < d.size(); ++i) at[d.id[i]] = i;
   double vmax = 0, drho = 0;
@@ -73,20 +69,44 @@ inline Difference compare(const BuiltCase& b, int steps) {
   return r;
 }
 
-inline void expect_equivalent(const std::string& what, const BuiltCase& b, int steps = 100) {
-  SCOPED_TRACE(what);
-  const Difference r = compare(b, steps);
-  std::printf("%-40s n %zu: position %.2e dp, velocity %.2e, density %.2e, time %.1e, pairs %+.4f %%\n",
-              what.c_str(), r.cpu_n, r.position, r.velocity, r.density, r.time,
+inline Difference compare(const BuiltCase& b, int steps) {
+  Simulation cpu = make(b, BackendKind::cpu), dev = make(b, BackendKind::device);
+  EXPECT_STREQ(dev.backend_name(), "device");
+  for (int s = 0; s < steps; ++s) {
+    cpu.step();
+    dev.step();
+    if (cpu.instability() || dev.instability()) {
+      ADD_FAILURE() << "went unstable at step " << s;
+      return {};
+    }
+  }
+  return difference(b, cpu, dev);
+}
+
+// The tolerances of expect_equivalent, as fractions of each field's scale (see the top of
+// test_device_backend.cpp); a test that loosens one says why.
+struct Tolerance {
+  double position = 5e-4, velocity = 5e-4, density = 5e-4, time = 5e-4;
+};
+
+inline void expect_within(const std::string& what, const Difference& r, const Tolerance& tol) {
+  std::printf("%-40s n %zu: position %.2e dp, velocity %.2e, density %.2e, time %.1e, body %.1e dp, pairs %+.4f %%\n",
+              what.c_str(), r.cpu_n, r.position, r.velocity, r.density, r.time, r.body,
               100.0 * (double(r.device_pairs) / double(r.cpu_pairs) - 1.0));
   EXPECT_EQ(r.cpu_n, r.device_n);
-  EXPECT_LT(r.position, 5e-4);
-  EXPECT_LT(r.velocity, 5e-4);
-  EXPECT_LT(r.density, 5e-4);
-  EXPECT_LT(r.time, 5e-4);
+  EXPECT_LT(r.position, tol.position);
+  EXPECT_LT(r.velocity, tol.velocity);
+  EXPECT_LT(r.density, tol.density);
+  EXPECT_LT(r.time, tol.time);
+  EXPECT_LT(r.body, tol.position);
   // Lattice pairs at exactly the support radius go in or out by one rounding (see
   // test_interaction_paths.cpp): the counts agree within 1 %.
   EXPECT_NEAR(double(r.device_pairs) / double(r.cpu_pairs), 1.0, 0.01);
+}
+
+inline void expect_equivalent(const std::string& what, const BuiltCase& b, int steps = 100, Tolerance tol = {}) {
+  SCOPED_TRACE(what);
+  expect_within(what, compare(b, steps), tol);
 }
 
 inline BuiltCase from_file(const std::string& rel, const std::vector<std::string>& overrides = {}) {

@@ -94,25 +94,81 @@ TEST(DeviceBackend, GuardStopsLikeTheCpuBackend) {
   EXPECT_EQ(cpu.instability()->id, dev.instability()->id);
 }
 
-// What the device backend does not run yet is refused at the case, with the key and the limit
-// named: the one message of device_limit for each.
-TEST(DeviceBackend, RefusesBodiesOpenBoundariesAndMdbc) {
-  const std::vector<std::pair<std::vector<std::string>, std::string>> refused = {
-      {{"cases/floating-box-2d.yaml", "backend=device"}, "does not run floating bodies yet"},
-      {{"cases/channel-2d.yaml", "backend=device"}, "does not run open boundaries yet"},
-      {{"cases/dambreak-2d.yaml", "backend=device", "physics.boundary=mdbc"}, "does not run mDBC"}};
-  for (const auto& [args, message] : refused) {
-    try {
-      read_case(std::string(FROUDE_SOURCE_DIR) + "/" + args[0], {args.begin() + 1, args.end()});
-      ADD_FAILURE() << args[0] << " accepted";
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("key 'backend'"), std::string::npos) << what;
-      EXPECT_NE(what.find(message), std::string::npos) << what;
-    }
-  }
+// Floating bodies: the body particles' fluid loads summed per (cell, body) on the device, the
+// bodies advanced on the host from those sums, their particles moved and re-sorted on the device.
+TEST(DeviceBackend, FloatingBoxMatchesTheCpuBackend) {
+  expect_equivalent("floating box 2-D", from_file("cases/floating-box-2d.yaml", {"dp=0.02"}));
+}
+
+// Joints and springs (the towing rig: slider and hinge), the body's start-up hold and ramp.
+TEST(DeviceBackend, TowingRigMatchesTheCpuBackend) {
+  expect_equivalent("towing rig 2-D", from_file("cases/towing-rig-2d.yaml", {"dp=0.02"}));
+}
+
+// Open boundaries: inlet and outlet buffers held at their zone's values, removals flagged and
+// compacted on the device, an inlet's new particles appended from the host copy. The outlet's
+// buffers take their density from the fluid by first-order corrected interpolation, whose moment
+// matrices (condition up to 1 / det_threshold = 1e3) amplify the backends' float rounding of
+// positions; the walls under the outlet integrate it. Measured: 5.5e-4 of the density scale after
+// 60 steps, 4.4e-3 after 200, with positions within 1e-4 dp; density tolerance 1e-2 at 200 steps.
+TEST(DeviceBackend, ChannelWithOpenBoundariesMatchesTheCpuBackend) {
+  Tolerance tol;
+  tol.density = 1e-2;
+  expect_equivalent("channel 2-D (inlet, outlet)", from_file("cases/channel-2d.yaml", {"dp=0.02"}), 200, tol);
+}
+
+// mDBC: the walls' densities and velocities from their ghost nodes (on the host copy), the pair
+// pass with those velocities and no wall continuity; on a floating body too. The box starts at
+// rest, so the velocity scale (the largest speed, about 0.1 m/s after 100 steps) is small: the
+// no-slip box measured 1.1e-3 of it (1e-4 m/s), tolerance 3e-3; positions within 4e-6 dp.
+TEST(DeviceBackend, MdbcMatchesTheCpuBackend) {
+  expect_equivalent("dam break 2-D mDBC", from_file("cases/dambreak-2d.yaml", {"dp=0.02", "physics.boundary=mdbc"}));
+  expect_equivalent("floating box 2-D mDBC free slip",
+                    from_file("cases/floating-box-2d.yaml", {"dp=0.02", "physics.boundary=mdbc"}));
+  Tolerance tol;
+  tol.velocity = 3e-3;
+  expect_equivalent("floating box 2-D mDBC no-slip",
+                    from_file("cases/floating-box-2d.yaml", {"dp=0.02", "physics.boundary=mdbc", "physics.wall_slip=no_slip"}),
+                    100, tol);
+}
+
+// What the device backend does not run yet is refused in one place with one message.
+TEST(DeviceBackend, RefusesSeveralRanks) {
   EXPECT_EQ(device::device_limit({}), "");
-  EXPECT_EQ(device::device_limit({false, false, false, 3}), "the device backend does not run on several ranks yet");
+  EXPECT_EQ(device::device_limit({3}), "the device backend does not run on several ranks yet");
+}
+
+// A checkpoint's state (the host copy, the clock with the open boundaries' counters, the bodies'
+// state) continued on the other backend: CPU 50 steps then the device 50, and the device then the
+// CPU, each against the first backend's uninterrupted 100 steps, within the equivalence tolerances
+// (the channel's density as in its own test above).
+TEST(DeviceBackend, ContinuesAcrossBackends) {
+  struct Case { const char* what; BuiltCase b; Tolerance tol; };
+  Tolerance channel;
+  channel.density = 1e-2;
+  std::vector<Case> cases;
+  cases.push_back({"floating box 2-D", from_file("cases/floating-box-2d.yaml", {"dp=0.02"}), {}});
+  cases.push_back({"channel 2-D", from_file("cases/channel-2d.yaml", {"dp=0.02"}), channel});
+  for (const Case& c : cases)
+    for (const BackendKind first : {BackendKind::cpu, BackendKind::device}) {
+      const BackendKind second = first == BackendKind::cpu ? BackendKind::device : BackendKind::cpu;
+      const std::string what = fmt::format("{}: {} then {}", c.what, first == BackendKind::cpu ? "cpu" : "device",
+                                           second == BackendKind::cpu ? "cpu" : "device");
+      SCOPED_TRACE(what);
+      Simulation whole = make(c.b, first), part = make(c.b, first);
+      for (int s = 0; s < 100; ++s) whole.step();
+      for (int s = 0; s < 50; ++s) part.step();
+      PhysicsParams prm = c.b.physics;
+      prm.backend = second;
+      const std::vector<double> body_state = part.bodies() ? part.bodies()->saved_state() : std::vector<double>{};
+      Simulation rest(prm, part.particles(), c.b.domain, part.clock(), part.verlet_history(), c.b.open_boundaries,
+                      c.b.bodies.bodies.empty() ? nullptr : &c.b.bodies, body_state);
+      EXPECT_STREQ(rest.backend_name(), second == BackendKind::cpu ? "cpu" : "device");
+      for (int s = 0; s < 50; ++s) rest.step();
+      ASSERT_FALSE(rest.instability());
+      EXPECT_EQ(rest.steps(), whole.steps());
+      expect_within(what, first == BackendKind::cpu ? difference(c.b, whole, rest) : difference(c.b, rest, whole), c.tol);
+    }
 }
 
 // A run continued from the state a checkpoint holds (the host copy, its clock and the Verlet

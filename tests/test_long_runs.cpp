@@ -109,6 +109,19 @@ TEST(LongRuns, StopAndResumeMatchesUninterruptedRun) {
   expect_same_outputs(ref, out);
 }
 
+// A checkpoint continued on the other backend (the CPU's on the device): accepted, and the run
+// finishes there (its state against the CPU's: DeviceBackend.ContinuesAcrossBackends).
+TEST(LongRuns, ResumesOnTheOtherBackend) {
+  const fs::path out = test_dir("other_backend");
+  ProcessResult r = run_process(run_args(out, 0.1));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_process(run_args(out, 0.2, {"--resume", "--backend", "device"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("resumed from"), std::string::npos) << r.err;
+  EXPECT_EQ(summary_status(out), "finished");
+  EXPECT_NE(read_file((out / "summary.json").string()).find("\"backend\": \"device\""), std::string::npos);
+}
+
 TEST(LongRuns, OpenBoundaryRunResumesIdentically) {
   // Particles created and removed by the inlet and outlet: ids, kinds and counters must survive.
   auto args = [](const fs::path& out, double end, std::vector<std::string> extra = {}) {
@@ -224,7 +237,7 @@ TEST(LongRuns, ResumeOfAnotherCaseIsRejected) {
   auto args = run_args(out, 0.04, {"--resume", "--set", "physics.alpha=0.05"});
   r = run_process(args);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("only --end-time may change"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("only --end-time and --backend may change"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 

@@ -262,7 +262,6 @@ TEST(Mdbc, BadInputIsRefused) {
   EXPECT_THROW(parse_case("physics: {boundary: mdb}\n" + base, "a.yaml"), InputError);
   EXPECT_THROW(parse_case("physics: {mdbc_clone: gradient}\n" + base, "a.yaml"), InputError);
   EXPECT_THROW(parse_case("physics: {boundary: mdbc, mdbc_clone: linear}\n" + base, "a.yaml"), InputError);
-  EXPECT_THROW(parse_case("backend: device\nphysics: {boundary: mdbc}\n" + base, "a.yaml"), InputError);
   EXPECT_THROW(parse_case("physics: {mdbc_pressure_floor: 0}\n" + base, "a.yaml"), InputError);
   EXPECT_THROW(parse_case("physics: {boundary: mdbc, mdbc_pressure_floor: 100}\n" + base, "a.yaml"), InputError);
   EXPECT_THROW(parse_case("physics: {boundary: mdbc, mdbc_pressure_floor: -2e5}\n" + base, "a.yaml"), InputError);

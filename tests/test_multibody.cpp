@@ -201,13 +201,11 @@ TEST(Multibody, SpringPeriodInAir) {
   spec.springs.push_back(s);
   const float g0[3] = {0, 0, 0};
   froude::FloatingBodies fb(spec, 3, g0, 1.0);
-  froude::ParticleStore none;
-  const froude::CellRanges no_cells;
   const double period = 2 * M_PI * std::sqrt(2.0 / 50), dt = 1e-4;
   double t = 0;
   for (; t < period - 1e-12; t += dt) {
-    fb.predictor(t, dt, none, nullptr, nullptr, nullptr, no_cells);
-    fb.corrector(t, dt, none, nullptr, nullptr, nullptr, no_cells);
+    fb.predictor(t, dt, {}); // no fluid: the spring alone
+    fb.corrector(t, dt, {});
   }
   EXPECT_NEAR(fb.state(0).x[0], 1.0, 1e-4); // back where it started after one period
   EXPECT_NEAR(fb.state(0).v[0], 0.0, 2e-3);

@@ -1,7 +1,8 @@
 // `froude tow` with the half tank (tank.symmetry) against the whole tank on the tiny tow
-// (tests/data/tow/tiny.yaml), and the half tank's surface analysis with and without the mirror
-// images in its snapshots: a validation (four tows, about 40 s), so that the sanitizer stage,
-// which runs the unit and integration labels, does not repeat it.
+// (tests/data/tow/tiny.yaml), the half tank's surface analysis with and without the mirror images
+// in its snapshots, and the tow on the device backend against the CPU backend: a validation (six
+// tows, about 75 s), so that the sanitizer stage, which runs the unit and integration labels, does
+// not repeat it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -68,4 +69,30 @@ TEST(TowChain, SurfaceAnalysisIsTheSameWithAndWithoutMirrorOutput) {
             fs::file_size(with / "runs/V2.0000-dp0.04/snapshots/particles_00000.vtp"));
   fs::remove_all(with);
   fs::remove_all(without);
+}
+
+// The whole tow on the device backend (its OpenMP build here: the hull on the rig, the inlet and
+// outlet, the mirror planes, mDBC, the hydrostatic test and the resistance run) against the CPU
+// backend's tow. Tolerances of the issue: resistance within 0.5 %, trim within 0.02 deg, heave
+// within 0.05 dp. Measured: resistance 1.7884 N on both, trim 2.35099 / 2.35100 deg, heave
+// 2.49693 / 2.49692 mm. The device's OpenMP build takes about 4 times the CPU's wall time here.
+TEST(TowChain, TinyTowOnTheDeviceMatchesTheCpuBackend) {
+  const fs::path cpu = tow_test_dir("cpu_backend"), dev = tow_test_dir("device_backend");
+  ASSERT_EQ(run_process(tiny_tow_args(cpu)).exit_code, 0);
+  const auto r = run_process(tiny_tow_args(dev, {"--backend", "device"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(read_file((dev / "runs/V2.0000-dp0.04/summary.json").string()).find("\"backend\": \"device\""),
+            std::string::npos);
+  auto a = first_row(read_file((cpu / "results.csv").string()));
+  auto b = first_row(read_file((dev / "results.csv").string()));
+  ASSERT_EQ(b["status"], "finished");
+  const double Ra = std::stod(a["resistance_N"]);
+  EXPECT_NEAR(std::stod(b["resistance_N"]), Ra, 0.005 * Ra);
+  EXPECT_NEAR(std::stod(b["trim_deg"]), std::stod(a["trim_deg"]), 0.02);
+  EXPECT_NEAR(std::stod(b["heave_m"]), std::stod(a["heave_m"]), 0.05 * 0.04);
+  auto ha = first_row(read_file((cpu / "hydrostatic.csv").string()));
+  auto hb = first_row(read_file((dev / "hydrostatic.csv").string()));
+  EXPECT_NEAR(std::stod(hb["sinkage_m"]), std::stod(ha["sinkage_m"]), 0.05 * 0.04);
+  fs::remove_all(cpu);
+  fs::remove_all(dev);
 }

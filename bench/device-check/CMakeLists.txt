@@ -21,6 +21,8 @@ add_executable(froude_device_check
   ${SRC}/froude/particles/particle_store.cpp
   ${SRC}/froude/neighbours/cell_grid.cpp
   ${SRC}/froude/backends/cpu/interactions.cpp
+  ${SRC}/froude/backends/cpu/cpu_backend.cpp
+  ${SRC}/froude/backends/cpu/cpu_backend_bodies.cpp
   ${SRC}/froude/backends/cpu/interactions_generic.cpp
   ${SRC}/froude/backends/cpu/interactions_avx2.cpp
   ${SRC}/froude/backends/cpu/interactions_avx512.cpp

@@ -4,8 +4,10 @@
 // Simulation's and is written once; a backend only runs stages. Two backends implement it: the
 // CPU loops (backends/cpu/cpu_backend.hpp) and the device engine (backends/device/, one Thrust
 // source for CUDA and for CPU threads). The features that run on the host between stages
-// (floating bodies, open boundaries, mDBC, the links of a partitioned run) work on host_arrays();
-// a backend that cannot hand them over live is refused those features (device_limits.hpp).
+// (the bodies' multibody step, open boundaries, mDBC, the links of a partitioned run) work between
+// stages: the bodies through their load and motion stages, the rest on host_arrays(), handing
+// back what they wrote with take_host (what a backend does not run is checked in one place:
+// device_limits.hpp).
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -14,6 +16,7 @@
 
 #include "froude/neighbours/cell_grid.hpp"
 #include "froude/particles/particle_store.hpp"
+#include "froude/particles/rigid_motion.hpp"
 
 namespace froude {
 
@@ -58,6 +61,15 @@ struct HostArrays {
   BoundaryVelocities* wall_v = nullptr;        // mDBC's boundary velocities, in wall order
 };
 
+// What a host feature changed in the host copy (host_arrays()) for the backend to take back: a
+// bit set, so that the device copies only that (nothing to do on the CPU, where the copy is the
+// state).
+enum HostEdit : unsigned {
+  fluid_values = 1u,   // the fluid's velocities, densities and kinds (open boundaries' buffers)
+  fluid_appended = 2u, // particles appended after the fluid (an inlet's new particles), and kinds
+  wall_values = 4u,    // the walls' densities and mDBC's boundary velocities (wall_v)
+};
+
 class Backend {
 public:
   virtual ~Backend() = default;
@@ -98,6 +110,18 @@ public:
   // plane comes back as its image.
   virtual void wrap_periodic() = 0;
   virtual void reflect_at_mirrors() = 0;
+  // Floating bodies (the store marks their particles: ParticleStore::body). The fluid loads of the
+  // last pair pass on this backend's body particles, summed per (cell, body) (ghosts are their
+  // owners'); the body particles moved where the poses put them (their cells follow at
+  // sort_walls); the largest body particle speed.
+  virtual std::vector<BodyCellLoad> body_cell_loads(const std::vector<BodyLoadFrame>& frames) const = 0;
+  virtual void move_bodies(const std::vector<RigidPose>& poses) = 0;
+  virtual float max_body_speed() const = 0;
+  // Open boundaries' buffer particles move at the velocity their zone gives them: after a pair
+  // pass, no net acceleration (the update adds gravity, so it is cancelled) and no density change.
+  virtual void hold_buffers() = 0;
+  // Takes back what a host feature wrote into host_arrays() (HostEdit bits).
+  virtual void take_host(unsigned edits) = 0;
   // Working memory per particle (the store, the integrator, the neighbour structure).
   virtual double bytes_per_particle() const = 0;
 };

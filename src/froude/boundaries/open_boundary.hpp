@@ -47,7 +47,6 @@ struct OpenBoundarySpec {
 
 // The particle kind of a zone's buffer particles.
 inline std::uint8_t buffer_kind(std::size_t zone) { return std::uint8_t(2 + zone); }
-inline bool is_buffer(std::uint8_t kind) { return kind >= 2; }
 
 // Counters a checkpoint carries.
 struct OpenBoundaryCounters {

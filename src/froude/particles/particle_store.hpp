@@ -8,9 +8,14 @@
 #include <span>
 #include <vector>
 
+#include "froude/sph/host_device.hpp"
+
 namespace froude {
 
 enum class ParticleKind : std::uint8_t { fluid = 0, fixed_wall = 1 };
+// Kinds 2, 3, ... are open boundaries' buffer particles (2 + the zone's index): fluid that the
+// zone drives (boundaries/open_boundary.hpp).
+FROUDE_HD bool is_buffer(std::uint8_t kind) { return kind >= 2; }
 
 struct ParticleRecord {
   double x = 0, y = 0, z = 0;

@@ -35,22 +35,25 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 // up to rounding, from being scheduled twice).
 double next_multiple(double t, double interval) { return (std::floor(t / interval + 1e-9) + 1) * interval; }
 
-std::vector<std::string> without_end_time(const std::vector<std::string>& overrides) {
+// The options a resumed run may change: the end time, and the backend (a checkpoint holds the
+// host's state, which either backend takes; the two differ by float rounding, so a run resumed on
+// the other backend is not bit for bit the uninterrupted one).
+std::vector<std::string> fixed_options(const std::vector<std::string>& overrides) {
   std::vector<std::string> v;
   for (const auto& o : overrides)
-    if (!o.starts_with("end_time=")) v.push_back(o);
+    if (!o.starts_with("end_time=") && !o.starts_with("backend=")) v.push_back(o);
   return v;
 }
 
-// A resume continues the same case: only the end time may differ.
+// A resume continues the same case: only the end time and the backend may differ.
 void check_same_case(const CaseSource& now, const CheckpointData& ck) {
   if (now.text != ck.source.text)
     throw InputError(fmt::format("{}: differs from the case file the checkpoint {} was written from ({}); resume with "
-                                 "the same case file (only --end-time may change)",
+                                 "the same case file (only --end-time and --backend may change)",
                                  now.file, ck.path, ck.source.file));
-  if (without_end_time(now.overrides) != without_end_time(ck.source.overrides))
+  if (fixed_options(now.overrides) != fixed_options(ck.source.overrides))
     throw InputError(fmt::format("{}: the --set/--dp options differ from those of the checkpoint {} ({}); resume with "
-                                 "the same options (only --end-time may change)",
+                                 "the same options (only --end-time and --backend may change)",
                                  now.file, ck.path, fmt::join(ck.source.overrides, " ")));
 }
 
@@ -128,7 +131,7 @@ void Runner::start() {
   std::vector<std::string> warnings;
   if (built.physics.backend == BackendKind::device) {
     const int ranks = partitioned() ? comm_->size() : 1;
-    const std::string limit = device::device_limit({false, false, false, ranks});
+    const std::string limit = device::device_limit({ranks});
     if (!limit.empty())
       throw InputError(fmt::format("{}: key 'backend': {} ({} ranks); run it on one rank or with backend: cpu", c_.file,
                                    limit, ranks));

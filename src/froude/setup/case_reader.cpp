@@ -9,7 +9,6 @@
 #include <set>
 #include <sstream>
 
-#include "froude/backends/device/device_limits.hpp"
 #include "froude/io/input_error.hpp"
 #include "froude/setup/body_reader.hpp"
 #include "froude/setup/mesh_item_reader.hpp"
@@ -459,11 +458,6 @@ CaseConfig parse_root(const YAML::Node& root, const std::string& file) {
   }
   read_bodies(f, c);
   c.backend = f.choice("backend", "cpu", {"cpu", "device"}) == "device" ? BackendKind::device : BackendKind::cpu;
-  if (c.backend == BackendKind::device) {
-    const std::string limit =
-        device::device_limit({!c.bodies.empty(), !c.open_boundaries.empty(), c.boundary == BoundaryModel::mdbc, 1});
-    if (!limit.empty()) f.fail("backend", "cpu for this case (" + limit + ")");
-  }
   if (f.has("continue_from")) {
     std::filesystem::path from(f.required_text("continue_from"));
     if (from.is_relative()) from = std::filesystem::path(c.file).parent_path() / from;

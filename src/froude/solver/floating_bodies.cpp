@@ -130,40 +130,28 @@ void FloatingBodies::attach(ParticleStore& s) const {
   }
 }
 
-// Seed eqs. 11-13: F = sum m_k a_k, M = sum (r_k - R) x m_k a_k over the body's particles, with a_k
-// the acceleration the fluid gives particle k (gravity not included).
-void FloatingBodies::measure(const ParticleStore& s, const float* ax, const float* ay, const float* az,
-                             const CellRanges& walls) {
-  std::vector<BodyState> st(size());
-  for (std::size_t b = 0; b < size(); ++b) st[b] = state(b);
-  // Per (cell, body) partial sums in store order (cell order, id order within a cell).
-  std::vector<CellLoad> parts;
-  std::vector<std::ptrdiff_t> at(size(), -1); // the current cell's entry per body
-  std::uint32_t current = ~0u;
-  const auto& wb = walls.begin;
-  for (std::uint32_t i = 0; i < s.boundary_count(); ++i) {
-    if (s.body[i] == 0 || s.is_ghost(i)) continue;
-    const std::uint32_t b = s.body[i] - 1u;
-    const auto cell = std::uint32_t(std::upper_bound(wb.begin(), wb.end(), i) - wb.begin()) - 1u;
-    if (cell != current) { current = cell; std::fill(at.begin(), at.end(), -1); }
-    if (at[b] < 0) { at[b] = std::ptrdiff_t(parts.size()); parts.push_back({cell, b, Wrench{}}); }
-    const double l[3] = {s.body_lx[i], s.body_ly[i], s.body_lz[i]};
-    const double m = mass_ * mirror_weight(spec_.bodies[b].mirror_axes, l);
-    const double f[3] = {m * ax[i], m * ay[i], m * az[i]};
-    const double r[3] = {s.x[i] - st[b].x[0], s.y[i] - st[b].x[1], s.z[i] - st[b].x[2]};
-    Wrench& w = parts[std::size_t(at[b])].w;
-    for (int a = 0; a < 3; ++a) w.f[a] += f[a];
-    w.m[0] += r[1] * f[2] - r[2] * f[1];
-    w.m[1] += r[2] * f[0] - r[0] * f[2];
-    w.m[2] += r[0] * f[1] - r[1] * f[0];
+std::vector<BodyLoadFrame> FloatingBodies::load_frames() const {
+  std::vector<BodyLoadFrame> f(size());
+  for (std::size_t b = 0; b < size(); ++b) {
+    const BodyState st = state(b);
+    for (int a = 0; a < 3; ++a) f[b].ref[a] = st.x[a];
+    f[b].particle_mass = mass_;
+    f[b].mirror_axes = mirror_mask(spec_.bodies[b].mirror_axes);
   }
-  std::stable_sort(parts.begin(), parts.end(), [](const CellLoad& a, const CellLoad& b) {
+  return f;
+}
+
+// Seed eqs. 11-13: F = sum m_k a_k, M = sum (r_k - R) x m_k a_k over the body's particles
+// (rigid_motion.hpp), from the backend's per (cell, body) sums: added in (cell, body) order over
+// every rank, so the sum does not depend on how the cells are shared out.
+void FloatingBodies::measure(std::vector<BodyCellLoad> parts) {
+  std::stable_sort(parts.begin(), parts.end(), [](const BodyCellLoad& a, const BodyCellLoad& b) {
     return a.cell != b.cell ? a.cell < b.cell : a.body < b.body;
   });
   if (gather_) parts = gather_(std::move(parts));
   fluid_.assign(size(), Wrench{});
-  for (const CellLoad& p : parts)
-    for (int a = 0; a < 3; ++a) { fluid_[p.body].f[a] += p.w.f[a]; fluid_[p.body].m[a] += p.w.m[a]; }
+  for (const BodyCellLoad& p : parts)
+    for (int a = 0; a < 3; ++a) { fluid_[p.body].f[a] += p.f[a]; fluid_[p.body].m[a] += p.m[a]; }
   for (std::size_t b = 0; b < size(); ++b) complete_by_symmetry(fluid_[b].f, fluid_[b].m, spec_.bodies[b].mirror_axes);
   if (dim_ == 2)
     for (auto& w : fluid_) { w.f[1] = 0; w.m[0] = 0; w.m[2] = 0; }
@@ -178,24 +166,29 @@ std::vector<Wrench> FloatingBodies::dynamic_wrenches() const {
   return w;
 }
 
+std::vector<RigidPose> FloatingBodies::poses() const {
+  std::vector<RigidPose> p(size());
+  for (std::size_t b = 0; b < size(); ++b) {
+    const BodyState st = state(b);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) p[b].R[r][c] = st.R[r][c];
+      p[b].x[r] = st.x[r]; p[b].v[r] = st.v[r]; p[b].w[r] = st.w[r];
+    }
+  }
+  return p;
+}
+
 // Seed eq. 14: every body particle at R + Q l_k, moving at V + Omega x (Q l_k).
-void FloatingBodies::move_particles(ParticleStore& s) const {
-  std::vector<BodyState> st(size());
-  for (std::size_t b = 0; b < size(); ++b) st[b] = state(b);
-  const std::size_t nb = s.boundary_count();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < nb; ++i) {
+void FloatingBodies::place(ParticleStore& s) const {
+  const std::vector<RigidPose> pose = poses();
+  for (std::size_t i = 0; i < s.boundary_count(); ++i) {
     if (s.body[i] == 0) continue;
-    const BodyState& b = st[s.body[i] - 1u];
     const double l[3] = {s.body_lx[i], s.body_ly[i], s.body_lz[i]};
-    double r[3];
-    for (int a = 0; a < 3; ++a) r[a] = b.R[a][0] * l[0] + b.R[a][1] * l[1] + b.R[a][2] * l[2];
-    s.x[i] = b.x[0] + r[0];
-    s.y[i] = dim_ == 2 ? 0.0 : b.x[1] + r[1];
-    s.z[i] = b.x[2] + r[2];
-    s.vx[i] = float(b.v[0] + b.w[1] * r[2] - b.w[2] * r[1]);
-    s.vy[i] = dim_ == 2 ? 0.f : float(b.v[1] + b.w[2] * r[0] - b.w[0] * r[2]);
-    s.vz[i] = float(b.v[2] + b.w[0] * r[1] - b.w[1] * r[0]);
+    double p[3];
+    float v[3];
+    rigid_point(pose[s.body[i] - 1u], l, dim_ == 2, p, v);
+    s.x[i] = p[0]; s.y[i] = p[1]; s.z[i] = p[2];
+    s.vx[i] = v[0]; s.vy[i] = v[1]; s.vz[i] = v[2];
   }
 }
 
@@ -215,33 +208,27 @@ void FloatingBodies::end_step(double dt) {
   }
 }
 
-void FloatingBodies::predictor(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az,
-                               const CellRanges& walls) {
+void FloatingBodies::predictor(double t, double dt, std::vector<BodyCellLoad> loads) {
   start_step();
-  measure(s, ax, ay, az, walls);
+  measure(std::move(loads));
   integrator_->predictor(t, dt, dynamic_wrenches());
   imposed_x0_ = imposed_x_;
   advance_imposed(t, t + 0.5 * dt);
-  move_particles(s);
 }
 
-void FloatingBodies::corrector(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az,
-                               const CellRanges& walls) {
-  measure(s, ax, ay, az, walls);
+void FloatingBodies::corrector(double t, double dt, std::vector<BodyCellLoad> loads) {
+  measure(std::move(loads));
   integrator_->corrector(t, dt, dynamic_wrenches());
   imposed_x_ = imposed_x0_;
   advance_imposed(t, t + dt);
-  move_particles(s);
   end_step(dt);
 }
 
-void FloatingBodies::full_step(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az,
-                               const CellRanges& walls) {
+void FloatingBodies::full_step(double t, double dt, std::vector<BodyCellLoad> loads) {
   start_step();
-  measure(s, ax, ay, az, walls);
+  measure(std::move(loads));
   integrator_->full_step(t, dt, dynamic_wrenches());
   advance_imposed(t, t + dt);
-  move_particles(s);
   end_step(dt);
 }
 
@@ -258,13 +245,6 @@ std::vector<Wrench> FloatingBodies::reactions() const {
   std::vector<Wrench> r;
   for (std::size_t j = 0; j < integrator_->system().joint_count(); ++j) r.push_back(integrator_->system().joint_reaction(j));
   return r;
-}
-
-float FloatingBodies::max_particle_speed(const ParticleStore& s) const {
-  float v2 = 0.f;
-  for (std::size_t i = 0; i < s.boundary_count(); ++i)
-    if (s.body[i] != 0) v2 = std::max(v2, s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i]);
-  return std::sqrt(v2);
 }
 
 std::vector<double> FloatingBodies::saved_state() const {

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "froude/bodies/body_integrator.hpp"
-#include "froude/neighbours/cell_grid.hpp"
 #include "froude/particles/particle_store.hpp"
+#include "froude/particles/rigid_motion.hpp"
 
 namespace froude {
 
@@ -64,13 +64,18 @@ inline void complete_by_symmetry(double f[3], double m[3], const std::vector<int
     }
 }
 
+// The mirror planes that cut a body through its CoG as BodyLoadFrame's bit mask.
+inline std::uint8_t mirror_mask(const std::vector<int>& axes) {
+  std::uint8_t m = 0;
+  for (int a : axes) m = std::uint8_t(m | 1u << a);
+  return m;
+}
+
 // A body particle on the mirror plane that cuts its body (l: its position relative to the CoG,
 // which is on the plane) is the one particle there of the whole body, not one of a mirror pair:
 // it counts half in the loads that complete_by_symmetry then doubles.
 inline double mirror_weight(const std::vector<int>& axes, const double l[3]) {
-  for (int a : axes)
-    if (std::fabs(l[a]) < 1e-9) return 0.5;
-  return 1.0;
+  return mirror_weight_of(mirror_mask(axes), l);
 }
 
 struct BodySystemSpec {
@@ -82,16 +87,8 @@ struct BodySystemSpec {
   double output_interval = 0;            // bodies/ and joints/ CSV rows (s); 0 = every step
 };
 
-// The fluid load on the particles of one body that one cell holds (its cell at the last wall
-// sort): a body's load is the sum of these in cell order, so a partitioned run, whose ranks each
-// hold whole cells, gathers them and adds them as one rank does, to the last bit.
-struct CellLoad {
-  std::uint32_t cell = 0;
-  std::uint32_t body = 0;
-  bodies::Wrench w;
-};
 // Every rank's cell loads in (cell, body) order (a partitioned run's; null: this rank's alone).
-using CellLoadGather = std::function<std::vector<CellLoad>(std::vector<CellLoad>)>;
+using CellLoadGather = std::function<std::vector<BodyCellLoad>(std::vector<BodyCellLoad>)>;
 
 class FloatingBodies {
 public:
@@ -101,18 +98,18 @@ public:
   const BodySystemSpec& spec() const { return spec_; }
   // A fresh run: each body particle's position relative to its body's CoG (body axes = world at t = 0).
   void attach(ParticleStore& s) const;
-  // Puts every body particle where its body is, moving with it.
-  void place(ParticleStore& s) const { move_particles(s); }
+  // Puts every body particle where its body is, moving with it (the store before a backend takes it).
+  void place(ParticleStore& s) const;
 
-  // Symplectic: forces at t (predictor) and t + dt/2 (corrector); Verlet: one full step. `walls`:
-  // the cells of the wall particles (the sort's ranges); ghosts (ParticleStore::ghost) are left to
-  // their owners.
-  void predictor(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az,
-                 const CellRanges& walls);
-  void corrector(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az,
-                 const CellRanges& walls);
-  void full_step(double t, double dt, ParticleStore& s, const float* ax, const float* ay, const float* az,
-                 const CellRanges& walls);
+  // The step, fed with this rank's fluid loads on the bodies' particles (the backend's
+  // body_cell_loads for load_frames(), from the force pass at t for the predictor and a full step,
+  // at t + dt/2 for the corrector). Each leaves the bodies where the particles must go next
+  // (poses(), for the backend's move_bodies). Symplectic: predictor and corrector; Verlet: full_step.
+  void predictor(double t, double dt, std::vector<BodyCellLoad> loads);
+  void corrector(double t, double dt, std::vector<BodyCellLoad> loads);
+  void full_step(double t, double dt, std::vector<BodyCellLoad> loads);
+  std::vector<BodyLoadFrame> load_frames() const;
+  std::vector<RigidPose> poses() const;
   void set_gather(CellLoadGather g) { gather_ = std::move(g); }
 
   bodies::BodyState state(std::size_t b) const;
@@ -124,7 +121,6 @@ public:
   const Acceleration& acceleration(std::size_t b) const { return accel_[b]; }
   const bodies::Wrench& fluid_wrench(std::size_t b) const { return fluid_[b]; } // of the last force pass
   std::vector<bodies::Wrench> reactions() const; // per joint, of the last force pass
-  float max_particle_speed(const ParticleStore& s) const;
 
   // Checkpoint: the generalised coordinates and velocities, the imposed bodies' positions and the
   // bodies' last accelerations (a state without them, an older checkpoint's, restores them as 0).
@@ -132,8 +128,7 @@ public:
   void restore_state(const std::vector<double>& q, double time);
 
 private:
-  void measure(const ParticleStore& s, const float* ax, const float* ay, const float* az, const CellRanges& walls);
-  void move_particles(ParticleStore& s) const;
+  void measure(std::vector<BodyCellLoad> parts);
   std::vector<bodies::Wrench> dynamic_wrenches() const;
   void add_spring_wrenches(std::vector<bodies::Wrench>& per_body) const;
   void advance_imposed(double t0, double t1); // imposed bodies from imposed_x_ at t0 to t1

@@ -31,24 +31,24 @@ namespace {
 // A partitioned run's body loads: every sub-domain's cell loads, in (cell, body) order. Each cell
 // is one sub-domain's, so the keys do not repeat.
 CellLoadGather gather_cell_loads(SubdomainLink* link) {
-  return [link](std::vector<CellLoad> mine) {
+  return [link](std::vector<BodyCellLoad> mine) {
     std::vector<double> flat;
     flat.reserve(mine.size() * 8);
-    for (const CellLoad& c : mine) {
+    for (const BodyCellLoad& c : mine) {
       flat.insert(flat.end(), {double(c.cell), double(c.body)});
-      flat.insert(flat.end(), c.w.f, c.w.f + 3);
-      flat.insert(flat.end(), c.w.m, c.w.m + 3);
+      flat.insert(flat.end(), c.f, c.f + 3);
+      flat.insert(flat.end(), c.m, c.m + 3);
     }
-    std::vector<CellLoad> all;
+    std::vector<BodyCellLoad> all;
     for (const std::vector<double>& part : link->all_gather(flat))
       for (std::size_t k = 0; k + 8 <= part.size(); k += 8) {
-        CellLoad c;
+        BodyCellLoad c;
         c.cell = std::uint32_t(part[k]);
         c.body = std::uint32_t(part[k + 1]);
-        for (int a = 0; a < 3; ++a) { c.w.f[a] = part[k + 2 + a]; c.w.m[a] = part[k + 5 + a]; }
+        for (int a = 0; a < 3; ++a) { c.f[a] = part[k + 2 + a]; c.m[a] = part[k + 5 + a]; }
         all.push_back(c);
       }
-    std::stable_sort(all.begin(), all.end(), [](const CellLoad& a, const CellLoad& b) {
+    std::stable_sort(all.begin(), all.end(), [](const BodyCellLoad& a, const BodyCellLoad& b) {
       return a.cell != b.cell ? a.cell < b.cell : a.body < b.body;
     });
     return all;
@@ -88,8 +88,7 @@ Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Doma
                        const BodySystemSpec* bodies, const std::vector<double>& body_state, SubdomainLink* link)
     : prm_(prm), domain_(domain), link_(link) {
   if (prm_.backend == BackendKind::device) {
-    const std::string limit = device::device_limit({bodies && !bodies->bodies.empty(), !zones.empty(),
-                                                    prm_.boundary == BoundaryModel::mdbc, link_ ? 2 : 1});
+    const std::string limit = device::device_limit({link_ ? 2 : 1});
     if (!limit.empty()) throw std::invalid_argument(limit);
   }
   if (link_ && store.ghost.size() != store.size())
@@ -129,7 +128,7 @@ Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Doma
   sort_fluid(false);
   // Buffer values consistent with the fluid from the start (recomputing them on resume gives the
   // values they had: the same fluid state).
-  if (!zones_.empty()) zones_.assign_buffers(*host().store, grid_, *host().fluid_cells, time_);
+  assign_buffers();
 }
 
 Simulation::~Simulation() = default;
@@ -141,11 +140,19 @@ void Simulation::update_open_boundaries() {
   const HostArrays h = host();
   zones_.update_particles(*h.store, time_, zone_remove_, *h.fluid_cells,
                           link_ ? creation_order(link_) : CreationOrder{});
+  backend_->take_host(fluid_appended);
+}
+
+// Buffer values consistent with the fluid around them (corrected interpolation, on the host copy).
+void Simulation::assign_buffers() {
+  if (zones_.empty()) return;
+  const HostArrays h = host();
+  zones_.assign_buffers(*h.store, grid_, *h.fluid_cells, time_);
+  backend_->take_host(fluid_values);
 }
 
 void Simulation::flag_excluded() {
-  // Open-boundary removals (only the CPU backend has open boundaries: the device's host copy is
-  // not asked for here).
+  // Open-boundary removals, set on the host copy by update_open_boundaries.
   const std::uint8_t* zone_remove =
       !zones_.empty() && zone_remove_.size() == particles().fluid_count() ? zone_remove_.data() : nullptr;
   if (backend_->flag_particles(zone_remove)) report_first_flagged();
@@ -267,24 +274,14 @@ void Simulation::correct_boundaries() {
   // Each sub-domain set its own walls (its halo holds their ghost nodes' fluid); the walls of its
   // halo come from their owners.
   if (link_) link_->refresh_walls(*h.store, {h.wall_v->vx.data(), h.wall_v->vy.data(), h.wall_v->vz.data()});
+  backend_->take_host(wall_values);
   phase_.forces += seconds_since(t0);
 }
 
 void Simulation::compute_forces() {
   const auto t0 = Clock::now();
   stats_ = backend_->pair_pass(link_ ? link_->ghost_columns().data() : nullptr);
-  if (!zones_.empty()) {
-    // Open-boundary buffer particles move at the velocity the zone gives them: no net
-    // acceleration (the integrator adds gravity, so cancel it) and no density change.
-    const HostArrays h = host();
-    const std::uint8_t* kind = h.store->kind.data();
-    float *ax = h.ax->data(), *ay = h.ay->data(), *az = h.az->data(), *drho = h.drho->data();
-    const float gx = prm_.gravity[0], gy = prm_.gravity[1], gz = prm_.gravity[2];
-    const std::size_t n = h.store->size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = h.store->boundary_count(); i < n; ++i)
-      if (is_buffer(kind[i])) { ax[i] = -gx; ay[i] = -gy; az[i] = -gz; drho[i] = 0.f; }
-  }
+  if (!zones_.empty()) backend_->hold_buffers();
   interactions_ += stats_.pairs;
   pairs_here_ += stats_.pairs;
   lanes_here_ += stats_.lanes;
@@ -324,14 +321,14 @@ void Simulation::symplectic_step() {
   if (!accept_dt(dt)) return;
   backend_->save_start();
   if (bodies_) {
-    const HostArrays h = host();
-    bodies_->predictor(time_, dt, *h.store, h.ax->data(), h.ay->data(), h.az->data(), *h.wall_cells);
+    bodies_->predictor(time_, dt, backend_->body_cell_loads(bodies_->load_frames()));
+    backend_->move_bodies(bodies_->poses());
   }
   backend_->update(UpdateStage::symplectic_predict, dt);
   if (link_) link_->refresh_ghosts(*host().store); // the corrector's force pass reads the ghosts
   // The cell skin must cover the relative motion of two particles over the half step.
   const float vmax = std::max(float(max_over_all(double(backend_->max_fluid_speed()))),
-                              bodies_ ? bodies_->max_particle_speed(*host().store) : 0.f);
+                              bodies_ ? backend_->max_body_speed() : 0.f);
   const bool resort = 2.0 * 0.5 * dt * double(vmax) > skin_;
   phase_.integration += seconds_since(t0);
   if (resort) resort_inside_step();
@@ -341,8 +338,8 @@ void Simulation::symplectic_step() {
   compute_forces();
   t0 = Clock::now();
   if (bodies_) {
-    const HostArrays h = host();
-    bodies_->corrector(time_, dt, *h.store, h.ax->data(), h.ay->data(), h.az->data(), *h.wall_cells);
+    bodies_->corrector(time_, dt, backend_->body_cell_loads(bodies_->load_frames()));
+    backend_->move_bodies(bodies_->poses());
   }
   backend_->update(UpdateStage::symplectic_correct, dt);
   phase_.integration += seconds_since(t0);
@@ -366,8 +363,8 @@ void Simulation::verlet_step() {
   // Every verlet_euler_every steps an Euler step decouples the leapfrog's two solutions.
   const bool euler = prm_.verlet_euler_every > 0 && (steps_ + 1) % prm_.verlet_euler_every == 0;
   if (bodies_) {
-    const HostArrays h = host();
-    bodies_->full_step(time_, dt, *h.store, h.ax->data(), h.ay->data(), h.az->data(), *h.wall_cells);
+    bodies_->full_step(time_, dt, backend_->body_cell_loads(bodies_->load_frames()));
+    backend_->move_bodies(bodies_->poses());
   }
   backend_->update(euler ? UpdateStage::verlet_euler : UpdateStage::verlet, dt);
   phase_.integration += seconds_since(t0);
@@ -395,7 +392,7 @@ void Simulation::after_step() {
   hand_over(false);
   sort_fluid(false);
   zone_remove_.clear();
-  if (!zones_.empty()) zones_.assign_buffers(*host().store, grid_, *host().fluid_cells, time_);
+  assign_buffers();
 }
 
 VerletHistory Simulation::verlet_history() const {

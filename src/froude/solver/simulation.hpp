@@ -130,6 +130,7 @@ private:
   void after_step();
   void sort_fluid(bool carry_start);
   void update_open_boundaries();
+  void assign_buffers();
   void flag_excluded();
   void report_first_flagged();
   void report_dt_below_min(double dt);

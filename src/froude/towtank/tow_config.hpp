@@ -121,6 +121,7 @@ struct TowConfig {
   // Fridsma hull at dp 0.04 m, the rig's reaction 19-83 % below (docs/validation.md): the default.
   ResistanceModel resistance_model = ResistanceModel::pressure_plus_ittc57;
   double nu = 1.0e-6;                  // kinematic viscosity for ITTC-57 and Savitsky (m^2/s)
+  bool device = false;                 // backend: device (the runs' cases name it; default cpu)
 };
 
 // The boundary model of a tow's runs when physics.boundary is not given: mDBC, with the tow's own

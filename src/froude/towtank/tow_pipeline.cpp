@@ -101,6 +101,13 @@ double sound_speed(const Sweep& s, const TowRun& r) {
   return s.c.tank.coefsound * std::max(r.speed, std::sqrt(gravity_of(s.c) * s.tank.depth));
 }
 
+// The tow's backend, given to its runs as the option `froude run --backend` gives: their case.yaml
+// files do not depend on it, so a tow continues on the other backend (a run resumed from its
+// checkpoint there, docs/running-long-jobs.md).
+std::vector<std::string> backend_option(const TowConfig& c) {
+  return c.device ? std::vector<std::string>{"backend=device"} : std::vector<std::string>{};
+}
+
 int print_plan(const Sweep& s, int threads) {
   // A short bench of the smallest resistance run: its particle-steps/s and first time steps.
   std::size_t bi = 0;
@@ -114,7 +121,7 @@ int print_plan(const Sweep& s, int threads) {
   const fs::path tmp = fs::temp_directory_path() / fmt::format("froude-plan-{}", ::getpid());
   fs::create_directories(tmp / "runs" / "x");
   write_stl(s.hull.mesh, (tmp / "hull.stl").string(), "froude tow plan");
-  CaseConfig cc = parse_case(s.texts[bi], (tmp / "runs" / "x" / "case.yaml").string());
+  CaseConfig cc = parse_case(s.texts[bi], (tmp / "runs" / "x" / "case.yaml").string(), backend_option(s.c));
   cc.end_time = 1e30;
   RunOptions ro;
   ro.write_output = false;
@@ -371,12 +378,12 @@ int run_tow(const TowOptions& o) {
     ro.output_dir = d.string();
     ro.threads = o.threads;
     ro.resume = resume;
-    ro.source = {(d / "case.yaml").string(), text, {}};
+    ro.source = {(d / "case.yaml").string(), text, backend_option(s.c)};
     ro.stop_requested = o.stop_requested;
     ro.comm = o.comm;
     if (lead) progress.begin(i, r.id, run_end_time(s.c, r));
     ro.on_step = [&](double t) { if (lead) progress.update(t); };
-    const CaseConfig cc = parse_case(text, ro.source.file);
+    const CaseConfig cc = parse_case(text, ro.source.file, ro.source.overrides);
     const RunReport rep = run_case(cc, ro);
     if (lead) {
       progress.finish_line();

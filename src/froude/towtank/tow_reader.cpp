@@ -231,6 +231,7 @@ TowConfig parse_root(const YAML::Node& root, const std::string& file) {
   c.resistance_model = model == resistance_model_name(ResistanceModel::sph) ? ResistanceModel::sph
                                                                              : ResistanceModel::pressure_plus_ittc57;
   c.nu = f.positive("nu", c.nu);
+  c.device = f.choice("backend", "cpu", {"cpu", "device"}) == "device";
   f.reject_unknown();
   return c;
 }

@@ -37,6 +37,11 @@ public:
   void update(UpdateStage stage, double dt) override;
   void wrap_periodic() override;
   void reflect_at_mirrors() override;
+  std::vector<BodyCellLoad> body_cell_loads(const std::vector<BodyLoadFrame>& frames) const override;
+  void move_bodies(const std::vector<RigidPose>& poses) override;
+  float max_body_speed() const override;
+  void hold_buffers() override;
+  void take_host(unsigned) override {} // the host arrays are the state
   double bytes_per_particle() const override;
 
   // One pass of the pair terms over the current state on instruction set `isa`, into `out` (size()

@@ -25,8 +25,8 @@ bool cuda_available(std::string* name) {
 
 std::unique_ptr<Backend> make_backend(const PhysicsParams& prm, const CellGrid& grid, double skin, ParticleStore store,
                                       VerletHistory previous, DeviceSystem system) {
-  // The walls are fixed on the device (floating bodies are refused): sorted by cell once, on the
-  // host, with Verlet's previous step following them.
+  // The walls sorted by cell once here, on the host, with Verlet's previous step following them
+  // (with floating bodies the engine re-sorts them after every step: sort_walls).
   CellSorter walls;
   CellRanges wall_cells;
   std::vector<double> scratch;

@@ -1,12 +1,14 @@
 #pragma once
 // The device backend: every stage of the step resident in device memory (sort by cell, the pair
 // pass, the dt reductions, the integrators' updates, periodic wrap, mirror reflection, the guard
-// and the compaction of excluded particles). One source, written with Thrust and the FROUDE_HD
+// and the compaction of excluded particles, the floating bodies' load sums and motion, the open
+// boundaries' buffers held). One source, written with Thrust and the FROUDE_HD
 // pair and update functions of sph/, compiled twice: with nvcc for CUDA GPUs and with g++ on
 // Thrust's OpenMP device system (the CPU build CI runs). This header shows no Thrust or CUDA type.
 //
 // The host keeps a copy only where it needs one: host_arrays() refreshes it (the store, the
-// integrator's arrays, the guard's flags) for output, gauges, checkpoints and instability reports.
+// integrator's arrays, the guard's flags) for output, gauges, checkpoints, instability reports and
+// the host-side features (mDBC, the open boundaries), which hand back what they wrote (take_host).
 #include <memory>
 #include <string>
 

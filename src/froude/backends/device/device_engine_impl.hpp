@@ -2,6 +2,7 @@
 // OpenMP system) and device_engine_cuda.cu (nvcc), each defining FROUDE_DEVICE_NS. Every loop is
 // a Thrust algorithm over a FROUDE_HD functor; the physics inside are the sph/ functions the
 // CPU loops use. No loop here touches host memory.
+#include "froude/backends/device/device_bodies.hpp"
 #include "froude/backends/device/device_common.hpp"
 #include "froude/backends/device/device_functors.hpp"
 #include "froude/backends/device/device_pair_pass.hpp"
@@ -20,19 +21,23 @@ public:
     upload_positions(s);
     upload(vx_, s.vx); upload(vy_, s.vy); upload(vz_, s.vz); upload(rho_, s.rho);
     upload(id_, s.id); upload(kind_, s.kind);
-    surfaces_ = !s.wall_nx.empty() && nb_ > 0 &&
+    // The walls' surfaces travel with them (mDBC and the output read them on the host); the pair
+    // terms use them for the no-slip and normal-only wall viscosities.
+    const bool have_surfaces = !s.wall_nx.empty() && nb_ > 0;
+    surfaces_ = have_surfaces &&
                 ((prm_.viscosity == ViscosityType::laminar && prm_.morris_no_slip) || prm_.wall_viscosity_normal_only);
-    if (surfaces_) { upload(nx_, s.wall_nx); upload(ny_, s.wall_ny); upload(nz_, s.wall_nz); upload(d_, s.wall_dist); }
+    if (have_surfaces) { upload(nx_, s.wall_nx); upload(ny_, s.wall_ny); upload(nz_, s.wall_nz); upload(d_, s.wall_dist); }
+    if (s.has_bodies()) {
+      upload(body_, s.body); upload(lx_, s.body_lx); upload(ly_, s.body_ly); upload(lz_, s.body_lz);
+      for (std::uint16_t b : s.body) bodies_ = std::max<std::uint32_t>(bodies_, b);
+    }
     if (!st.previous->vx.empty()) {
       upload(vx0_, st.previous->vx); upload(vy0_, st.previous->vy); upload(vz0_, st.previous->vz);
       upload(rho0_, st.previous->rho);
       have_history_ = true;
     }
-    const std::uint32_t ncell = std::uint32_t(grid_.cell_count());
-    // Walls are fixed (no floating bodies here): their ranges once (the host sorted them by cell).
-    wall_begin_.resize(ncell + 1);
-    thrust::lower_bound(thrust::device, cell_.begin(), cell_.begin() + long(nb_), thrust::counting_iterator<std::uint32_t>(0),
-                        thrust::counting_iterator<std::uint32_t>(ncell + 1), wall_begin_.begin());
+    // The walls' ranges (the host sorted them by cell; with floating bodies, sort_walls after every step).
+    wall_ranges(cell_);
     flag_.assign(n_ - nb_, keep);
     stale_ = true;
   }
@@ -48,15 +53,21 @@ public:
             &host_vx0_, &host_vy0_, &host_vz0_, &host_rho0_, &host_ax_, &host_ay_, &host_az_, &host_drho_, &host_wall_v_};
   }
 
-  // The walls are fixed on the device: floating bodies are refused (device_limits.hpp).
-  void sort_walls() override {}
+  // Floating bodies' particles moved: the walls sorted by cell again (stable), carrying what
+  // follows a wall particle.
+  void sort_walls() override {
+    if (nb_ == 0) return;
+    stale_ = true;
+    sort_wall_range();
+  }
 
-  // Open boundaries are refused on the device: there is never a zone's removal to apply.
-  bool flag_particles(const std::uint8_t*) override {
+  bool flag_particles(const std::uint8_t* zone_remove) override {
     stale_ = true;
     flag_.resize(n_ - nb_);
+    if (zone_remove) zone_remove_.assign(zone_remove, zone_remove + (n_ - nb_));
     const FlagParticle f{raw(x_), raw(y_), raw(z_), raw(cell_), Corners{grid_}, raw(vx_), raw(vy_), raw(vz_), raw(rho_),
-                         raw(flag_), nb_, sph::particle_guard(prm_, grid_.plane_lo, grid_.plane_hi, grid_.periodic)};
+                         raw(flag_), zone_remove ? raw(zone_remove_) : nullptr, nb_,
+                         sph::particle_guard(prm_, grid_.plane_lo, grid_.plane_hi, grid_.periodic)};
     const int bad = thrust::transform_reduce(thrust::device, thrust::counting_iterator<Index>(0),
                                              thrust::counting_iterator<Index>(n_), f, 0, thrust::plus<int>());
     return bad > 0;
@@ -67,6 +78,39 @@ public:
   std::size_t sort_fluid(bool carry_start) override {
     stale_ = true;
     return sort(carry_start);
+  }
+
+  std::vector<BodyCellLoad> body_cell_loads(const std::vector<BodyLoadFrame>& frames) const override {
+    return bodies_ > 0 ? load_sums(frames) : std::vector<BodyCellLoad>{};
+  }
+
+  void move_bodies(const std::vector<RigidPose>& poses) override {
+    if (bodies_ == 0) return;
+    stale_ = true;
+    const dvec<RigidPose> pose(poses.begin(), poses.end());
+    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), nb_,
+                       MoveBody{Corners{grid_}, raw(pose), raw(body_), raw(lx_), raw(ly_), raw(lz_), raw(cell_), raw(x_),
+                                raw(y_), raw(z_), raw(vx_), raw(vy_), raw(vz_), prm_.dim == 2});
+  }
+
+  float max_body_speed() const override {
+    if (bodies_ == 0) return 0.f;
+    const BodySpeedSquared v2{raw(body_), raw(vx_), raw(vy_), raw(vz_)};
+    return std::sqrt(thrust::transform_reduce(thrust::device, thrust::counting_iterator<Index>(0),
+                                              thrust::counting_iterator<Index>(nb_), v2, 0.f, MaxOf{}));
+  }
+
+  void hold_buffers() override {
+    stale_ = true;
+    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(nb_), n_ - nb_,
+                       HoldBuffer{raw(kind_), raw(ax_), raw(ay_), raw(az_), raw(drho_), prm_.gravity[0],
+                                  prm_.gravity[1], prm_.gravity[2]});
+  }
+
+  void take_host(unsigned edits) override {
+    if (edits & fluid_appended) append_from_host();
+    if (edits & fluid_values) fluid_values_from_host();
+    if (edits & wall_values) wall_values_from_host();
   }
 
   // Partitioned runs are refused on the device: no column to skip.
@@ -146,7 +190,8 @@ public:
     double total = 0;
     auto add = [&](const auto& v) { total += double(v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type)); };
     add(x_); add(y_); add(z_); add(vx_); add(vy_); add(vz_); add(rho_); add(id_); add(kind_);
-    add(nx_); add(ny_); add(nz_); add(d_); add(x0_); add(y0_); add(z0_); add(vx0_); add(vy0_); add(vz0_); add(rho0_);
+    add(nx_); add(ny_); add(nz_); add(d_); add(wvx_); add(wvy_); add(wvz_); add(body_); add(lx_); add(ly_); add(lz_);
+    add(zone_remove_); add(x0_); add(y0_); add(z0_); add(vx0_); add(vy0_); add(vz0_); add(rho0_);
     add(ax_); add(ay_); add(az_); add(drho_); add(cell_); add(perm_); add(key_);
     add(flag_); add(fluid_begin_); add(wall_begin_); add(scratch_);
     return total / double(n_ > 0 ? n_ : 1);
@@ -160,8 +205,13 @@ private:
     positions(x_, y_, z_, s.x, s.y, s.z);
     down(s.vx, vx_); down(s.vy, vy_); down(s.vz, vz_); down(s.rho, rho_);
     down(s.id, id_); down(s.kind, kind_);
+    // What follows a wall particle (the device sorts moving walls).
+    if (nx_.size() == nb_ && nb_ > 0) { down(s.wall_nx, nx_); down(s.wall_ny, ny_); down(s.wall_nz, nz_); down(s.wall_dist, d_); }
+    if (bodies_ > 0) { down(s.body, body_); down(s.body_lx, lx_); down(s.body_ly, ly_); down(s.body_lz, lz_); }
+    if (wvx_.size() == nb_ && nb_ > 0) { down(host_wall_v_.vx, wvx_); down(host_wall_v_.vy, wvy_); down(host_wall_v_.vz, wvz_); }
     if (s.boundary_count() != nb_) s.set_boundary_count(nb_);
     down(host_fluid_cells_.begin, fluid_begin_);
+    down(host_wall_cells_.begin, wall_begin_);
     down(host_exclude_, flag_);
     if (x0_.size() == n_) positions(x0_, y0_, z0_, host_x0_, host_y0_, host_z0_);
     if (vx0_.size() == n_) { down(host_vx0_, vx0_); down(host_vy0_, vy0_); down(host_vz0_, vz0_); down(host_rho0_, rho0_); }
@@ -205,11 +255,15 @@ private:
     const sph::NeighbourModel wm = k.normal_viscosity ? sph::NeighbourModel::wall_normal_only
                                    : k.morris         ? sph::NeighbourModel::wall_no_slip
                                                       : sph::NeighbourModel::wall;
+    const bool mdbc = prm_.boundary == BoundaryModel::mdbc && wvx_.size() == nb_ && nb_ > 0;
     const Particles p{raw(x_), raw(y_), raw(z_), raw(vx_), raw(vy_), raw(vz_), raw(rho_),
                       surfaces_ ? raw(nx_) : nullptr, surfaces_ ? raw(ny_) : nullptr,
-                      surfaces_ ? raw(nz_) : nullptr, surfaces_ ? raw(d_) : nullptr, raw(cell_)};
+                      surfaces_ ? raw(nz_) : nullptr, surfaces_ ? raw(d_) : nullptr, raw(cell_),
+                      mdbc ? raw(wvx_) : nullptr, mdbc ? raw(wvy_) : nullptr, mdbc ? raw(wvz_) : nullptr,
+                      bodies_ > 0 ? raw(body_) : nullptr};
     const PairPass<Dim, Kernel> pass{k, kern, grid_, nb_, p, raw(fluid_begin_), raw(wall_begin_), wm,
-                                     float(skin_), raw(ax_), raw(ay_), raw(az_), raw(drho_), visc(), pairs_per()};
+                                     prm_.boundary == BoundaryModel::dbc, float(skin_), raw(ax_), raw(ay_), raw(az_),
+                                     raw(drho_), visc(), pairs_per()};
     thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), n_, pass);
   }
 
@@ -235,14 +289,126 @@ private:
     visc_max_ = thrust::reduce(thrust::device, visc(), visc() + n_, 0.f, MaxOf{});
   }
 
+  // Reorders [begin, begin + perm.size()): slot begin + k takes old slot begin + perm[k].
   template <class T>
-  void permute(dvec<T>& v) {
+  void permute(dvec<T>& v, Index begin, const dvec<std::uint32_t>& perm) {
     static_assert(sizeof(T) <= sizeof(double));
-    const Index m = n_ - nb_;
+    const Index m = perm.size();
     if (scratch_.size() < m) scratch_.resize(m);
     T* tmp = reinterpret_cast<T*>(raw(scratch_));
-    thrust::gather(thrust::device, perm_.begin(), perm_.end(), v.begin() + long(nb_), tmp);
-    thrust::copy(thrust::device, tmp, tmp + m, v.begin() + long(nb_));
+    thrust::gather(thrust::device, perm.begin(), perm.end(), v.begin() + long(begin), tmp);
+    thrust::copy(thrust::device, tmp, tmp + m, v.begin() + long(begin));
+  }
+  template <class T>
+  void permute(dvec<T>& v) { permute(v, nb_, perm_); }
+
+  // The walls' cell ranges from their (sorted) cells.
+  void wall_ranges(const dvec<std::uint32_t>& cells) {
+    const std::uint32_t ncell = std::uint32_t(grid_.cell_count());
+    wall_begin_.resize(ncell + 1);
+    thrust::lower_bound(thrust::device, cells.begin(), cells.begin() + long(nb_), thrust::counting_iterator<std::uint32_t>(0),
+                        thrust::counting_iterator<std::uint32_t>(ncell + 1), wall_begin_.begin());
+  }
+
+  // The walls by the cell they are in now (stable), everything a wall particle carries following.
+  void sort_wall_range() {
+    const std::uint32_t ncell = std::uint32_t(grid_.cell_count());
+    key_.resize(nb_);
+    perm_.resize(nb_);
+    const CellKey ck{Corners{grid_}, raw(x_), raw(y_), raw(z_), raw(cell_), nullptr, 0, ncell};
+    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), nb_, WriteKey{ck, raw(key_)});
+    thrust::sequence(thrust::device, perm_.begin(), perm_.end());
+    thrust::stable_sort_by_key(thrust::device, key_.begin(), key_.end(), perm_.begin());
+    for (auto* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &rho_}) permute(*v, 0, perm_);
+    for (auto* v : {&id_, &cell_}) permute(*v, 0, perm_);
+    permute(kind_, 0, perm_);
+    for (auto* v : {&nx_, &ny_, &nz_, &d_, &wvx_, &wvy_, &wvz_})
+      if (v->size() == nb_) permute(*v, 0, perm_);
+    if (body_.size() == nb_) {
+      permute(body_, 0, perm_);
+      for (auto* v : {&lx_, &ly_, &lz_}) permute(*v, 0, perm_);
+    }
+    const bool carry_x0 = x0_.size() == n_;
+    if (carry_x0)
+      for (auto* v : {&x0_, &y0_, &z0_}) permute(*v, 0, perm_);
+    if (vx0_.size() == n_)
+      for (auto* v : {&vx0_, &vy0_, &vz0_, &rho0_}) permute(*v, 0, perm_);
+    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), nb_,
+                       Rebase{Corners{grid_}, raw(x_), raw(y_), raw(z_), carry_x0 ? raw(x0_) : nullptr,
+                              carry_x0 ? raw(y0_) : nullptr, carry_x0 ? raw(z0_) : nullptr, raw(cell_), raw(key_), 0});
+    wall_ranges(cell_);
+  }
+
+  // The fluid loads on the body particles per (cell, body): the particles ordered by that key
+  // (stable: store order within it, as the CPU adds them), their loads reduced per key.
+  std::vector<BodyCellLoad> load_sums(const std::vector<BodyLoadFrame>& frames) const {
+    const dvec<BodyLoadFrame> frame(frames.begin(), frames.end());
+    dvec<Index> idx(nb_);
+    const auto first = thrust::counting_iterator<Index>(0);
+    idx.resize(Index(thrust::copy_if(thrust::device, first, first + long(nb_), idx.begin(), IsBodyParticle{raw(body_)}) -
+                     idx.begin()));
+    dvec<std::uint64_t> keys(idx.size()), unique(idx.size());
+    thrust::transform(thrust::device, idx.begin(), idx.end(), keys.begin(), BodyLoadKey{raw(body_), raw(cell_), bodies_});
+    thrust::stable_sort_by_key(thrust::device, keys.begin(), keys.end(), idx.begin());
+    dvec<Load6> loads(idx.size()), sums(idx.size());
+    thrust::transform(thrust::device, idx.begin(), idx.end(), loads.begin(),
+                      BodyParticleLoad{Corners{grid_}, raw(frame), raw(body_), raw(lx_), raw(ly_), raw(lz_), raw(x_),
+                                       raw(y_), raw(z_), raw(ax_), raw(ay_), raw(az_), raw(cell_)});
+    const auto end = thrust::reduce_by_key(thrust::device, keys.begin(), keys.end(), loads.begin(), unique.begin(),
+                                           sums.begin(), thrust::equal_to<std::uint64_t>(), AddLoad6{});
+    const Index m = Index(end.first - unique.begin());
+    std::vector<std::uint64_t> hk(m);
+    std::vector<Load6> hs(m);
+    thrust::copy(unique.begin(), unique.begin() + long(m), hk.begin());
+    thrust::copy(sums.begin(), sums.begin() + long(m), hs.begin());
+    std::vector<BodyCellLoad> out(m);
+    for (Index j = 0; j < m; ++j) {
+      out[j].cell = std::uint32_t(hk[j] / bodies_);
+      out[j].body = std::uint32_t(hk[j] % bodies_);
+      for (int a = 0; a < 3; ++a) { out[j].f[a] = hs[j].v[a]; out[j].m[a] = hs[j].v[3 + a]; }
+    }
+    return out;
+  }
+
+  // What host features wrote (take_host): the host copy is current, so only those ranges cross.
+  template <class T>
+  static void put(dvec<T>& d, const std::vector<T>& h, Index from, Index to) {
+    thrust::copy(h.begin() + long(from), h.begin() + long(to), d.begin() + long(from));
+  }
+  void fluid_values_from_host() {
+    const ParticleStore& s = host_;
+    if (s.size() != n_) throw std::logic_error("the host copy's fluid count changed without fluid_appended");
+    put(vx_, s.vx, nb_, n_); put(vy_, s.vy, nb_, n_); put(vz_, s.vz, nb_, n_); put(rho_, s.rho, nb_, n_);
+    put(kind_, s.kind, nb_, n_);
+  }
+  // An inlet's new particles (after the fluid; they take their cells here, the next sort orders
+  // them) and every fluid particle's kind.
+  void append_from_host() {
+    const ParticleStore& s = host_;
+    const Index n = s.size(), was = n_;
+    if (n < was) throw std::logic_error("the host copy lost particles: removals go through flag_particles");
+    for (auto* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &rho_}) v->resize(n);
+    id_.resize(n); kind_.resize(n); cell_.resize(n);
+    put(vx_, s.vx, was, n); put(vy_, s.vy, was, n); put(vz_, s.vz, was, n); put(rho_, s.rho, was, n);
+    put(id_, s.id, was, n);
+    put(kind_, s.kind, nb_, n);
+    const dvec<double> px(s.x.begin() + long(was), s.x.end()), py(s.y.begin() + long(was), s.y.end()),
+        pz(s.z.begin() + long(was), s.z.end());
+    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), n - was,
+                       ToOffsets{Corners{grid_}, raw(px), raw(py), raw(pz), raw(x_) + was, raw(y_) + was,
+                                 raw(z_) + was, raw(cell_) + was});
+    for (auto* v : {&x0_, &y0_, &z0_, &vx0_, &vy0_, &vz0_, &rho0_})
+      if (v->size() == was) v->resize(n); // rewritten at the next save_start
+    flag_.resize(n - nb_, keep);
+    n_ = n;
+  }
+  // mDBC's walls: their densities and the velocities the pair terms see.
+  void wall_values_from_host() {
+    put(rho_, host_.rho, 0, nb_);
+    const BoundaryVelocities& w = host_wall_v_;
+    if (w.vx.size() != nb_) return;
+    for (auto* v : {&wvx_, &wvy_, &wvz_}) v->resize(nb_);
+    put(wvx_, w.vx, 0, nb_); put(wvy_, w.vy, 0, nb_); put(wvz_, w.vz, 0, nb_);
   }
 
   // Counting order by cell (stable: the order does not depend on the thread count), flagged
@@ -275,13 +441,15 @@ private:
                        Rebase{Corners{grid_}, raw(x_), raw(y_), raw(z_), carry_x0 ? raw(x0_) : nullptr,
                               carry_x0 ? raw(y0_) : nullptr, carry_x0 ? raw(z0_) : nullptr, raw(cell_), raw(key_), nb_});
     if (kept == m) return 0;
+    // Open-boundary removals are counted there, not as lost.
+    const Index removed = Index(thrust::count_if(thrust::device, flag_.begin(), flag_.end(), IsZoneRemoval{}));
     n_ = nb_ + kept;
     for (auto* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &rho_}) v->resize(n_);
     id_.resize(n_); kind_.resize(n_); cell_.resize(n_);
     for (auto* v : {&x0_, &y0_, &z0_}) if (v->size() > n_) v->resize(n_);
     for (auto* v : {&vx0_, &vy0_, &vz0_, &rho0_}) if (v->size() > n_) v->resize(n_);
     flag_.assign(kept, keep);
-    return m - kept;
+    return m - kept - std::min(removed, m - kept);
   }
 
   PhysicsParams prm_;
@@ -298,15 +466,20 @@ private:
   dvec<float> ax_, ay_, az_, drho_;
   dvec<std::uint32_t> id_, perm_, key_, fluid_begin_, wall_begin_;
   dvec<std::uint32_t> cell_; // per particle: the cell it was last sorted into (its offsets' origin)
-  dvec<std::uint8_t> kind_, flag_;
+  dvec<std::uint8_t> kind_, flag_, zone_remove_;
+  // Floating bodies (empty without): per wall, body index + 1 and the position in body axes.
+  std::uint32_t bodies_ = 0;
+  dvec<std::uint16_t> body_;
+  dvec<double> lx_, ly_, lz_;
+  dvec<float> wvx_, wvy_, wvz_; // mDBC: the walls' velocities in the pair terms (host-set)
   // The host copy (host_arrays()), refreshed when a stage has run since the last copy.
   mutable ParticleStore host_;
   mutable CellRanges host_fluid_cells_;
-  CellRanges host_wall_cells_;
+  mutable CellRanges host_wall_cells_;
   mutable std::vector<std::uint8_t> host_exclude_;
   mutable std::vector<double> host_x0_, host_y0_, host_z0_;
   mutable std::vector<float> host_vx0_, host_vy0_, host_vz0_, host_rho0_, host_ax_, host_ay_, host_az_, host_drho_;
-  mutable BoundaryVelocities host_wall_v_; // empty: mDBC is refused on the device
+  mutable BoundaryVelocities host_wall_v_; // mDBC's, set on the host (correct_boundaries)
   mutable bool stale_ = true;
 };
 

@@ -76,11 +76,16 @@ struct FlagParticle {
   const std::uint32_t* cell;
   Corners corners;
   const float *vx, *vy, *vz, *rho;
-  std::uint8_t* flag; // indexed from nb
+  std::uint8_t* flag;               // indexed from nb
+  const std::uint8_t* zone_remove;  // indexed from nb: an open boundary removes it (null: none)
   Index nb;
   sph::ParticleGuard guard;
   FROUDE_HD int operator()(Index i) const {
     if (i < nb) return std::isfinite(rho[i]) ? 0 : 1;
+    if (zone_remove && zone_remove[i - nb]) {
+      flag[i - nb] = open_boundary;
+      return 0;
+    }
     double o[3];
     corners.of(cell[i], o);
     const bool finite = sph::all_finite(x[i], y[i], z[i], vx[i], vy[i], vz[i], rho[i]);

@@ -7,20 +7,14 @@
 namespace froude::device {
 
 struct DeviceRequest {
-  bool floating_bodies = false;
-  bool open_boundaries = false;
-  bool mdbc = false;
   int ranks = 1;
 };
 
 // Empty when the device backend runs such a run, else the message of the first limit it meets.
+// Floating bodies, open boundaries and mDBC run on it (the last two through the host copy).
 inline std::string device_limit(const DeviceRequest& r) {
-  const char* what = r.floating_bodies   ? "floating bodies"
-                     : r.open_boundaries ? "open boundaries"
-                     : r.mdbc            ? "mDBC (physics.boundary: mdbc)"
-                     : r.ranks > 1       ? "on several ranks"
-                                         : nullptr;
-  return what ? std::string("the device backend does not run ") + what + " yet" : std::string();
+  if (r.ranks > 1) return "the device backend does not run on several ranks yet";
+  return {};
 }
 
 } // namespace froude::device

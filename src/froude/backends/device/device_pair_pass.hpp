@@ -11,6 +11,10 @@ struct Particles {
   const float *vx, *vy, *vz, *rho;
   const float *nx, *ny, *nz, *d; // wall surfaces (null without)
   const std::uint32_t* cell;      // per particle: the cell it was sorted into
+  const float *wvx, *wvy, *wvz;   // mDBC: the walls' velocities in the pair terms (null: their own)
+  const std::uint16_t* body;      // per wall: body index + 1, 0 for a fixed wall (null: no bodies)
+  // The walls' velocity as the pair terms see it.
+  FROUDE_HD float wall_u(const float* own, const float* mdbc, Index b) const { return mdbc ? mdbc[b] : own[b]; }
 };
 
 // The pair pass: every particle gathers over the 3 x 3 (x 3) cells around the cell it was sorted
@@ -26,6 +30,7 @@ struct PairPass {
   const std::uint32_t* fluid_begin; // ranges offset from nb
   const std::uint32_t* wall_begin;  // ranges offset from 0
   sph::NeighbourModel wall_model;
+  bool wall_continuity; // DBC: a wall's density from the fluid's continuity (mDBC sets it from its ghost)
   float margin; // how far a particle may have left its cell since the sort (the skin)
   float *ax, *ay, *az, *drho, *visc;
   std::uint32_t* pairs;
@@ -45,9 +50,10 @@ struct PairPass {
     return r2 < r2max && r2 > 1e-18f;
   }
   FROUDE_HD void complete(Index b, const CellImage& im, sph::PairParticle& q) const {
-    q.vx = im.sign[0] * p.vx[b];
-    q.vy = Dim == 3 ? im.sign[1] * p.vy[b] : 0.f;
-    q.vz = im.sign[2] * p.vz[b];
+    const bool wall = b < nb;
+    q.vx = im.sign[0] * (wall ? p.wall_u(p.vx, p.wvx, b) : p.vx[b]);
+    q.vy = Dim == 3 ? im.sign[1] * (wall ? p.wall_u(p.vy, p.wvy, b) : p.vy[b]) : 0.f;
+    q.vz = im.sign[2] * (wall ? p.wall_u(p.vz, p.wvz, b) : p.vz[b]);
     q.rho = p.rho[b];
     q.ir = 1.f / q.rho;
     q.p = k.eos.pressure(q.rho);
@@ -117,20 +123,28 @@ struct PairPass {
     t.x = p.x[a];
     t.y = Dim == 3 ? p.y[a] : 0.f;
     t.z = p.z[a];
-    t.vx = p.vx[a];
-    t.vy = Dim == 3 ? p.vy[a] : 0.f;
-    t.vz = p.vz[a];
+    const bool fluid_target = a >= nb;
+    t.vx = fluid_target ? p.vx[a] : p.wall_u(p.vx, p.wvx, a);
+    t.vy = Dim == 3 ? (fluid_target ? p.vy[a] : p.wall_u(p.vy, p.wvy, a)) : 0.f;
+    t.vz = fluid_target ? p.vz[a] : p.wall_u(p.vz, p.wvz, a);
     t.rho = p.rho[a];
     t.ir = 1.f / t.rho;
     t.p = k.eos.pressure(t.rho);
-    sph::PairSums s;
-    const bool fluid_target = a >= nb;
+    sph::PairSums s, pull;
+    // A floating body's particle: the fluid's pressure and viscous pull on it, the mirror of what
+    // it exerts on the fluid (seed eq. 11).
+    const bool body_target = !fluid_target && p.body && p.body[a] != 0;
     // Fluid neighbours: the full momentum and continuity for a fluid target, DBC continuity for
     // a wall target.
-    for_each_pair(ic, o, t, fluid_begin, nb, [&](const sph::PairParticle& q) {
-      if (fluid_target) sph::add_fluid_pair<Dim, sph::NeighbourModel::fluid>(k, kern, t, q, s);
-      else sph::add_wall_pair<Dim>(k, kern, t, q, s);
-    });
+    if (fluid_target || wall_continuity || body_target)
+      for_each_pair(ic, o, t, fluid_begin, nb, [&](const sph::PairParticle& q) {
+        if (fluid_target) {
+          sph::add_fluid_pair<Dim, sph::NeighbourModel::fluid>(k, kern, t, q, s);
+          return;
+        }
+        if (wall_continuity) sph::add_wall_pair<Dim>(k, kern, t, q, s);
+        if (body_target) sph::add_fluid_pair<Dim, sph::NeighbourModel::fluid>(k, kern, t, q, pull);
+      });
     // Wall neighbours under the pass's wall model, chosen once per target rather than per pair.
     if (fluid_target && nb > 0) {
       using sph::NeighbourModel;
@@ -140,9 +154,9 @@ struct PairPass {
         default: walls<NeighbourModel::wall>(ic, o, t, s); break;
       }
     }
-    ax[a] = fluid_target ? s.ax : 0.f;
-    ay[a] = fluid_target ? s.ay : 0.f;
-    az[a] = fluid_target ? s.az : 0.f;
+    ax[a] = fluid_target ? s.ax : body_target ? pull.ax : 0.f;
+    ay[a] = fluid_target ? s.ay : body_target ? pull.ay : 0.f;
+    az[a] = fluid_target ? s.az : body_target ? pull.az : 0.f;
     drho[a] = s.ar;
     visc[a] = s.visc;
     pairs[a] = s.pairs;
