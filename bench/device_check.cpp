@@ -9,8 +9,8 @@
 //      asked for (--sizes 1e6,5e6,2e7);
 //   3. the towing tank's shape (device_check_tow.hpp: half tank, moving floor, the held hull's
 //      loads and motion on the device): the CPU backend against every build over 100 steps, and
-//      the speed of the CPU backend, the device, and the device with the host copy that mDBC and
-//      the open boundaries cost once a step (--tow-sizes 1e6,5e6).
+//      the speed of the CPU backend, the device, and the device with the two host copies the open
+//      boundaries cost a step (--tow-sizes 1e6,5e6).
 // Writes a Markdown table (stdout and --out FILE). Exit 0 when every equivalence holds.
 #include <omp.h>
 
@@ -307,7 +307,7 @@ void tow_speed(double particles, int steps, bool cpu_backend, device::DeviceSyst
   const double t = seconds_since(t1);
   const double n = double(e->host_arrays().store->size());
   const std::string who = cpu_backend ? std::string("CPU backend (") + e->instruction_set() + ")" : e->device_name();
-  line("| " + who + (host_copy ? ", host copy once a step" : "") + " | " + fmt("%.0f", n) + " | " +
+  line("| " + who + (host_copy ? ", two host copies a step" : "") + " | " + fmt("%.0f", n) + " | " +
        fmt("%.3g", c.prm.dp * 1e3) + " | " + fmt("%.2f", 1e3 * t / steps) + " | " + fmt("%.3g", n * steps / t) + " | " +
        fmt("%.1f", e->bytes_per_particle()) + " |");
 }
@@ -359,7 +359,7 @@ int main(int argc, char** argv) {
   line("");
   const bool tow_ok = tow_equivalence(check_size, 100, have_cuda);
   line("## The towing tank's speed (" + std::to_string(steps) + " steps after 5 warm-up; the hull's loads and motion "
-       "on the device each half step; with the host copy: what mDBC and the open boundaries add today)");
+       "on the device each half step; with the host copies: what the open boundaries add today)");
   line("");
   line("| backend | particles | dp (mm) | ms/step | particle-steps/s | B/particle |");
   line("|---|---|---|---|---|---|");

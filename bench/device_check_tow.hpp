@@ -7,8 +7,9 @@
 // particles in 4 layers inside its surface, held at its attitude (the tow's hold), h/dp = 2, DBC,
 // Fourtakas; the current runs through a periodic x (the inlet and outlet are host-side features).
 // Each step: both pair passes, the body loads summed per (cell, body) and the body particles moved
-// (the tow's per-step body stages), the walls re-sorted; with `host_copy`, also the host copy and
-// its hand-back that mDBC and the open boundaries cost once a step.
+// (the tow's per-step body stages), the walls re-sorted; with `host_copy`, also the two host copies
+// and hand-backs that the open boundaries cost a step (their conversions and their buffers' values
+// are computed on the host).
 #include <cmath>
 #include <vector>
 
@@ -117,10 +118,6 @@ inline double tow_step(Backend& e, const TowShape& c, bool host_copy) {
   const PhysicsParams& prm = c.prm;
   const std::vector<RigidPose> pose{c.hull};
   const std::vector<BodyLoadFrame> frame{c.frame};
-  if (host_copy) { // mDBC's once a step: the state to the host, the walls' values back
-    (void)e.host_arrays();
-    e.take_host(wall_values);
-  }
   const PassStats st = e.pair_pass(nullptr);
   const double dt = std::max(prm.dtmin, sph::stable_time_step(prm, e.max_force_squared(), st.max_visc_dt));
   e.save_start();
@@ -140,13 +137,17 @@ inline double tow_step(Backend& e, const TowShape& c, bool host_copy) {
   e.update(UpdateStage::symplectic_correct, dt);
   e.wrap_periodic();
   e.reflect_at_mirrors();
-  if (host_copy) { // the open boundaries' buffers after the step
+  if (host_copy) { // the open boundaries' conversions and new particles after the step
     (void)e.host_arrays();
-    e.take_host(fluid_values);
+    e.take_host(fluid_appended);
   }
   e.flag_particles(nullptr);
   e.sort_walls();
   e.sort_fluid(false);
+  if (host_copy) { // and their buffers' values after the sort
+    (void)e.host_arrays();
+    e.take_host(fluid_values);
+  }
   return drag;
 }
 

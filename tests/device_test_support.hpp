@@ -25,6 +25,7 @@ inline Simulation make(const BuiltCase& b, BackendKind backend) {
 struct Difference {
   double position = 0, velocity = 0, density = 0; // largest difference over scale
   double body = 0;                                 // floating bodies: largest CoG difference over dp
+  MdbcCounts cpu_mdbc, device_mdbc;                // mDBC: what the ghosts found in the last pass
   double time = 0;                                 // relative
   std::size_t cpu_n = 0, device_n = 0;
   std::uint64_t cpu_pairs = 0, device_pairs = 0;
@@ -40,6 +41,8 @@ inline Difference difference(const BuiltCase& b, const Simulation& cpu, const Si
   r.cpu_pairs = cpu.interactions();
   r.device_pairs = dev.interactions();
   r.time = std::fabs(dev.time() - cpu.time()) / cpu.time();
+  r.cpu_mdbc = cpu.mdbc_counts();
+  r.device_mdbc = dev.mdbc_counts();
   for (std::size_t k = 0; cpu.bodies() && k < cpu.bodies()->size(); ++k) {
     const bodies::BodyState bc = cpu.bodies()->state(k), bd = dev.bodies()->state(k);
     r.body = std::max(r.body, std::hypot(bc.x[0] - bd.x[0], bc.x[1] - bd.x[1], bc.x[2] - bd.x[2]) / b.physics.dp);
@@ -99,6 +102,19 @@ inline void expect_within(const std::string& what, const Difference& r, const To
   EXPECT_LT(r.density, tol.density);
   EXPECT_LT(r.time, tol.time);
   EXPECT_LT(r.body, tol.position);
+  // mDBC: the same ghosts first order, Shepard and dry (a ghost at a threshold may go either way by
+  // one rounding: within 1 % of the walls).
+  const MdbcCounts& c = r.cpu_mdbc;
+  const MdbcCounts& d = r.device_mdbc;
+  const double walls = double(c.first_order + c.shepard + c.dry);
+  EXPECT_NEAR(double(d.first_order), double(c.first_order), 0.01 * walls);
+  EXPECT_NEAR(double(d.shepard), double(c.shepard), 0.01 * walls);
+  EXPECT_NEAR(double(d.dry), double(c.dry), 0.01 * walls);
+  EXPECT_NEAR(double(d.dry_in_fluid), double(c.dry_in_fluid), 0.01 * walls);
+  if (walls > 0)
+    std::printf("%-40s mDBC ghosts: first order %llu / %llu, Shepard %llu / %llu, dry %llu / %llu (cpu / device)\n",
+                "", (unsigned long long)c.first_order, (unsigned long long)d.first_order, (unsigned long long)c.shepard,
+                (unsigned long long)d.shepard, (unsigned long long)c.dry, (unsigned long long)d.dry);
   // Lattice pairs at exactly the support radius go in or out by one rounding (see
   // test_interaction_paths.cpp): the counts agree within 1 %.
   EXPECT_NEAR(double(r.device_pairs) / double(r.cpu_pairs), 1.0, 0.01);

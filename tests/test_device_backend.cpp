@@ -117,10 +117,10 @@ TEST(DeviceBackend, ChannelWithOpenBoundariesMatchesTheCpuBackend) {
   expect_equivalent("channel 2-D (inlet, outlet)", from_file("cases/channel-2d.yaml", {"dp=0.02"}), 200, tol);
 }
 
-// mDBC: the walls' densities and velocities from their ghost nodes (on the host copy), the pair
-// pass with those velocities and no wall continuity; on a floating body too. The box starts at
-// rest, so the velocity scale (the largest speed, about 0.1 m/s after 100 steps) is small: the
-// no-slip box measured 1.1e-3 of it (1e-4 m/s), tolerance 3e-3; positions within 4e-6 dp.
+// mDBC: the walls' densities and velocities from their ghost nodes (summed on the device), the
+// pair pass with those velocities and no wall continuity; on a floating body too. The box starts
+// at rest, so the velocity scale (the largest speed, about 0.1 m/s after 100 steps) is small: the
+// no-slip box measured 8.6e-4 of it (9e-5 m/s), tolerance 3e-3; positions within 5e-6 dp.
 TEST(DeviceBackend, MdbcMatchesTheCpuBackend) {
   expect_equivalent("dam break 2-D mDBC", from_file("cases/dambreak-2d.yaml", {"dp=0.02", "physics.boundary=mdbc"}));
   expect_equivalent("floating box 2-D mDBC free slip",

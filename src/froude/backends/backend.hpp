@@ -17,6 +17,7 @@
 #include "froude/neighbours/cell_grid.hpp"
 #include "froude/particles/particle_store.hpp"
 #include "froude/particles/rigid_motion.hpp"
+#include "froude/sph/mdbc_terms.hpp"
 
 namespace froude {
 
@@ -117,6 +118,11 @@ public:
   virtual std::vector<BodyCellLoad> body_cell_loads(const std::vector<BodyLoadFrame>& frames) const = 0;
   virtual void move_bodies(const std::vector<RigidPose>& poses) = 0;
   virtual float max_body_speed() const = 0;
+  // mDBC: every boundary particle's density and the velocity the pair terms see, from its ghost
+  // node (sph::mdbc_from_ghost), with one frame per floating body (empty without); the counts of
+  // what the ghosts found. False where the backend leaves it to the host's correction
+  // (boundaries/mdbc.hpp, on host_arrays()): the CPU backend, whose arrays those are.
+  virtual bool correct_boundaries(const std::vector<MdbcBodyFrame>& frames, MdbcCounts& counts) = 0;
   // Open boundaries' buffer particles move at the velocity their zone gives them: after a pair
   // pass, no net acceleration (the update adds gravity, so it is cancelled) and no density change.
   virtual void hold_buffers() = 0;

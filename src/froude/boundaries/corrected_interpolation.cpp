@@ -3,41 +3,11 @@
 #include <cmath>
 
 #include "froude/neighbours/near_point.hpp"
+#include "froude/sph/corrected_solve.hpp"
 #include "froude/sph/kernels.hpp"
 
 namespace froude {
 namespace {
-
-// Solves the n x n system a x = b (n <= 4) by Gaussian elimination with partial pivoting, for
-// several right-hand sides at once; returns the determinant (0 if singular).
-template <int N>
-double solve(double a[N][N], double b[kGhostFields][N], int n) {
-  double det = 1;
-  for (int c = 0; c < n; ++c) {
-    int piv = c;
-    for (int r = c + 1; r < n; ++r)
-      if (std::fabs(a[r][c]) > std::fabs(a[piv][c])) piv = r;
-    if (a[piv][c] == 0) return 0;
-    if (piv != c) {
-      for (int k = 0; k < n; ++k) std::swap(a[c][k], a[piv][k]);
-      for (int q = 0; q < kGhostFields; ++q) std::swap(b[q][c], b[q][piv]);
-      det = -det;
-    }
-    det *= a[c][c];
-    for (int r = c + 1; r < n; ++r) {
-      const double m = a[r][c] / a[c][c];
-      for (int k = c; k < n; ++k) a[r][k] -= m * a[c][k];
-      for (int q = 0; q < kGhostFields; ++q) b[q][r] -= m * b[q][c];
-    }
-  }
-  for (int q = 0; q < kGhostFields; ++q)
-    for (int r = n - 1; r >= 0; --r) {
-      double v = b[q][r];
-      for (int k = r + 1; k < n; ++k) v -= a[r][k] * b[q][k];
-      b[q][r] = v / a[r][r];
-    }
-  return det;
-}
 
 template <class Kernel>
 GhostSample interpolate(const Kernel& kern, const ParticleStore& s, const CellGrid& grid, const CellRanges& cells,
@@ -75,7 +45,7 @@ GhostSample interpolate(const Kernel& kern, const ParticleStore& s, const CellGr
   });
   if (out.neighbours == 0) return out;
   out.kernel_sum = wsum;
-  const double det = out.neighbours > dim ? solve<4>(a, b, n) : 0.0;
+  const double det = out.neighbours > dim ? sph::solve_small<4, kGhostFields>(a, b, n) : 0.0;
   out.first_order = std::fabs(det) >= det_threshold;
   for (int q = 0; q < kGhostFields; ++q) {
     if (out.first_order) {
@@ -89,28 +59,6 @@ GhostSample interpolate(const Kernel& kern, const ParticleStore& s, const CellGr
 }
 
 } // namespace
-
-CorrectedValue corrected_density(const sph::KernelMoments& m, int dim, double det_threshold) {
-  const int axes[3] = {0, dim == 3 ? 1 : 2, 2};
-  const int n = dim + 1;
-  double a[4][4] = {}, b[kGhostFields][4] = {};
-  a[0][0] = m.w;
-  b[0][0] = m.rho_w;
-  for (int p = 0; p < dim; ++p) {
-    a[0][1 + p] = m.wr[axes[p]];
-    a[1 + p][0] = m.fr[axes[p]];
-    b[0][1 + p] = m.rho_fr[axes[p]];
-    for (int q = 0; q < dim; ++q) a[1 + p][1 + q] = m.frr[sph::frr_index(axes[p], axes[q])];
-  }
-  CorrectedValue out;
-  if (!(m.w > 0)) return out;
-  const double det = int(m.count) > dim ? solve<4>(a, b, n) : 0.0;
-  out.first_order = std::fabs(det) >= det_threshold;
-  out.value = out.first_order ? b[0][0] : double(m.rho_w) / double(m.w);
-  if (out.first_order)
-    for (int p = 0; p < dim; ++p) out.gradient[axes[p]] = b[0][1 + p];
-  return out;
-}
 
 GhostSample corrected_interpolation(const ParticleStore& s, const CellGrid& grid, const CellRanges& fluid_cells,
                                     const PhysicsParams& prm, const double point[3], double det_threshold) {

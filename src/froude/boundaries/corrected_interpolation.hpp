@@ -9,6 +9,7 @@
 #include <array>
 
 #include "froude/neighbours/cell_grid.hpp"
+#include "froude/sph/corrected_solve.hpp"
 #include "froude/sph/kernel_moments.hpp"
 #include "froude/particles/particle_store.hpp"
 #include "froude/sph/physics_params.hpp"
@@ -36,13 +37,8 @@ struct GhostSample {
 GhostSample corrected_interpolation(const ParticleStore& s, const CellGrid& grid, const CellRanges& fluid_cells,
                                     const PhysicsParams& prm, const double point[3], double det_threshold);
 
-// One field's first-order corrected value from kernel moments summed elsewhere (the density's, as
-// its departure from rho0): the same solve, Shepard's value where |det| < det_threshold.
-struct CorrectedValue {
-  double value = 0;
-  double gradient[3] = {0, 0, 0}; // world axes; zero when not first order
-  bool first_order = false;
-};
-CorrectedValue corrected_density(const sph::KernelMoments& m, int dim, double det_threshold);
+// One field's first-order corrected value from kernel moments summed elsewhere (sph/corrected_solve.hpp).
+using sph::CorrectedValue;
+using sph::corrected_density;
 
 } // namespace froude

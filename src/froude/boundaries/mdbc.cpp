@@ -3,47 +3,8 @@
 #include <stdexcept>
 
 #include "froude/boundaries/corrected_interpolation.hpp"
-#include "froude/sph/mdbc_terms.hpp"
 
 namespace froude {
-namespace {
-
-// A ghost node beyond a periodic seam is sampled at its image inside the domain; one beyond a
-// mirror plane at its reflection, whose velocity along the plane's normal is reversed (flip).
-void into_domain(const CellGrid& g, double p[3], bool flip[3]) {
-  for (int a = 0; a < 3; ++a) {
-    flip[a] = false;
-    if (g.dim == 2 && a == 1) continue;
-    const double lo = g.plane_lo[a], hi = g.plane_hi[a];
-    if (g.periodic[a]) {
-      p[a] += p[a] < lo ? g.period[a] : (p[a] >= hi ? -g.period[a] : 0.0);
-    } else if (g.mirror_lo[a] && p[a] < lo) {
-      p[a] = 2 * lo - p[a];
-      flip[a] = true;
-    } else if (g.mirror_hi[a] && p[a] > hi) {
-      p[a] = 2 * hi - p[a];
-      flip[a] = true;
-    }
-  }
-}
-
-void cross(const double a[3], const double b[3], double out[3]) {
-  out[0] = a[1] * b[2] - a[2] * b[1];
-  out[1] = a[2] * b[0] - a[0] * b[2];
-  out[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-} // namespace
-
-void MdbcBodyFrame::point_acceleration(const double p[3], double out[3]) const {
-  const double r[3] = {p[0] - cog[0], p[1] - cog[1], p[2] - cog[2]};
-  double ar[3], wr[3], wwr[3];
-  cross(alpha, r, ar);
-  cross(omega, r, wr);
-  cross(omega, wr, wwr);
-  for (int a = 0; a < 3; ++a) out[a] = accel[a] + ar[a] + wwr[a];
-}
-
 double MdbcBoundaries::bytes() const {
   auto b = [](const auto& v) { return double(v.capacity() * sizeof(v[0])); };
   return b(gx_) + b(gy_) + b(gz_) + b(sx_) + b(sy_) + b(sz_) + b(no_ghost_) + b(flip_) + ghosts_.bytes() + b(dry_) +
@@ -79,10 +40,8 @@ MdbcCounts MdbcBoundaries::apply(cpu::Isa isa, const PhysicsParams& prm, Particl
     const double rb[3] = {s.x[i], three ? s.y[i] : 0.0, s.z[i]};
     double g[3];
     sph::mdbc_ghost(rb, sv, g);
-    bool flip[3];
-    into_domain(grid, g, flip);
+    flip_[i] = point_into_domain(grid, g);
     gx_[i] = g[0]; gy_[i] = g[1]; gz_[i] = g[2];
-    flip_[i] = std::uint8_t((flip[0] ? 1 : 0) | (flip[1] ? 2 : 0) | (flip[2] ? 4 : 0));
   }
   // 2. The fluid's moments at the ghosts, summed the way the pair pass sums.
   const std::size_t kept =
@@ -90,52 +49,28 @@ MdbcCounts MdbcBoundaries::apply(cpu::Isa isa, const PhysicsParams& prm, Particl
   const auto perm = ghosts_.permutation();
   const auto moments = ghosts_.moments();
   // 3. Each boundary particle from its ghost: density by the pressure clone, velocity by the slip mode.
-  const sph::TaitEos eos = prm.eos;
-  const float rho_ref = eos.rho0, floor = sph::mdbc_floor(eos, prm.mdbc_floor_request);
+  const sph::MdbcSettings set = sph::mdbc_settings(prm);
   std::uint64_t first = 0, shep = 0, dry = 0;
 #pragma omp parallel for schedule(static) reduction(+ : first, shep, dry)
   for (std::size_t k = 0; k < nb; ++k) {
     const std::size_t i = perm[k];
     if (s.is_ghost(i)) continue;
     const float vw[3] = {s.vx[i], three ? s.vy[i] : 0.f, s.vz[i]};
-    const sph::KernelMoments* m = k < kept ? &moments[k] : nullptr;
-    if (!m || m->w < float(kMdbcWetKernelSum)) { // dry: ambient pressure, the wall's velocity (step 4 may move it)
-      s.rho[i] = rho_ref;
-      out.vx[i] = vw[0]; out.vy[i] = vw[1]; out.vz[i] = vw[2];
-      dry_[i] = 1;
-      ++dry;
-      continue;
-    }
-    // First order wherever the determinant allows: near a free surface Shepard's value is biased
-    // upwards (it averages the deeper fluid in), and with Shepard below a kernel sum of 0.6 the
-    // Fridsma hull floated 15 mm high in still water at dp 0.04 m against 10 mm (measured).
-    const CorrectedValue rho = corrected_density(*m, prm.dim, kMdbcDetThreshold);
-    rho.first_order ? ++first : ++shep;
+    double acc[3] = {0, 0, 0};
     const int body = s.has_bodies() ? int(s.body[i]) - 1 : -1;
-    float g_minus_a[3] = {prm.gravity[0], prm.gravity[1], prm.gravity[2]};
     if (body >= 0) {
       const double p[3] = {s.x[i], three ? s.y[i] : 0.0, s.z[i]};
-      double acc[3];
       bodies[std::size_t(body)].point_acceleration(p, acc);
-      for (int a = 0; a < 3; ++a) g_minus_a[a] -= float(acc[a]);
     }
     const float sv[3] = {sx_[i], sy_[i], sz_[i]};
-    const float rb_minus_rg[3] = {-2.f * sv[0], -2.f * sv[1], -2.f * sv[2]};
-    if (prm.mdbc_clone == MdbcClone::gradient && rho.first_order) {
-      double rb = double(rho_ref) + rho.value;
-      for (int a = 0; a < 3; ++a) rb += rho.gradient[a] * double(rb_minus_rg[a]);
-      s.rho[i] = sph::mdbc_floored_density(eos, floor, float(rb));
-    } else {
-      s.rho[i] = sph::mdbc_boundary_density(eos, floor, float(double(rho_ref) + rho.value), g_minus_a, rb_minus_rg);
-    }
-    float vg[3];
-    for (int a = 0; a < 3; ++a) vg[a] = m->v_w[a] / m->w * ((flip_[i] >> a) & 1 ? -1.f : 1.f);
-    if (!three) vg[1] = 0.f;
-    const float inv = 1.f / std::sqrt(sv[0] * sv[0] + sv[1] * sv[1] + sv[2] * sv[2]);
-    const float n[3] = {sv[0] * inv, sv[1] * inv, sv[2] * inv};
     float vb[3];
-    sph::mdbc_boundary_velocity(prm.wall_slip, vg, vw, n, vb);
+    const sph::MdbcOutcome o =
+        sph::mdbc_from_ghost(set, k < kept ? &moments[k] : nullptr, sv, flip_[i], vw, acc, s.rho[i], vb);
     out.vx[i] = vb[0]; out.vy[i] = vb[1]; out.vz[i] = vb[2];
+    first += o == sph::mdbc_first_order;
+    shep += o == sph::mdbc_shepard;
+    dry += o == sph::mdbc_dry;
+    dry_[i] = o == sph::mdbc_dry;
   }
   const bool move = prm.mdbc_dry_moves_with_fluid && prm.wall_slip != WallSlip::own && dry > 0;
   const std::uint64_t moved = move ? move_dry_with_fluid(isa, prm, s, grid, fluid_cells, out) : 0;

@@ -48,6 +48,27 @@ struct CellGrid {
   }
 };
 
+// A point (mDBC's ghost node) brought into the domain: beyond a periodic seam to its image inside,
+// beyond a mirror plane to its reflection. Returns bit a set where it was reflected across the
+// plane normal to axis a (the point's velocity there is reversed).
+FROUDE_HD std::uint8_t point_into_domain(const CellGrid& g, double p[3]) {
+  std::uint8_t flip = 0;
+  for (int a = 0; a < 3; ++a) {
+    if (g.dim == 2 && a == 1) continue;
+    const double lo = g.plane_lo[a], hi = g.plane_hi[a];
+    if (g.periodic[a]) {
+      p[a] += p[a] < lo ? g.period[a] : (p[a] >= hi ? -g.period[a] : 0.0);
+    } else if (g.mirror_lo[a] && p[a] < lo) {
+      p[a] = 2 * lo - p[a];
+      flip = std::uint8_t(flip | 1u << a);
+    } else if (g.mirror_hi[a] && p[a] > hi) {
+      p[a] = 2 * hi - p[a];
+      flip = std::uint8_t(flip | 1u << a);
+    }
+  }
+  return flip;
+}
+
 // begin[c] .. begin[c + 1] is the slice of the sorted range that lies in cell c.
 struct CellRanges {
   std::vector<std::uint32_t> begin;

@@ -269,6 +269,10 @@ void Simulation::correct_boundaries() {
       }
       frames.push_back(f);
     }
+  if (!link_ && backend_->correct_boundaries(frames, mdbc_counts_)) { // on the device, in its memory
+    phase_.forces += seconds_since(t0);
+    return;
+  }
   const HostArrays h = host();
   mdbc_counts_ = mdbc_->apply(cpu::detect_isa(), prm_, *h.store, grid_, *h.fluid_cells, frames, *h.wall_v);
   // Each sub-domain set its own walls (its halo holds their ghost nodes' fluid); the walls of its

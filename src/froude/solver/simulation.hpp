@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "froude/backends/backend.hpp"
-#include "froude/boundaries/mdbc_counts.hpp"
+#include "froude/sph/mdbc_terms.hpp"
 #include "froude/boundaries/open_boundary.hpp"
 #include "froude/neighbours/cell_grid.hpp"
 #include "froude/neighbours/domain.hpp"

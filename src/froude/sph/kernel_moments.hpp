@@ -9,6 +9,8 @@
 // boundaries/ solves it.
 #include <cstdint>
 
+#include "froude/sph/host_device.hpp"
+
 namespace froude::sph {
 
 struct KernelMoments {
@@ -23,7 +25,7 @@ struct KernelMoments {
 };
 
 // Index of r_p r_q in KernelMoments::frr.
-constexpr int frr_index(int p, int q) {
+FROUDE_HD constexpr int frr_index(int p, int q) {
   const int a = p < q ? p : q, b = p < q ? q : p;
   return a == 0 ? b : (a == 1 ? 2 + b : 5);
 }

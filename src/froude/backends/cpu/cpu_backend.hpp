@@ -41,6 +41,8 @@ public:
   void move_bodies(const std::vector<RigidPose>& poses) override;
   float max_body_speed() const override;
   void hold_buffers() override;
+  // The host's correction runs on this backend's arrays (boundaries/mdbc.hpp, SIMD ghost sums).
+  bool correct_boundaries(const std::vector<MdbcBodyFrame>&, MdbcCounts&) override { return false; }
   void take_host(unsigned) override {} // the host arrays are the state
   double bytes_per_particle() const override;
 

@@ -9,6 +9,7 @@
 #include <thrust/transform.h>
 
 #include <algorithm>
+#include <vector>
 
 #include "froude/backends/device/device_common.hpp"
 #include "froude/particles/rigid_motion.hpp"
@@ -79,6 +80,38 @@ struct BodyParticleLoad {
     return w;
   }
 };
+
+// The fluid loads on the body particles per (cell, body): the particles ordered by that key
+// (stable: store order within it, as the CPU adds them), their loads reduced per key; only the
+// sums come to the host. `view` holds the device arrays (its frame pointer is set here).
+inline std::vector<BodyCellLoad> body_load_sums(BodyParticleLoad view, Index nb, std::uint32_t bodies,
+                                                const std::vector<BodyLoadFrame>& frames) {
+  const dvec<BodyLoadFrame> frame(frames.begin(), frames.end());
+  view.frame = raw(frame);
+  dvec<Index> idx(nb);
+  const auto first = thrust::counting_iterator<Index>(0);
+  idx.resize(Index(thrust::copy_if(thrust::device, first, first + long(nb), idx.begin(), IsBodyParticle{view.body}) -
+                   idx.begin()));
+  dvec<std::uint64_t> keys(idx.size()), unique(idx.size());
+  thrust::transform(thrust::device, idx.begin(), idx.end(), keys.begin(), BodyLoadKey{view.body, view.cell, bodies});
+  thrust::stable_sort_by_key(thrust::device, keys.begin(), keys.end(), idx.begin());
+  dvec<Load6> loads(idx.size()), sums(idx.size());
+  thrust::transform(thrust::device, idx.begin(), idx.end(), loads.begin(), view);
+  const auto end = thrust::reduce_by_key(thrust::device, keys.begin(), keys.end(), loads.begin(), unique.begin(),
+                                         sums.begin(), thrust::equal_to<std::uint64_t>(), AddLoad6{});
+  const Index m = Index(end.first - unique.begin());
+  std::vector<std::uint64_t> hk(m);
+  std::vector<Load6> hs(m);
+  thrust::copy(unique.begin(), unique.begin() + long(m), hk.begin());
+  thrust::copy(sums.begin(), sums.begin() + long(m), hs.begin());
+  std::vector<BodyCellLoad> out(m);
+  for (Index j = 0; j < m; ++j) {
+    out[j].cell = std::uint32_t(hk[j] / bodies);
+    out[j].body = std::uint32_t(hk[j] % bodies);
+    for (int a = 0; a < 3; ++a) { out[j].f[a] = hs[j].v[a]; out[j].m[a] = hs[j].v[3 + a]; }
+  }
+  return out;
+}
 
 struct BodySpeedSquared {
   const std::uint16_t* body;

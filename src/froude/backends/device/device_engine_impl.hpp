@@ -5,6 +5,7 @@
 #include "froude/backends/device/device_bodies.hpp"
 #include "froude/backends/device/device_common.hpp"
 #include "froude/backends/device/device_functors.hpp"
+#include "froude/backends/device/device_mdbc.hpp"
 #include "froude/backends/device/device_pair_pass.hpp"
 
 namespace froude::device::FROUDE_DEVICE_NS {
@@ -80,8 +81,19 @@ public:
     return sort(carry_start);
   }
 
+  // mDBC: the walls' surfaces live here, so the ghost sums run here too.
+  bool correct_boundaries(const std::vector<MdbcBodyFrame>& frames, MdbcCounts& counts) override {
+    if (nb_ == 0 || nx_.size() != nb_) return false; // no walls, or no surfaces: the host says why
+    stale_ = true;
+    counts = mdbc(frames);
+    return true;
+  }
+
   std::vector<BodyCellLoad> body_cell_loads(const std::vector<BodyLoadFrame>& frames) const override {
-    return bodies_ > 0 ? load_sums(frames) : std::vector<BodyCellLoad>{};
+    if (bodies_ == 0) return {};
+    const BodyParticleLoad view{Corners{grid_}, nullptr, raw(body_), raw(lx_), raw(ly_), raw(lz_), raw(x_), raw(y_),
+                                raw(z_), raw(ax_), raw(ay_), raw(az_), raw(cell_)};
+    return body_load_sums(view, nb_, bodies_, frames);
   }
 
   void move_bodies(const std::vector<RigidPose>& poses) override {
@@ -191,7 +203,7 @@ public:
     auto add = [&](const auto& v) { total += double(v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type)); };
     add(x_); add(y_); add(z_); add(vx_); add(vy_); add(vz_); add(rho_); add(id_); add(kind_);
     add(nx_); add(ny_); add(nz_); add(d_); add(wvx_); add(wvy_); add(wvz_); add(body_); add(lx_); add(ly_); add(lz_);
-    add(zone_remove_); add(x0_); add(y0_); add(z0_); add(vx0_); add(vy0_); add(vz0_); add(rho0_);
+    add(zone_remove_); add(outcome_); add(x0_); add(y0_); add(z0_); add(vx0_); add(vy0_); add(vz0_); add(rho0_);
     add(ax_); add(ay_); add(az_); add(drho_); add(cell_); add(perm_); add(key_);
     add(flag_); add(fluid_begin_); add(wall_begin_); add(scratch_);
     return total / double(n_ > 0 ? n_ : 1);
@@ -247,8 +259,9 @@ private:
             raw(ax_), raw(ay_), raw(az_), raw(drho_)};
   }
 
+  // The pair pass over the current state (also mDBC's neighbour walk).
   template <int Dim, class Kernel>
-  void pair_pass_with(const Kernel& kern) {
+  PairPass<Dim, Kernel> make_pass(const Kernel& kern) {
     sph::PairConstants k = sph::make_pair_constants(prm_);
     k.morris = k.morris && surfaces_;
     k.normal_viscosity = k.normal_viscosity && surfaces_;
@@ -261,10 +274,42 @@ private:
                       surfaces_ ? raw(nz_) : nullptr, surfaces_ ? raw(d_) : nullptr, raw(cell_),
                       mdbc ? raw(wvx_) : nullptr, mdbc ? raw(wvy_) : nullptr, mdbc ? raw(wvz_) : nullptr,
                       bodies_ > 0 ? raw(body_) : nullptr};
-    const PairPass<Dim, Kernel> pass{k, kern, grid_, nb_, p, raw(fluid_begin_), raw(wall_begin_), wm,
-                                     prm_.boundary == BoundaryModel::dbc, float(skin_), raw(ax_), raw(ay_), raw(az_),
-                                     raw(drho_), visc(), pairs_per()};
-    thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), n_, pass);
+    return {k, kern, grid_, nb_, p, raw(fluid_begin_), raw(wall_begin_), wm, prm_.boundary == BoundaryModel::dbc,
+            float(skin_), raw(ax_), raw(ay_), raw(az_), raw(drho_), visc(), pairs_per()};
+  }
+
+  // Calls run(dimension, kernel) for the run's dimension (a std::integral_constant) and kernel.
+  template <class Run>
+  void with_dim_and_kernel(Run&& run) {
+    const bool wendland = prm_.kernel == sph::KernelType::wendland;
+    if (prm_.dim == 2) {
+      if (wendland) run(std::integral_constant<int, 2>{}, sph::WendlandKernel::make(2, prm_.h));
+      else run(std::integral_constant<int, 2>{}, sph::CubicSplineKernel::make(2, prm_.h));
+    } else {
+      if (wendland) run(std::integral_constant<int, 3>{}, sph::WendlandKernel::make(3, prm_.h));
+      else run(std::integral_constant<int, 3>{}, sph::CubicSplineKernel::make(3, prm_.h));
+    }
+  }
+
+  // mDBC on the device (device_mdbc.hpp): every wall's density and pair-term velocity.
+  MdbcCounts mdbc(const std::vector<MdbcBodyFrame>& frames) {
+    for (auto* v : {&wvx_, &wvy_, &wvz_}) v->resize(nb_);
+    outcome_.resize(nb_);
+    const dvec<MdbcBodyFrame> fr(frames.begin(), frames.end());
+    const bool dry_moves = prm_.mdbc_dry_moves_with_fluid && prm_.wall_slip != WallSlip::own;
+    with_dim_and_kernel([&](auto dim, const auto& kern) {
+      constexpr int Dim = decltype(dim)::value;
+      using Kernel = std::decay_t<decltype(kern)>;
+      const MdbcFromGhost<Dim, Kernel> f{make_pass<Dim>(kern), sph::mdbc_settings(prm_), raw(nx_), raw(ny_), raw(nz_),
+                                         raw(d_), bodies_ > 0 ? raw(body_) : nullptr, raw(fr), dry_moves, raw(rho_),
+                                         raw(wvx_), raw(wvy_), raw(wvz_), raw(outcome_)};
+      thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), nb_, f);
+    });
+    auto count = [&](std::uint8_t o) {
+      return std::uint64_t(thrust::count_if(thrust::device, outcome_.begin(), outcome_.end(), OutcomeIs{o}));
+    };
+    const std::uint64_t moved = count(sph::mdbc_dry_in_fluid);
+    return {count(sph::mdbc_first_order), count(sph::mdbc_shepard), count(sph::mdbc_dry) + moved, moved};
   }
 
   // The per-particle viscous dt term and pair count of the last pass live in the scratch buffer
@@ -276,14 +321,9 @@ private:
   void forces() {
     for (auto* v : {&ax_, &ay_, &az_, &drho_}) v->resize(n_);
     if (scratch_.size() < n_) scratch_.resize(n_);
-    const bool wendland = prm_.kernel == sph::KernelType::wendland;
-    if (prm_.dim == 2) {
-      if (wendland) pair_pass_with<2>(sph::WendlandKernel::make(2, prm_.h));
-      else pair_pass_with<2>(sph::CubicSplineKernel::make(2, prm_.h));
-    } else {
-      if (wendland) pair_pass_with<3>(sph::WendlandKernel::make(3, prm_.h));
-      else pair_pass_with<3>(sph::CubicSplineKernel::make(3, prm_.h));
-    }
+    with_dim_and_kernel([&](auto dim, const auto& kern) {
+      thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), n_, make_pass<decltype(dim)::value>(kern));
+    });
     std::uint32_t* counts = pairs_per();
     pairs_ = thrust::reduce(thrust::device, counts, counts + n_, std::uint64_t(0), SumOf{});
     visc_max_ = thrust::reduce(thrust::device, visc(), visc() + n_, 0.f, MaxOf{});
@@ -337,37 +377,6 @@ private:
                        Rebase{Corners{grid_}, raw(x_), raw(y_), raw(z_), carry_x0 ? raw(x0_) : nullptr,
                               carry_x0 ? raw(y0_) : nullptr, carry_x0 ? raw(z0_) : nullptr, raw(cell_), raw(key_), 0});
     wall_ranges(cell_);
-  }
-
-  // The fluid loads on the body particles per (cell, body): the particles ordered by that key
-  // (stable: store order within it, as the CPU adds them), their loads reduced per key.
-  std::vector<BodyCellLoad> load_sums(const std::vector<BodyLoadFrame>& frames) const {
-    const dvec<BodyLoadFrame> frame(frames.begin(), frames.end());
-    dvec<Index> idx(nb_);
-    const auto first = thrust::counting_iterator<Index>(0);
-    idx.resize(Index(thrust::copy_if(thrust::device, first, first + long(nb_), idx.begin(), IsBodyParticle{raw(body_)}) -
-                     idx.begin()));
-    dvec<std::uint64_t> keys(idx.size()), unique(idx.size());
-    thrust::transform(thrust::device, idx.begin(), idx.end(), keys.begin(), BodyLoadKey{raw(body_), raw(cell_), bodies_});
-    thrust::stable_sort_by_key(thrust::device, keys.begin(), keys.end(), idx.begin());
-    dvec<Load6> loads(idx.size()), sums(idx.size());
-    thrust::transform(thrust::device, idx.begin(), idx.end(), loads.begin(),
-                      BodyParticleLoad{Corners{grid_}, raw(frame), raw(body_), raw(lx_), raw(ly_), raw(lz_), raw(x_),
-                                       raw(y_), raw(z_), raw(ax_), raw(ay_), raw(az_), raw(cell_)});
-    const auto end = thrust::reduce_by_key(thrust::device, keys.begin(), keys.end(), loads.begin(), unique.begin(),
-                                           sums.begin(), thrust::equal_to<std::uint64_t>(), AddLoad6{});
-    const Index m = Index(end.first - unique.begin());
-    std::vector<std::uint64_t> hk(m);
-    std::vector<Load6> hs(m);
-    thrust::copy(unique.begin(), unique.begin() + long(m), hk.begin());
-    thrust::copy(sums.begin(), sums.begin() + long(m), hs.begin());
-    std::vector<BodyCellLoad> out(m);
-    for (Index j = 0; j < m; ++j) {
-      out[j].cell = std::uint32_t(hk[j] / bodies_);
-      out[j].body = std::uint32_t(hk[j] % bodies_);
-      for (int a = 0; a < 3; ++a) { out[j].f[a] = hs[j].v[a]; out[j].m[a] = hs[j].v[3 + a]; }
-    }
-    return out;
   }
 
   // What host features wrote (take_host): the host copy is current, so only those ranges cross.
@@ -466,7 +475,7 @@ private:
   dvec<float> ax_, ay_, az_, drho_;
   dvec<std::uint32_t> id_, perm_, key_, fluid_begin_, wall_begin_;
   dvec<std::uint32_t> cell_; // per particle: the cell it was last sorted into (its offsets' origin)
-  dvec<std::uint8_t> kind_, flag_, zone_remove_;
+  dvec<std::uint8_t> kind_, flag_, zone_remove_, outcome_; // outcome_: mDBC's per wall
   // Floating bodies (empty without): per wall, body index + 1 and the position in body axes.
   std::uint32_t bodies_ = 0;
   dvec<std::uint16_t> body_;
