@@ -68,7 +68,6 @@ struct HostArrays {
 enum HostEdit : unsigned {
   fluid_values = 1u,   // the fluid's velocities, densities and kinds (open boundaries' buffers)
   fluid_appended = 2u, // particles appended after the fluid (an inlet's new particles), and kinds
-  wall_values = 4u,    // the walls' densities and mDBC's boundary velocities (wall_v)
 };
 
 class Backend {

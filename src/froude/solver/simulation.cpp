@@ -278,7 +278,6 @@ void Simulation::correct_boundaries() {
   // Each sub-domain set its own walls (its halo holds their ghost nodes' fluid); the walls of its
   // halo come from their owners.
   if (link_) link_->refresh_walls(*h.store, {h.wall_v->vx.data(), h.wall_v->vy.data(), h.wall_v->vz.data()});
-  backend_->take_host(wall_values);
   phase_.forces += seconds_since(t0);
 }
 

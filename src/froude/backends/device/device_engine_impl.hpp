@@ -122,7 +122,6 @@ public:
   void take_host(unsigned edits) override {
     if (edits & fluid_appended) append_from_host();
     if (edits & fluid_values) fluid_values_from_host();
-    if (edits & wall_values) wall_values_from_host();
   }
 
   // Partitioned runs are refused on the device: no column to skip.
@@ -410,14 +409,6 @@ private:
       if (v->size() == was) v->resize(n); // rewritten at the next save_start
     flag_.resize(n - nb_, keep);
     n_ = n;
-  }
-  // mDBC's walls: their densities and the velocities the pair terms see.
-  void wall_values_from_host() {
-    put(rho_, host_.rho, 0, nb_);
-    const BoundaryVelocities& w = host_wall_v_;
-    if (w.vx.size() != nb_) return;
-    for (auto* v : {&wvx_, &wvy_, &wvz_}) v->resize(nb_);
-    put(wvx_, w.vx, 0, nb_); put(wvy_, w.vy, 0, nb_); put(wvz_, w.vz, 0, nb_);
   }
 
   // Counting order by cell (stable: the order does not depend on the thread count), flagged
