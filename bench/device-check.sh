@@ -4,8 +4,8 @@
 # runs the equivalence checks (CPU loops vs the engine's OpenMP and CUDA builds; 100 steps CUDA vs
 # OpenMP; 100 steps of the towing tank's stages, CPU backend vs both builds), times the 3-D dam
 # break at about 1 M, 5 M and 20 M particles and the towing tank (half tank, moving floor, the
-# hull's loads and motion on the device; with and without the host copies that the open
-# boundaries cost a step) at about 1 M and 5 M. Writes the tables to $OUT/device-check.md (or
+# hull's loads and motion on the device; with and without two host copies a step, what a
+# partitioned run's halos cost) at about 1 M and 5 M. Writes the tables to $OUT/device-check.md (or
 # ./device-check.md). Run it through the device tool, e.g.
 #   bash bench/device-check.sh
 # Options pass through: --sizes 1e6,5e6,2e7 --tow-sizes 1e6,5e6 --steps 50 --check-size 1e5.

@@ -9,8 +9,9 @@
 //      asked for (--sizes 1e6,5e6,2e7);
 //   3. the towing tank's shape (device_check_tow.hpp: half tank, moving floor, the held hull's
 //      loads and motion on the device): the CPU backend against every build over 100 steps, and
-//      the speed of the CPU backend, the device, and the device with the two host copies the open
-//      boundaries cost a step (--tow-sizes 1e6,5e6).
+//      the speed of the CPU backend, the device, and the device with two host copies and hand-backs
+//      a step (what a partitioned run's halos cost on one rank's device; the open boundaries run
+//      on the device now) (--tow-sizes 1e6,5e6).
 // Writes a Markdown table (stdout and --out FILE). Exit 0 when every equivalence holds.
 #include <omp.h>
 
@@ -359,7 +360,7 @@ int main(int argc, char** argv) {
   line("");
   const bool tow_ok = tow_equivalence(check_size, 100, have_cuda);
   line("## The towing tank's speed (" + std::to_string(steps) + " steps after 5 warm-up; the hull's loads and motion "
-       "on the device each half step; with the host copies: what the open boundaries add today)");
+       "on the device each half step; with two host copies: what a partitioned run's halos add)");
   line("");
   line("| backend | particles | dp (mm) | ms/step | particle-steps/s | B/particle |");
   line("|---|---|---|---|---|---|");

@@ -5,11 +5,12 @@
 // 0.2286 m, 0.06 m draft, 4.5 m/s) as the tow builds it: the half tank behind mirror planes at the
 // centre plane and the side wall, a floor moving with the current, 3 floor layers, the hull's
 // particles in 4 layers inside its surface, held at its attitude (the tow's hold), h/dp = 2, DBC,
-// Fourtakas; the current runs through a periodic x (the inlet and outlet are host-side features).
+// Fourtakas; the current runs through a periodic x (the inlet and outlet's stages need the host's
+// zone set-up, above the engine).
 // Each step: both pair passes, the body loads summed per (cell, body) and the body particles moved
-// (the tow's per-step body stages), the walls re-sorted; with `host_copy`, also the two host copies
-// and hand-backs that the open boundaries cost a step (their conversions and their buffers' values
-// are computed on the host).
+// (the tow's per-step body stages), the walls re-sorted; with `host_copy`, also two host copies
+// and hand-backs a step, as a partitioned run's halos cost them (the open boundaries ran through
+// the host copy this way until they became device stages).
 #include <cmath>
 #include <vector>
 

@@ -31,22 +31,11 @@ struct Difference {
   std::uint64_t cpu_pairs = 0, device_pairs = 0;
 };
 
-// The largest differences between two runs of case b (the CPU backend's first), particle by id.
-inline Difference difference(const BuiltCase& b, const Simulation& cpu, const Simulation& dev) {
-  const ParticleStore& a = cpu.particles();
-  const ParticleStore& d = dev.particles();
-  Difference r;
+// The largest particle differences between two states of case b (the reference first), by id;
+// the counts too.
+inline void particle_difference(const BuiltCase& b, const ParticleStore& a, const ParticleStore& d, Difference& r) {
   r.cpu_n = a.size();
   r.device_n = d.size();
-  r.cpu_pairs = cpu.interactions();
-  r.device_pairs = dev.interactions();
-  r.time = std::fabs(dev.time() - cpu.time()) / cpu.time();
-  r.cpu_mdbc = cpu.mdbc_counts();
-  r.device_mdbc = dev.mdbc_counts();
-  for (std::size_t k = 0; cpu.bodies() && k < cpu.bodies()->size(); ++k) {
-    const bodies::BodyState bc = cpu.bodies()->state(k), bd = dev.bodies()->state(k);
-    r.body = std::max(r.body, std::hypot(bc.x[0] - bd.x[0], bc.x[1] - bd.x[1], bc.x[2] - bd.x[2]) / b.physics.dp);
-  }
   std::unordered_map<std::uint32_t, std::size_t> at;
   for (std::size_t i = 0; i < d.size(); ++i) at[d.id[i]] = i;
   double vmax = 0, drho = 0;
@@ -59,7 +48,7 @@ inline Difference difference(const BuiltCase& b, const Simulation& cpu, const Si
   for (std::size_t i = 0; i < a.size(); ++i) {
     const auto it = at.find(a.id[i]);
     if (it == at.end()) {
-      ADD_FAILURE() << "particle " << a.id[i] << " missing on the device";
+      ADD_FAILURE() << "particle " << a.id[i] << " missing";
       continue;
     }
     const std::size_t j = it->second;
@@ -69,6 +58,28 @@ inline Difference difference(const BuiltCase& b, const Simulation& cpu, const Si
     r.velocity = std::max(r.velocity, dv / vmax);
     r.density = std::max(r.density, std::fabs(double(a.rho[i]) - double(d.rho[j])) / drho);
   }
+}
+
+// The largest floating-body CoG difference over dp between two runs.
+inline double body_difference(const BuiltCase& b, const FloatingBodies* a, const FloatingBodies* d) {
+  double worst = 0;
+  for (std::size_t k = 0; a && k < a->size(); ++k) {
+    const bodies::BodyState bc = a->state(k), bd = d->state(k);
+    worst = std::max(worst, std::hypot(bc.x[0] - bd.x[0], bc.x[1] - bd.x[1], bc.x[2] - bd.x[2]) / b.physics.dp);
+  }
+  return worst;
+}
+
+// The largest differences between two runs of case b (the CPU backend's first), particle by id.
+inline Difference difference(const BuiltCase& b, const Simulation& cpu, const Simulation& dev) {
+  Difference r;
+  r.cpu_pairs = cpu.interactions();
+  r.device_pairs = dev.interactions();
+  r.time = std::fabs(dev.time() - cpu.time()) / cpu.time();
+  r.cpu_mdbc = cpu.mdbc_counts();
+  r.device_mdbc = dev.mdbc_counts();
+  r.body = body_difference(b, cpu.bodies(), dev.bodies());
+  particle_difference(b, cpu.particles(), dev.particles(), r);
   return r;
 }
 
@@ -83,6 +94,12 @@ inline Difference compare(const BuiltCase& b, int steps) {
       return {};
     }
   }
+  // Open boundaries: the same particles released, converted, removed and numbered on both.
+  const OpenBoundaryCounters c = cpu.clock().open_boundaries, d = dev.clock().open_boundaries;
+  EXPECT_EQ(c.particles_in, d.particles_in);
+  EXPECT_EQ(c.particles_out, d.particles_out);
+  EXPECT_EQ(c.removed, d.removed);
+  EXPECT_EQ(c.next_id, d.next_id);
   return difference(b, cpu, dev);
 }
 
@@ -92,16 +109,24 @@ struct Tolerance {
   double position = 5e-4, velocity = 5e-4, density = 5e-4, time = 5e-4;
 };
 
-inline void expect_within(const std::string& what, const Difference& r, const Tolerance& tol) {
-  std::printf("%-40s n %zu: position %.2e dp, velocity %.2e, density %.2e, time %.1e, body %.1e dp, pairs %+.4f %%\n",
-              what.c_str(), r.cpu_n, r.position, r.velocity, r.density, r.time, r.body,
-              100.0 * (double(r.device_pairs) / double(r.cpu_pairs) - 1.0));
+// The particle counts, fields, time and bodies within the tolerances; the pair counts within 1 %
+// (lattice pairs exactly at the support radius go in or out by one rounding, see
+// test_interaction_paths.cpp).
+inline void expect_fields_within(const Difference& r, const Tolerance& tol) {
   EXPECT_EQ(r.cpu_n, r.device_n);
   EXPECT_LT(r.position, tol.position);
   EXPECT_LT(r.velocity, tol.velocity);
   EXPECT_LT(r.density, tol.density);
   EXPECT_LT(r.time, tol.time);
   EXPECT_LT(r.body, tol.position);
+  EXPECT_NEAR(double(r.device_pairs) / double(r.cpu_pairs), 1.0, 0.01);
+}
+
+inline void expect_within(const std::string& what, const Difference& r, const Tolerance& tol) {
+  std::printf("%-40s n %zu: position %.2e dp, velocity %.2e, density %.2e, time %.1e, body %.1e dp, pairs %+.4f %%\n",
+              what.c_str(), r.cpu_n, r.position, r.velocity, r.density, r.time, r.body,
+              100.0 * (double(r.device_pairs) / double(r.cpu_pairs) - 1.0));
+  expect_fields_within(r, tol);
   // mDBC: the same ghosts first order, Shepard and dry (a ghost at a threshold may go either way by
   // one rounding: within 1 % of the walls).
   const MdbcCounts& c = r.cpu_mdbc;
@@ -115,9 +140,6 @@ inline void expect_within(const std::string& what, const Difference& r, const To
     std::printf("%-40s mDBC ghosts: first order %llu / %llu, Shepard %llu / %llu, dry %llu / %llu (cpu / device)\n",
                 "", (unsigned long long)c.first_order, (unsigned long long)d.first_order, (unsigned long long)c.shepard,
                 (unsigned long long)d.shepard, (unsigned long long)c.dry, (unsigned long long)d.dry);
-  // Lattice pairs at exactly the support radius go in or out by one rounding (see
-  // test_interaction_paths.cpp): the counts agree within 1 %.
-  EXPECT_NEAR(double(r.device_pairs) / double(r.cpu_pairs), 1.0, 0.01);
 }
 
 inline void expect_equivalent(const std::string& what, const BuiltCase& b, int steps = 100, Tolerance tol = {}) {

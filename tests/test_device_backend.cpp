@@ -17,7 +17,6 @@
 
 #include "froude/setup/case_builder.hpp"
 #include "froude/setup/case_reader.hpp"
-#include "froude/backends/device/device_limits.hpp"
 #include "froude/io/input_error.hpp"
 #include "froude/solver/simulation.hpp"
 #include "device_test_support.hpp"
@@ -105,16 +104,52 @@ TEST(DeviceBackend, TowingRigMatchesTheCpuBackend) {
   expect_equivalent("towing rig 2-D", from_file("cases/towing-rig-2d.yaml", {"dp=0.02"}));
 }
 
-// Open boundaries: inlet and outlet buffers held at their zone's values, removals flagged and
-// compacted on the device, an inlet's new particles appended from the host copy. The outlet's
-// buffers take their density from the fluid by first-order corrected interpolation, whose moment
-// matrices (condition up to 1 / det_threshold = 1e3) amplify the backends' float rounding of
-// positions; the walls under the outlet integrate it. Measured: 5.5e-4 of the density scale after
-// 60 steps, 4.4e-3 after 200, with positions within 1e-4 dp; density tolerance 1e-2 at 200 steps.
+// Open boundaries: inlet and outlet buffers set from their zones on the device (the fluid at their
+// ghost nodes and the outlet's measured level sampled there) and held at those values, removals
+// flagged and compacted on the device, an inlet's new particles appended from the host copy. The
+// outlet's buffers take their density from the fluid by first-order corrected interpolation, whose
+// moment matrices (condition up to 1 / det_threshold = 1e3) amplify the backends' float rounding of
+// positions; the walls under the outlet integrate it. Measured with the buffers on the host copy:
+// 5.5e-4 of the density scale after 60 steps, 4.4e-3 after 200, with positions within 1e-4 dp;
+// density tolerance 1e-2 at 200 steps. The second channel takes the zones' other modes: a ramped
+// velocity profile blended into the fluid's near the threshold, a fixed density, a series level.
 TEST(DeviceBackend, ChannelWithOpenBoundariesMatchesTheCpuBackend) {
   Tolerance tol;
   tol.density = 1e-2;
   expect_equivalent("channel 2-D (inlet, outlet)", from_file("cases/channel-2d.yaml", {"dp=0.02"}), 200, tol);
+  expect_equivalent("channel 2-D (profile, fixed density)",
+                    from_file("cases/channel-2d.yaml",
+                              {"dp=0.02",
+                               "open_boundaries.0.velocity={type: profile, table: [[0, 2.6], [0.5, 3.2]], "
+                               "ramp_time: 0.02, smoothing: 0.03}",
+                               "open_boundaries.0.density={type: fixed, value: 1001}",
+                               "open_boundaries.1.level={type: fixed, z: 0.5}",
+                               "open_boundaries.1.density=hydrostatic"}),
+                    200, tol);
+}
+
+// Every stage of a step runs in device memory: the open boundaries (levels, buffers, conversions,
+// creations, removals), the floating bodies and mDBC make no copy of the state to the host; the
+// first read of the particles makes one. On a GPU a copy crosses the bus (about 100 B a particle).
+TEST(DeviceBackend, StepsWithoutCopiesToTheHost) {
+  for (const auto& [what, b] :
+       {std::pair{"channel 2-D", from_file("cases/channel-2d.yaml", {"dp=0.04"})},
+        std::pair{"floating box 2-D mDBC", from_file("cases/floating-box-2d.yaml", {"dp=0.04", "physics.boundary=mdbc"})}}) {
+    SCOPED_TRACE(what);
+    Simulation dev = make(b, BackendKind::device);
+    for (int s = 0; s < 100; ++s) dev.step();
+    ASSERT_FALSE(dev.instability());
+    EXPECT_EQ(dev.host_copies(), 0u);
+    EXPECT_GT(dev.particles().size(), 0u);
+    EXPECT_EQ(dev.host_copies(), 1u);
+  }
+  // The channel's zones did their work on the device: particles released, converted, removed.
+  Simulation ch = make(from_file("cases/channel-2d.yaml", {"dp=0.04"}), BackendKind::device);
+  for (int s = 0; s < 300; ++s) ch.step();
+  const OpenBoundaryCounters c = ch.clock().open_boundaries;
+  EXPECT_GT(c.particles_in, 0u);
+  EXPECT_GT(c.particles_out, 0u);
+  EXPECT_GT(c.removed, 0u);
 }
 
 // mDBC: the walls' densities and velocities from their ghost nodes (summed on the device), the
@@ -130,12 +165,6 @@ TEST(DeviceBackend, MdbcMatchesTheCpuBackend) {
   expect_equivalent("floating box 2-D mDBC no-slip",
                     from_file("cases/floating-box-2d.yaml", {"dp=0.02", "physics.boundary=mdbc", "physics.wall_slip=no_slip"}),
                     100, tol);
-}
-
-// What the device backend does not run yet is refused in one place with one message.
-TEST(DeviceBackend, RefusesSeveralRanks) {
-  EXPECT_EQ(device::device_limit({}), "");
-  EXPECT_EQ(device::device_limit({3}), "the device backend does not run on several ranks yet");
 }
 
 // A checkpoint's state (the host copy, the clock with the open boundaries' counters, the bodies'

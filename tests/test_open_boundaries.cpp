@@ -36,7 +36,7 @@ struct LinearField {
     }
     return s;
   }
-  GhostSample at(double x, double z, double thr = 1e-3) const {
+  sph::CorrectedSample at(double x, double z, double thr = 1e-3) const {
     const double p[3] = {x, 0, z};
     return corrected_interpolation(sim.particles(), sim.grid(), sim.fluid_cells(), sim.params(), p, thr);
   }
@@ -48,7 +48,7 @@ TEST(CorrectedInterpolation, ReproducesLinearFieldsInsideAndNearEdges) {
   const LinearField f;
   // Inside, near the top surface (one-sided in z) and near the left edge (one-sided in x).
   for (const auto& [x, z] : {std::pair{0.2, 0.2}, std::pair{0.21, 0.385}, std::pair{0.015, 0.2}}) {
-    const GhostSample g = f.at(x, z);
+    const sph::CorrectedSample g = f.at(x, z);
     ASSERT_TRUE(g.first_order) << x << ", " << z;
     EXPECT_NEAR(g.value[0], LinearField::u(x, z), 1e-4) << x << ", " << z;
     EXPECT_NEAR(g.gradient[0][0], 2.0, 1e-3);
@@ -59,7 +59,7 @@ TEST(CorrectedInterpolation, ReproducesLinearFieldsInsideAndNearEdges) {
     EXPECT_NEAR(g.at(0, ghost, out), LinearField::u(x - 0.1, z), 1e-3);
   }
   // Shepard (zeroth order) alone is off at an edge: the correction is what makes it exact.
-  const GhostSample s = f.at(0.015, 0.2, 1e30);
+  const sph::CorrectedSample s = f.at(0.015, 0.2, 1e30);
   EXPECT_FALSE(s.first_order);
   EXPECT_GT(std::fabs(s.value[0] - LinearField::u(0.015, 0.2)), 1e-3);
   // Beyond the support of every particle: no neighbours.

@@ -13,6 +13,7 @@
 #include "froude/parallel/comm.hpp"
 #include "froude/parallel/partitioned_simulation.hpp"
 #include "froude/setup/case_builder.hpp"
+#include "device_test_support.hpp"
 #include "test_support.hpp"
 
 namespace froude {
@@ -208,6 +209,82 @@ TEST(Partitioned, MdbcHaloIsWiderThanOneColumn) {
       EXPECT_GE(part.slabs().halo, 2);
     }
   }
+}
+
+// The device backend cut into the same slabs, against its own whole-domain run. The device keeps
+// a cell's particles in the order they came (migrants after the rest), not in id order, so its
+// sums' order and their rounding differ from the whole domain's: the comparison takes the
+// tolerances of the device against the CPU backend (device_test_support.hpp), with the same
+// time, particle count and losses.
+void expect_device_close_to_whole(const std::string& file, const std::vector<std::string>& overrides, int steps,
+                                  bool move_cuts = false, test::Tolerance tol = {}) {
+  parallel::Comm& comm = *g_comm;
+  BuiltCase b = build_case(test::load_case(file, overrides));
+  b.physics.backend = BackendKind::device;
+  const BodySystemSpec* bodies = b.bodies.bodies.empty() ? nullptr : &b.bodies;
+  Simulation whole(b.physics, b.particles, b.domain, b.open_boundaries, bodies);
+  parallel::PartitionedSimulation part(comm, b.physics, b.particles, b.domain, bodies, b.open_boundaries, {}, nullptr,
+                                       {0, 0, 0});
+  ASSERT_STREQ(part.sim().backend_name(), "device");
+  for (int s = 0; s < steps; ++s) {
+    whole.step();
+    part.step();
+    if (whole.instability() || part.sim().instability()) {
+      ADD_FAILURE() << "unstable at step " << s;
+      return;
+    }
+    if (move_cuts && s == steps / 2 && comm.size() > 1) {
+      parallel::Slabs moved = part.slabs();
+      moved.cut[1] = std::max(1, moved.cut[1] / 4);
+      part.repartition(moved);
+    }
+  }
+  const parallel::ParticleSet all = parallel::gather_all(comm, part.sim().particles(), part.sim().verlet_history());
+  test::Difference d;
+  test::particle_difference(b, whole.particles(), all.store, d);
+  d.time = std::fabs(part.sim().time() - whole.time()) / whole.time();
+  d.body = test::body_difference(b, whole.bodies(), part.sim().bodies());
+  d.cpu_pairs = whole.interactions();
+  d.device_pairs = part.global_clock().interactions;
+  if (comm.rank() == 0)
+    std::printf("%s on %d ranks, device: position %.2e dp, velocity %.2e, density %.2e, time %.1e, body %.1e dp\n",
+                file.c_str(), comm.size(), d.position, d.velocity, d.density, d.time, d.body);
+  test::expect_fields_within(d, tol);
+  EXPECT_EQ(part.global_clock().excluded, whole.excluded());
+}
+
+TEST(Partitioned, DeviceDamBreakSurgeAcrossTheCuts) {
+  expect_device_close_to_whole("cases/dambreak-2d.yaml", {"dp=0.04"}, 600);
+}
+
+TEST(Partitioned, DeviceMdbcFloatingBoxWithCutsMovedHalfWay) {
+  expect_device_close_to_whole("cases/floating-box-2d.yaml", {"dp=0.025", "physics.boundary=mdbc"}, 200, true);
+}
+
+TEST(Partitioned, DeviceChannelWithOpenBoundaries) {
+  // The outlet's corrected interpolation amplifies the rounding of the sums' order in density
+  // (as against the CPU backend: test_device_backend.cpp's channel): 6e-4 after 300 steps on 3 ranks.
+  test::Tolerance tol;
+  tol.density = 1e-2;
+  expect_device_close_to_whole("cases/channel-2d.yaml", {"dp=0.04"}, 300, false, tol);
+}
+
+TEST(Partitioned, DeviceVerletMirrorPlane) {
+  expect_device_close_to_whole("cases/dambreak-2d.yaml",
+                               {"dp=0.04", "physics.integrator=verlet", "lattice=centred",
+                                "domain={min: [0, -0.2], max: [4.2, 3.2]}", "symmetry=[xmin]",
+                                "geometry=[{wall: {min: [0, 0], max: [4.0, 3.0], faces: [right, bottom], layers: 1}}, "
+                                "{fluid: {min: [0, 0], max: [1.0, 2.0]}}]"},
+                               200);
+}
+
+TEST(Partitioned, DevicePeriodicPoiseuilleMdbcAcrossTheSeam) {
+  expect_device_close_to_whole("cases/poiseuille-2d.yaml",
+                               {"physics.boundary=mdbc", "physics.wall_slip=no_slip",
+                                "domain={min: [0, -0.0003], max: [0.002, 0.0013]}",
+                                "geometry=[{wall: {min: [0, 0], max: [0.002, 0.001], faces: [bottom, top], layers: 4}}, "
+                                "{fluid: {min: [0, 0], max: [0.002, 0.001]}}]"},
+                               100);
 }
 
 } // namespace

@@ -15,6 +15,7 @@
 #include "froude/io/vtp_reader.hpp"
 #include "process.hpp"
 #include "test_support.hpp"
+#include "tow_test_support.hpp"
 
 namespace {
 
@@ -200,10 +201,14 @@ TEST(PartitionedCli, TinyTowOnTwoRanksGivesTheOneRankResults) {
   // The towing tank (hull on the slider-plus-hinge rig, inlet, outlet, symmetry plane): every run
   // of the sweep partitioned over 2 ranks; results.csv (resistance, trim, heave, the wetted
   // surface and spray read back from the snapshot pieces) equal to the one-rank sweep's, text for text.
+  // The device backend on 2 ranks against the same one-rank CPU sweep, within the device's
+  // tolerances of the tow (resistance 0.5 %, trim 0.02 deg, heave 0.05 dp). Measured: 1.7884 N,
+  // trim 2.351 deg and heave 2.49693 mm on both.
   const std::string dir = work_dir();
-  auto tow = [&](int ranks, const std::string& out) {
-    return run_process(froude_on(ranks, {"tow", froude::test::source_path("tests/data/tow/tiny.yaml"), "-o", out,
-                                         "--no-plots"}));
+  auto tow = [&](int ranks, const std::string& out, std::vector<std::string> extra = {}) {
+    std::vector<std::string> a = {"tow", froude::test::source_path("tests/data/tow/tiny.yaml"), "-o", out, "--no-plots"};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return run_process(froude_on(ranks, a));
   };
   ASSERT_EQ(tow(0, dir + "/one").exit_code, 0);
   const auto r = tow(2, dir + "/two");
@@ -213,16 +218,51 @@ TEST(PartitionedCli, TinyTowOnTwoRanksGivesTheOneRankResults) {
   EXPECT_EQ(a, b);
   EXPECT_EQ(read_file(dir + "/one/runs/V2.0000-dp0.04/joints/rig.csv"),
             read_file(dir + "/two/runs/V2.0000-dp0.04/joints/rig.csv"));
+
+  const auto d = tow(2, dir + "/device", {"--backend", "device"});
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  auto ra = froude::test::first_row(a), rd = froude::test::first_row(read_file(dir + "/device/results.csv"));
+  ASSERT_EQ(rd["status"], "finished");
+  const double R = std::stod(ra["resistance_N"]);
+  EXPECT_NEAR(std::stod(rd["resistance_N"]), R, 0.005 * R);
+  EXPECT_NEAR(std::stod(rd["trim_deg"]), std::stod(ra["trim_deg"]), 0.02);
+  EXPECT_NEAR(std::stod(rd["heave_m"]), std::stod(ra["heave_m"]), 0.05 * 0.04);
+  EXPECT_NE(read_file(dir + "/device/runs/V2.0000-dp0.04/summary.json").find("\"backend\": \"device\""),
+            std::string::npos);
   fs::remove_all(dir);
 }
 
-TEST(PartitionedCli, DeviceBackendOnSeveralRanksIsRefusedWithExitCode2) {
+TEST(PartitionedCli, DeviceBackendOnTwoRanksEndsWhereOneRankDoes) {
+  // The device backend cut into slabs: halos and migrants through its host copy. Within a cell the
+  // device keeps particles in the order they came, so the sums' rounding differs from the one-rank
+  // run's: every particle within 5e-4 dp and its density within 5e-4 of the largest density
+  // change (the device's tolerances against the CPU backend, tests/device_test_support.hpp).
   const std::string dir = work_dir();
-  const auto r = run_process(froude_on(2, {"run", froude::test::source_path("cases/dambreak-2d.yaml"), "--backend",
-                                            "device", "-o", dir + "/device"}));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("key 'backend'"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir + "/device")) << "bad input must not leave a folder";
+  auto run = [&](int ranks, const std::string& out) {
+    return run_process(froude_on(ranks, {"run", froude::test::source_path("cases/dambreak-2d.yaml"), "--dp", "0.04",
+                                         "--backend", "device", "--end-time", "0.1", "-o", out}));
+  };
+  ASSERT_EQ(run(0, dir + "/one").exit_code, 0);
+  const auto r = run(2, dir + "/two");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string summary = read_file(dir + "/two/summary.json");
+  EXPECT_NE(summary.find("\"ranks\": 2"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"backend\": \"device\""), std::string::npos) << summary;
+  const auto one = last_snapshot(dir + "/one"), two = last_snapshot(dir + "/two");
+  ASSERT_EQ(one.size(), two.size());
+  const double dp = 0.04, rho0 = 1000;
+  double drho = 1e-3 * rho0;
+  for (const auto& [id, v] : one) drho = std::max(drho, std::fabs(v[3] - rho0));
+  double dx = 0, dr = 0;
+  for (const auto& [id, v] : one) {
+    const auto it = two.find(id);
+    ASSERT_NE(it, two.end()) << "particle " << id;
+    dx = std::max(dx, std::hypot(v[0] - it->second[0], v[1] - it->second[1]) / dp);
+    dr = std::max(dr, std::fabs(v[3] - it->second[3]) / drho);
+  }
+  std::printf("device on 2 ranks against 1: position %.2e dp, density %.2e\n", dx, dr);
+  EXPECT_LT(dx, 5e-4);
+  EXPECT_LT(dr, 5e-4);
   fs::remove_all(dir);
 }
 

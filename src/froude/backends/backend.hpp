@@ -6,8 +6,7 @@
 // source for CUDA and for CPU threads). The features that run on the host between stages
 // (the bodies' multibody step, open boundaries, mDBC, the links of a partitioned run) work between
 // stages: the bodies through their load and motion stages, the rest on host_arrays(), handing
-// back what they wrote with take_host (what a backend does not run is checked in one place:
-// device_limits.hpp).
+// back what they wrote with take_host.
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -17,6 +16,7 @@
 #include "froude/neighbours/cell_grid.hpp"
 #include "froude/particles/particle_store.hpp"
 #include "froude/particles/rigid_motion.hpp"
+#include "froude/sph/buffer_zone.hpp"
 #include "froude/sph/mdbc_terms.hpp"
 
 namespace froude {
@@ -67,7 +67,11 @@ struct HostArrays {
 // state).
 enum HostEdit : unsigned {
   fluid_values = 1u,   // the fluid's velocities, densities and kinds (open boundaries' buffers)
-  fluid_appended = 2u, // particles appended after the fluid (an inlet's new particles), and kinds
+  fluid_appended = 2u, // particles appended after the fluid (an inlet's new particles, a neighbour's
+                       // migrants and ghosts, with the start-of-step state the link carried), and kinds
+  fluid_states = 4u,   // the fluid's positions, velocities and densities (ghosts refreshed by their owners)
+  wall_values = 8u,    // the walls' densities and mDBC velocities (wall ghosts refreshed by their owners)
+  marks = 16u,         // every particle's ghost mark and the fluid's guard flags (a partitioned run's exchange)
 };
 
 class Backend {
@@ -86,7 +90,8 @@ public:
   // Sorts the walls by cell (after floating bodies moved them), carrying their integrator state.
   virtual void sort_walls() = 0;
   // The guard: flags every fluid particle (and drops those in zone_remove, one byte per fluid
-  // particle, null for none); true when a flagged particle must stop the run.
+  // particle, null for none: a backend whose update_zones ran since uses its own flags); true when
+  // a flagged particle must stop the run.
   virtual bool flag_particles(const std::uint8_t* zone_remove) = 0;
   // Every fluid particle kept at the next sort (a re-sort inside a step).
   virtual void keep_all() = 0;
@@ -125,8 +130,25 @@ public:
   // Open boundaries' buffer particles move at the velocity their zone gives them: after a pair
   // pass, no net acceleration (the update adds gravity, so it is cancelled) and no density change.
   virtual void hold_buffers() = 0;
+  // Open boundaries, where the backend runs them (false: the host does, on host_arrays(), as the
+  // CPU backend leaves it): the fluid fraction (sum W V over the particles of kind fluid, images
+  // included) at points (x, y, z triplets), for the zones' measured levels; every buffer particle
+  // it owns set from its zone (zones[kind - 2]; sph::buffer_state), table: the profiles' pairs.
+  virtual bool fluid_fractions(const std::vector<double>& points, std::vector<double>& fractions) = 0;
+  virtual bool assign_buffers(const std::vector<sph::BufferZone>& zones, const std::vector<double>& table,
+                              const sph::BufferConstants& constants) = 0;
+  // After the particles moved (false: the host's OpenBoundaries::update_particles on
+  // host_arrays()): every particle it owns stepped by sph::zone_step (kinds converted or released,
+  // removals flagged for the next flag_particles), the releases' new buffer particles appended with
+  // ids from next_id in their parents' (sorted cell, id) order, over every sub-domain through
+  // `order` when given (collective: every sub-domain calls it once); what it did in counts.
+  virtual bool update_zones(const std::vector<sph::BufferZone>& zones, double level_tolerance, std::uint64_t next_id,
+                            const sph::CreationOrder& order, sph::ZoneCounts& counts) = 0;
   // Takes back what a host feature wrote into host_arrays() (HostEdit bits).
   virtual void take_host(unsigned edits) = 0;
+  // How often the state was copied to the host (host_arrays() after a stage ran; 0 on the CPU,
+  // whose host arrays are the state).
+  virtual std::uint64_t host_copies() const = 0;
   // Working memory per particle (the store, the integrator, the neighbour structure).
   virtual double bytes_per_particle() const = 0;
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "froude/neighbours/near_point.hpp"
 #include "froude/sph/kernels.hpp"
@@ -43,24 +44,34 @@ PointSample sample_point(const FluidField& field, const double p[3]) {
   return out;
 }
 
-double water_level(const FluidField& field, double x, double y, double z_min, double z_max, double spacing) {
-  const int n = std::max(1, int(std::ceil((z_max - z_min) / spacing)));
+int LevelLine::points() const { return std::max(1, int(std::ceil((z_max - z_min) / spacing))) + 1; }
+double LevelLine::z(int i) const { return std::min(z_min + i * spacing, z_max); }
+
+double LevelLine::level(const double* fractions) const {
   bool wet_seen = false;
   double prev_f = 0, prev_z = z_min;
-  for (int i = 0; i <= n; ++i) {
-    const double z = std::min(z_min + i * spacing, z_max);
-    const double p[3] = {x, y, z};
-    const double f = sample_point(field, p).fraction;
+  for (int i = 0; i < points(); ++i) {
+    const double f = fractions[i], zi = z(i);
     if (f >= 0.5) {
       wet_seen = true;
     } else if (wet_seen) {
       // Linear interpolation of the 0.5 crossing between the last wet and this dry sample.
-      return prev_z + (prev_f - 0.5) / (prev_f - f) * (z - prev_z);
+      return prev_z + (prev_f - 0.5) / (prev_f - f) * (zi - prev_z);
     }
     prev_f = f;
-    prev_z = z;
+    prev_z = zi;
   }
   return wet_seen ? z_max : z_min;
+}
+
+double water_level(const FluidField& field, double x, double y, double z_min, double z_max, double spacing) {
+  const LevelLine line{z_min, z_max, spacing};
+  std::vector<double> f(std::size_t(line.points()));
+  for (int i = 0; i < line.points(); ++i) {
+    const double p[3] = {x, y, line.z(i)};
+    f[std::size_t(i)] = sample_point(field, p).fraction;
+  }
+  return line.level(f.data());
 }
 
 } // namespace froude

@@ -29,4 +29,13 @@ PointSample sample_point(const FluidField& f, const double p[3]);
 // column up from z_min (splashes separated from it by a dry gap are ignored); z_min where dry.
 double water_level(const FluidField& f, double x, double y, double z_min, double z_max, double spacing);
 
+// The points water_level samples, z_min, z_min + spacing, ... up to z_max (at least two), and the
+// level from the fluid fractions sampled there (on whichever backend sampled them).
+struct LevelLine {
+  double z_min, z_max, spacing;
+  int points() const;
+  double z(int i) const;
+  double level(const double* fractions) const;
+};
+
 } // namespace froude

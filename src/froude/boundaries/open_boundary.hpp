@@ -12,6 +12,7 @@
 
 #include "froude/neighbours/cell_grid.hpp"
 #include "froude/particles/particle_store.hpp"
+#include "froude/sph/buffer_zone.hpp"
 #include "froude/sph/physics_params.hpp"
 
 namespace froude {
@@ -56,11 +57,7 @@ struct OpenBoundaryCounters {
   std::uint64_t removed = 0;       // particles removed (left a buffer, or fluid entering an inlet)
 };
 
-// A partitioned run's numbering of created particles: given this rank's keys of the particles it
-// creates (their parents' cell and id, increasing), sets each one's index among every rank's keys
-// in key order and returns how many all ranks create. Null: this rank's alone.
-using CreationOrder = std::function<std::uint64_t(const std::vector<std::uint64_t>& keys,
-                                                  std::vector<std::uint64_t>& index)>;
+using sph::CreationOrder; // a partitioned run's numbering of created particles
 
 class OpenBoundaries {
 public:
@@ -81,21 +78,37 @@ public:
   // partitioned run's), so they are the same on any rank count. Ghosts are left to their owners.
   void update_particles(ParticleStore& s, double t, std::vector<std::uint8_t>& remove, const CellRanges& cells,
                         const CreationOrder& order = {});
+  // What an update on a backend did (the backend ran sph::zone_step over its particles).
+  void count(const sph::ZoneCounts& c);
+  // How far above a zone's level a released particle's new one may be and still be created.
+  double level_tolerance() const { return 1e-6 * prm_.dp; }
+
+  // The zones' levels at time t, before the buffers are set: fixed, a series, or measured on a
+  // vertical line two smoothing lengths inside the threshold, where the fluid fraction is sampled
+  // at level_points (x, y, z triplets, the zones in order; none where no zone measures).
+  std::vector<double> level_points(const CellGrid& grid) const;
+  void set_levels(double t, const std::vector<double>& fractions, const CellGrid& grid);
+
+  // Each zone at time t as a buffer particle's update sees it (sph/buffer_zone.hpp), with the
+  // levels set last; the profiles' (z, speed) table; what all zones share.
+  std::vector<sph::BufferZone> buffer_zones(double t) const;
+  const std::vector<double>& profile_table() const { return profile_table_; }
+  sph::BufferConstants buffer_constants() const;
 
   // Sets every buffer particle's velocity and density (imposed or extrapolated from the fluid
-  // around its ghost node) for time t; the store must be sorted into `fluid_cells`.
-  void assign_buffers(ParticleStore& s, const CellGrid& grid, const CellRanges& fluid_cells, double t);
-
-  // The level of a zone at time t (fixed, series, or measured from the fluid next to it).
-  double level(std::size_t zone, const ParticleStore& s, const CellGrid& grid, const CellRanges& fluid_cells,
-               double t) const;
+  // around its ghost node) for time t on the host; the store must be sorted into `fluid_cells`.
+  void assign_buffers(ParticleStore& s, const CellGrid& grid, const CellRanges& fluid_cells, double t) const;
 
 private:
-  double imposed_speed(const OpenBoundarySpec& z, double height, double t) const;
+  double ramp_factor(const OpenBoundarySpec& z, double t) const;
+  double level_x(const OpenBoundarySpec& z, int axis) const; // the measuring line's x or y
+  static double top(const CellGrid& grid) { return grid.origin[2] + grid.n[2] * grid.cell[2]; }
 
   std::vector<OpenBoundarySpec> zones_;
   std::vector<double> thickness_;
-  std::vector<double> levels_; // per zone, as of the last assign_buffers
+  std::vector<double> levels_; // per zone, as of the last set_levels
+  std::vector<double> profile_table_;
+  std::vector<int> profile_first_; // per zone: its first pair in the table
   PhysicsParams prm_;
   OpenBoundaryCounters counters_;
 };

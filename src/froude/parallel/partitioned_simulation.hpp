@@ -43,8 +43,8 @@ class PartitionedSimulation {
 public:
   // Every rank passes the whole store (a fresh case, or a checkpoint merged); each keeps its slab.
   // Slabs: balanced by particle count when null. Throws std::invalid_argument for what a
-  // partitioned run cannot take (open boundaries, the device backend; fewer cell columns than
-  // ranks).
+  // partitioned run cannot take (an open boundary not facing along x; fewer cell columns than
+  // ranks). Either backend runs a sub-domain.
   // Open boundaries must face along x: each zone, with the fluid its buffer reads, stays whole on
   // one rank (the cuts go round it).
   PartitionedSimulation(Comm& comm, const PhysicsParams& prm, const ParticleStore& whole, const Domain& domain,

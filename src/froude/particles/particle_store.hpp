@@ -109,19 +109,21 @@ struct FieldInfo {
   const char* name; // as checkpoints store it (under "particles/")
   FieldSet set;
   bool saved;       // checkpoints keep it (ghost marks belong to a partition, not to the run)
+  bool position = false; // x, y, z: double here, kept in another form by the device (cell offsets)
 };
 
 // The one list of the store's per-particle arrays, in checkpoint order: f(const FieldInfo&,
 // std::vector<T>&...) for each, with that array of every store given (one store, or two to copy
 // between). The store's own loops, checkpoints, the records sent between ranks and a continued
 // run all walk it, so a new array is added here (and to ParticleRecord where the builder sets it)
-// rather than in each of them. Each store is a ParticleStore, const or not.
+// rather than in each of them. Each store is a ParticleStore, const or not, or a type with the same
+// member names (the device backend's copy of the fields, backends/device/device_fields.hpp).
 template <class F, class... Store>
 void for_each_field_of(F&& f, Store&... s) {
   using enum FieldSet;
-  f(FieldInfo{"x", core, true}, s.x...);
-  f(FieldInfo{"y", core, true}, s.y...);
-  f(FieldInfo{"z", core, true}, s.z...);
+  f(FieldInfo{"x", core, true, true}, s.x...);
+  f(FieldInfo{"y", core, true, true}, s.y...);
+  f(FieldInfo{"z", core, true, true}, s.z...);
   f(FieldInfo{"vx", core, true}, s.vx...);
   f(FieldInfo{"vy", core, true}, s.vy...);
   f(FieldInfo{"vz", core, true}, s.vz...);

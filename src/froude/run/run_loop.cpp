@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <memory>
 
-#include "froude/backends/device/device_limits.hpp"
 #include "froude/gauges/gauges.hpp"
 #include "froude/io/output_error.hpp"
 #include "froude/io/progress.hpp"
@@ -129,13 +128,6 @@ void Runner::start() {
   gauges_ = make_gauges(c_.gauges, {c_.dp, built.fluid.x_min, built.fluid.z_floor, built.fluid.height(), built.domain.hi[2]});
   checkpoint_every_ = o_.checkpoint_every >= 0 ? o_.checkpoint_every : c_.checkpoints.every;
   std::vector<std::string> warnings;
-  if (built.physics.backend == BackendKind::device) {
-    const int ranks = partitioned() ? comm_->size() : 1;
-    const std::string limit = device::device_limit({ranks});
-    if (!limit.empty())
-      throw InputError(fmt::format("{}: key 'backend': {} ({} ranks); run it on one rank or with backend: cpu", c_.file,
-                                   limit, ranks));
-  }
   std::optional<LoadedCheckpoint> loaded;
   if (o_.write_output) {
     checkpoints_ = std::make_unique<CheckpointFolder>((fs::path(o_.output_dir) / "checkpoints").string(),
@@ -478,6 +470,7 @@ void Runner::finish_report() {
   r_.instruction_set = sim.instruction_set();
   r_.backend = sim.backend_name();
   r_.device = sim.device_name();
+  r_.host_copies = double(sim.host_copies());
   r_.wall_time_s = since(t_start_);
   if (partitioned()) report_ranks();
 }

@@ -59,6 +59,7 @@ struct RunReport {
   std::string instruction_set;  // the copy of the interaction loops that ran (generic, avx2, avx512; device)
   std::string backend = "cpu";  // cpu or device
   std::string device;           // the device backend's device: the GPU's name, or openmp (empty for cpu)
+  double host_copies = 0;       // the device backend: copies of its state to the host (output, halos)
   double resumed_from_s = -1; // simulated time of the checkpoint it resumed from; < 0: fresh start
   std::string last_checkpoint;
   // Partitioned runs: per rank, owned and ghost particles, compute and communication time (s),

@@ -48,7 +48,10 @@ io::JsonSummary RunReport::summary() const {
   j.set("threads", double(threads));
   j.set("instruction_set", instruction_set);
   j.set("backend", backend);
-  if (backend == "device") j.set("device", device);
+  if (backend == "device") {
+    j.set("device", device);
+    j.set("host_copies", host_copies);
+  }
   if (resumed_from_s >= 0) j.set("resumed_from_s", resumed_from_s);
   if (ranks > 1) {
     j.set("ranks", double(ranks));

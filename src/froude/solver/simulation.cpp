@@ -10,7 +10,7 @@
 
 #include "froude/backends/cpu/cpu_backend.hpp"
 #include "froude/backends/device/device_engine.hpp"
-#include "froude/backends/device/device_limits.hpp"
+#include "froude/boundaries/fluid_sampling.hpp"
 #include "froude/boundaries/mdbc.hpp"
 #include "froude/sph/particle_guard.hpp"
 #include "froude/sph/time_step.hpp"
@@ -87,10 +87,6 @@ Simulation::Simulation(const PhysicsParams& prm, ParticleStore store, const Doma
                        const SimulationClock& clock_in, VerletHistory history, std::vector<OpenBoundarySpec> zones,
                        const BodySystemSpec* bodies, const std::vector<double>& body_state, SubdomainLink* link)
     : prm_(prm), domain_(domain), link_(link) {
-  if (prm_.backend == BackendKind::device) {
-    const std::string limit = device::device_limit({link_ ? 2 : 1});
-    if (!limit.empty()) throw std::invalid_argument(limit);
-  }
   if (link_ && store.ghost.size() != store.size())
     throw std::invalid_argument("a sub-domain's store must mark its ghosts");
   const bool fresh = clock_in.steps == 0 && clock_in.open_boundaries.next_id == 0;
@@ -135,17 +131,35 @@ Simulation::~Simulation() = default;
 Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
+// The zones' conversions, releases, creations and removals: on the device in its memory, on the
+// CPU backend by the host's loop.
 void Simulation::update_open_boundaries() {
   if (zones_.empty()) return;
+  const CreationOrder order = link_ ? creation_order(link_) : CreationOrder{};
+  sph::ZoneCounts counts;
+  if (backend_->update_zones(zones_.buffer_zones(time_), zones_.level_tolerance(), zones_.counters().next_id, order,
+                             counts)) {
+    zones_.count(counts);
+    return;
+  }
   const HostArrays h = host();
-  zones_.update_particles(*h.store, time_, zone_remove_, *h.fluid_cells,
-                          link_ ? creation_order(link_) : CreationOrder{});
+  zones_.update_particles(*h.store, time_, zone_remove_, *h.fluid_cells, order);
   backend_->take_host(fluid_appended);
 }
 
-// Buffer values consistent with the fluid around them (corrected interpolation, on the host copy).
+// Buffer values consistent with the fluid around them (corrected interpolation), the zones'
+// levels measured first: on the device in its memory, on the CPU backend by the host's loops.
 void Simulation::assign_buffers() {
   if (zones_.empty()) return;
+  const std::vector<double> points = zones_.level_points(grid_);
+  std::vector<double> fractions;
+  if (!points.empty() && !backend_->fluid_fractions(points, fractions)) {
+    const HostArrays h = host();
+    const FluidField field{*h.store, grid_, *h.fluid_cells, prm_};
+    for (std::size_t k = 0; k + 3 <= points.size(); k += 3) fractions.push_back(sample_point(field, &points[k]).fraction);
+  }
+  zones_.set_levels(time_, fractions, grid_);
+  if (backend_->assign_buffers(zones_.buffer_zones(time_), zones_.profile_table(), zones_.buffer_constants())) return;
   const HostArrays h = host();
   zones_.assign_buffers(*h.store, grid_, *h.fluid_cells, time_);
   backend_->take_host(fluid_values);
@@ -154,7 +168,7 @@ void Simulation::assign_buffers() {
 void Simulation::flag_excluded() {
   // Open-boundary removals, set on the host copy by update_open_boundaries.
   const std::uint8_t* zone_remove =
-      !zones_.empty() && zone_remove_.size() == particles().fluid_count() ? zone_remove_.data() : nullptr;
+      !zone_remove_.empty() && zone_remove_.size() == particles().fluid_count() ? zone_remove_.data() : nullptr;
   if (backend_->flag_particles(zone_remove)) report_first_flagged();
 }
 
@@ -219,6 +233,14 @@ void Simulation::hand_over(bool carry_start) {
   if (carry_start) carried = {{h.x0, h.y0, h.z0}, {h.vx0, h.vy0, h.vz0, h.rho0}};
   else if (prm_.integrator == IntegratorType::verlet) carried = {{}, {h.vx0, h.vy0, h.vz0, h.rho0}};
   link_->exchange(*h.store, *h.exclude, handed_off, carried);
+  backend_->take_host(fluid_appended | marks | wall_values);
+}
+
+// Between the two force passes of a Symplectic step the ghosts take their owners' state.
+void Simulation::refresh_ghosts() {
+  if (!link_) return;
+  link_->refresh_ghosts(*host().store);
+  backend_->take_host(fluid_states | wall_values);
 }
 
 void Simulation::report_dt_below_min(double dt) {
@@ -269,15 +291,19 @@ void Simulation::correct_boundaries() {
       }
       frames.push_back(f);
     }
-  if (!link_ && backend_->correct_boundaries(frames, mdbc_counts_)) { // on the device, in its memory
-    phase_.forces += seconds_since(t0);
-    return;
+  // The device sums the ghosts in its memory; the CPU backend leaves it to the host's correction,
+  // on the arrays that are its state.
+  if (!backend_->correct_boundaries(frames, mdbc_counts_)) {
+    const HostArrays h = host();
+    mdbc_counts_ = mdbc_->apply(cpu::detect_isa(), prm_, *h.store, grid_, *h.fluid_cells, frames, *h.wall_v);
   }
-  const HostArrays h = host();
-  mdbc_counts_ = mdbc_->apply(cpu::detect_isa(), prm_, *h.store, grid_, *h.fluid_cells, frames, *h.wall_v);
   // Each sub-domain set its own walls (its halo holds their ghost nodes' fluid); the walls of its
   // halo come from their owners.
-  if (link_) link_->refresh_walls(*h.store, {h.wall_v->vx.data(), h.wall_v->vy.data(), h.wall_v->vz.data()});
+  if (link_) {
+    const HostArrays h = host();
+    link_->refresh_walls(*h.store, {h.wall_v->vx.data(), h.wall_v->vy.data(), h.wall_v->vz.data()});
+    backend_->take_host(wall_values);
+  }
   phase_.forces += seconds_since(t0);
 }
 
@@ -328,7 +354,7 @@ void Simulation::symplectic_step() {
     backend_->move_bodies(bodies_->poses());
   }
   backend_->update(UpdateStage::symplectic_predict, dt);
-  if (link_) link_->refresh_ghosts(*host().store); // the corrector's force pass reads the ghosts
+  refresh_ghosts(); // the corrector's force pass reads them
   // The cell skin must cover the relative motion of two particles over the half step.
   const float vmax = std::max(float(max_over_all(double(backend_->max_fluid_speed()))),
                               bodies_ ? backend_->max_body_speed() : 0.f);

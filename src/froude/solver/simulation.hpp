@@ -94,6 +94,7 @@ public:
   // "cpu" or "device", and the device's name ("openmp" for the device backend's CPU build).
   const char* backend_name() const { return backend_->name(); }
   std::string device_name() const { return backend_->device_name(); }
+  std::uint64_t host_copies() const { return backend_->host_copies(); }
   // The backend the steps run on (tests and benchmarks reach the CPU backend's own pair pass
   // through it).
   Backend& backend() { return *backend_; }
@@ -137,6 +138,7 @@ private:
   double max_over_all(double v) const { return link_ ? link_->max_over_all(v) : v; }
   void agree_on_instability();
   void hand_over(bool carry_start);
+  void refresh_ghosts();
 
   PhysicsParams prm_;
   Domain domain_;

@@ -41,9 +41,21 @@ public:
   void move_bodies(const std::vector<RigidPose>& poses) override;
   float max_body_speed() const override;
   void hold_buffers() override;
+  // The open boundaries' levels and buffers run on the host, on this backend's arrays
+  // (boundaries/open_boundary.hpp).
+  bool fluid_fractions(const std::vector<double>&, std::vector<double>&) override { return false; }
+  bool assign_buffers(const std::vector<sph::BufferZone>&, const std::vector<double>&,
+                      const sph::BufferConstants&) override {
+    return false;
+  }
+  bool update_zones(const std::vector<sph::BufferZone>&, double, std::uint64_t, const sph::CreationOrder&,
+                    sph::ZoneCounts&) override {
+    return false;
+  }
   // The host's correction runs on this backend's arrays (boundaries/mdbc.hpp, SIMD ghost sums).
   bool correct_boundaries(const std::vector<MdbcBodyFrame>&, MdbcCounts&) override { return false; }
   void take_host(unsigned) override {} // the host arrays are the state
+  std::uint64_t host_copies() const override { return 0; }
   double bytes_per_particle() const override;
 
   // One pass of the pair terms over the current state on instruction set `isa`, into `out` (size()

@@ -48,9 +48,11 @@ struct BodyLoadKey {
     return std::uint64_t(cell[i]) * bodies + std::uint64_t(body[i] - 1u);
   }
 };
+// A body particle this backend owns (a partitioned run's ghosts are their owners' to sum).
 struct IsBodyParticle {
   const std::uint16_t* body;
-  FROUDE_HD bool operator()(Index i) const { return body[i] != 0; }
+  const std::uint8_t* ghost; // null: none
+  FROUDE_HD bool operator()(Index i) const { return body[i] != 0 && !(ghost && ghost[i]); }
 };
 
 // Six sums: force, then moment.
@@ -67,6 +69,7 @@ struct AddLoad6 {
 struct BodyParticleLoad {
   Corners corners;
   const BodyLoadFrame* frame;
+  const std::uint8_t* ghost; // null: none
   const std::uint16_t* body;
   const double *lx, *ly, *lz;
   const float *x, *y, *z, *ax, *ay, *az;
@@ -90,7 +93,7 @@ inline std::vector<BodyCellLoad> body_load_sums(BodyParticleLoad view, Index nb,
   view.frame = raw(frame);
   dvec<Index> idx(nb);
   const auto first = thrust::counting_iterator<Index>(0);
-  idx.resize(Index(thrust::copy_if(thrust::device, first, first + long(nb), idx.begin(), IsBodyParticle{view.body}) -
+  idx.resize(Index(thrust::copy_if(thrust::device, first, first + long(nb), idx.begin(), IsBodyParticle{view.body, view.ghost}) -
                    idx.begin()));
   dvec<std::uint64_t> keys(idx.size()), unique(idx.size());
   thrust::transform(thrust::device, idx.begin(), idx.end(), keys.begin(), BodyLoadKey{view.body, view.cell, bodies});
@@ -130,10 +133,6 @@ struct HoldBuffer {
     if (!is_buffer(kind[i])) return;
     ax[i] = -gx; ay[i] = -gy; az[i] = -gz; drho[i] = 0.f;
   }
-};
-
-struct IsZoneRemoval {
-  FROUDE_HD bool operator()(std::uint8_t f) const { return f == open_boundary; }
 };
 
 } // namespace

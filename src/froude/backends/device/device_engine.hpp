@@ -26,8 +26,7 @@ using enum sph::GuardFlag;
 // Whether a CUDA build is linked in and a GPU is present (its name in `name`).
 bool cuda_available(std::string* name = nullptr);
 // Which build runs: the CUDA one when a GPU is present, else the OpenMP one (automatic), or the
-// one named (cuda without a GPU throws std::runtime_error). What device_limit (device_limits.hpp)
-// refuses is refused before this.
+// one named (cuda without a GPU throws std::runtime_error).
 enum class DeviceSystem { automatic, openmp, cuda };
 
 // The device backend over a store as built or saved (walls first; they are sorted by cell here,

@@ -9,17 +9,23 @@ namespace froude::device::FROUDE_DEVICE_NS {
 namespace {
 
 // |a + g|^2 of a fluid particle, for the force limit of the time step.
+// A partitioned run's ghosts (ghost non-null) count for neither: their owners' values do.
 struct ForceSquared {
   const float *ax, *ay, *az;
   float gx, gy, gz;
+  const std::uint8_t* ghost;
   FROUDE_HD float operator()(Index i) const {
+    if (ghost && ghost[i]) return 0.f;
     const float fx = ax[i] + gx, fy = ay[i] + gy, fz = az[i] + gz;
     return fx * fx + fy * fy + fz * fz;
   }
 };
 struct SpeedSquared {
   const float *vx, *vy, *vz;
-  FROUDE_HD float operator()(Index i) const { return vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]; }
+  const std::uint8_t* ghost;
+  FROUDE_HD float operator()(Index i) const {
+    return ghost && ghost[i] ? 0.f : vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
+  }
 };
 
 // Periodic axes: one shift brings a particle back (it moves far less than a period per step).
@@ -80,8 +86,10 @@ struct FlagParticle {
   const std::uint8_t* zone_remove;  // indexed from nb: an open boundary removes it (null: none)
   Index nb;
   sph::ParticleGuard guard;
+  const std::uint8_t* ghost; // a partitioned run's ghosts: flagged, never a reason to stop (null: none)
   FROUDE_HD int operator()(Index i) const {
-    if (i < nb) return std::isfinite(rho[i]) ? 0 : 1;
+    const bool copy = ghost && ghost[i];
+    if (i < nb) return std::isfinite(rho[i]) || copy ? 0 : 1;
     if (zone_remove && zone_remove[i - nb]) {
       flag[i - nb] = open_boundary;
       return 0;
@@ -91,7 +99,7 @@ struct FlagParticle {
     const bool finite = sph::all_finite(x[i], y[i], z[i], vx[i], vy[i], vz[i], rho[i]);
     const std::uint8_t f = guard.flag(o[0] + x[i], o[1] + y[i], o[2] + z[i], rho[i], finite);
     flag[i - nb] = f;
-    return guard.stops(f) ? 1 : 0;
+    return guard.stops(f) && !copy ? 1 : 0;
   }
 };
 
@@ -112,6 +120,11 @@ struct CellKey {
     return corners.g.cell_of(o[0] + x[i], o[1] + y[i], o[2] + z[i]);
   }
 };
+// Dropped at the sort but not lost: an open boundary removed it, or another sub-domain took it.
+struct IsNotLost {
+  FROUDE_HD bool operator()(std::uint8_t f) const { return f == open_boundary || f == handed_off; }
+};
+
 struct WriteKey {
   CellKey key;
   std::uint32_t* out;
@@ -138,14 +151,16 @@ struct Rebase {
   }
 };
 
-// Host positions (double) to cell and offset, and back.
+// Host positions (double) to cell and offset, and back. keep_cell: offsets from the cell the
+// particle holds (its place in the neighbour structure), else from the cell it lies in, taken.
 struct ToOffsets {
   Corners corners;
   const double *x, *y, *z;
   float *ox, *oy, *oz;
   std::uint32_t* cell;
+  bool keep_cell;
   FROUDE_HD void operator()(Index i) const {
-    const std::uint32_t c = corners.g.cell_of(x[i], y[i], z[i]);
+    const std::uint32_t c = keep_cell ? cell[i] : corners.g.cell_of(x[i], y[i], z[i]);
     double o[3];
     corners.of(c, o);
     cell[i] = c;

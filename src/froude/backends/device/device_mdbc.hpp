@@ -17,6 +17,7 @@ struct MdbcFromGhost {
   sph::MdbcSettings set;
   const float *nx, *ny, *nz, *d;          // the walls' interface vectors (body axes for body particles)
   const std::uint16_t* body;              // null: no bodies
+  const std::uint8_t* ghost;              // a partitioned run's wall ghosts: their owners set them (null: none)
   const MdbcBodyFrame* frames;
   bool dry_moves;                         // mdbc_dry_moves_with_fluid and a slip other than own
   float *rho, *wvx, *wvy, *wvz;           // out: per wall
@@ -24,19 +25,10 @@ struct MdbcFromGhost {
 
   // The fluid's kernel moments at point pt (inside the domain), r = x_j - pt (sph/kernel_moments.hpp).
   FROUDE_HD sph::KernelMoments moments_at(const double pt[3]) const {
-    const CellGrid& g = walk.g;
-    const std::uint32_t c = g.cell_of(pt[0], pt[1], pt[2]);
-    const int rest = int(c / std::uint32_t(g.n[0]));
-    const int ic[3] = {int(c % std::uint32_t(g.n[0])), rest % g.n[1], rest / g.n[1]};
-    double o[3];
-    Corners{g}.of_cell(ic, o);
     sph::PairParticle t;
-    t.x = float(pt[0] - o[0]);
-    t.y = Dim == 3 ? float(pt[1] - o[1]) : 0.f;
-    t.z = float(pt[2] - o[2]);
     sph::KernelMoments m;
     const float mass = walk.k.m_fluid, rho0 = set.eos.rho0;
-    walk.for_each_pair(ic, o, t, walk.fluid_begin, walk.nb, [&](const sph::PairParticle& q) {
+    walk.for_each_fluid_near(pt, t, nullptr, [&](const sph::PairParticle& q) {
       const float rx = q.x - t.x, ry = Dim == 3 ? q.y - t.y : 0.f, rz = q.z - t.z;
       const float dist = std::sqrt(rx * rx + ry * ry + rz * rz), vol = mass * q.ir;
       const float w = walk.kern.w(dist) * vol, f = walk.kern.grad_factor(dist) * vol, dr = q.rho - rho0;
@@ -56,7 +48,14 @@ struct MdbcFromGhost {
     return m;
   }
 
+  // Outcome of a wall another sub-domain owns: untouched and uncounted here (its owner sets it).
+  static constexpr std::uint8_t not_here = 0xff;
+
   FROUDE_HD void operator()(Index i) const {
+    if (ghost && ghost[i]) {
+      outcome[i] = not_here;
+      return;
+    }
     const Particles& p = walk.p;
     double o[3];
     Corners{walk.g}.of(p.cell[i], o);

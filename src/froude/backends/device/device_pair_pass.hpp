@@ -34,6 +34,9 @@ struct PairPass {
   float margin; // how far a particle may have left its cell since the sort (the skin)
   float *ax, *ay, *az, *drho, *visc;
   std::uint32_t* pairs;
+  // Per cell column along x, 1 where the cells hold only a partitioned run's ghosts: their sums
+  // are their owners' work (null: none).
+  const std::uint8_t* skip_column;
 
   // A neighbour's position relative to the target's cell corner: `base` (per neighbour cell: the
   // image of that cell's corner, less the target's corner) plus its own offset, reflected where
@@ -89,10 +92,12 @@ struct PairPass {
   }
 
   // Calls add(q) for every particle of the range set (`begin`, offset `base`) within the support
-  // of target t (in the cell ic with corner o), as the target's cell sees it.
+  // of target t (in the cell ic with corner o), as the target's cell sees it; with `kind`, only
+  // the particles of kind fluid (not open boundaries' buffers).
   template <class Add>
   FROUDE_HD void for_each_pair(const int ic[3], const double o[3], const sph::PairParticle& t,
-                               const std::uint32_t* begin, Index base, Add&& add) const {
+                               const std::uint32_t* begin, Index base, Add&& add,
+                               const std::uint8_t* kind = nullptr) const {
     for_each_neighbour_cell(g, ic[0], ic[1], ic[2], begin, base,
                             [&](Index b0, Index b1, const CellImage& im, const int cell[3]) {
       float corner[3];
@@ -100,12 +105,30 @@ struct PairPass {
       cell_base(cell, im, o, corner, cb);
       if (!in_reach(t, corner, im)) return;
       for (Index b = b0; b < b1; ++b) {
+        if (kind && kind[b] != std::uint8_t(ParticleKind::fluid)) continue;
         sph::PairParticle q;
         if (!place(b, im, corner, cb, q) || !within(t, q, k.r2max)) continue;
         complete(b, im, q);
         add(q);
       }
     });
+  }
+
+  // Calls add(q) for every fluid-range particle (with `kind`, of kind fluid only) within the support
+  // of point pt (inside the domain), images included: q and t, the point, relative to the corner of
+  // pt's cell.
+  template <class Add>
+  FROUDE_HD void for_each_fluid_near(const double pt[3], sph::PairParticle& t, const std::uint8_t* kind,
+                                     Add&& add) const {
+    const std::uint32_t c = g.cell_of(pt[0], pt[1], pt[2]);
+    const int rest = int(c / std::uint32_t(g.n[0]));
+    const int ic[3] = {int(c % std::uint32_t(g.n[0])), rest % g.n[1], rest / g.n[1]};
+    double o[3];
+    Corners{g}.of_cell(ic, o);
+    t.x = float(pt[0] - o[0]);
+    t.y = Dim == 3 ? float(pt[1] - o[1]) : 0.f;
+    t.z = float(pt[2] - o[2]);
+    for_each_pair(ic, o, t, fluid_begin, nb, add, kind);
   }
 
   template <sph::NeighbourModel M>
@@ -115,6 +138,11 @@ struct PairPass {
 
   FROUDE_HD void operator()(Index a) const {
     const std::uint32_t c = p.cell[a];
+    if (skip_column && skip_column[c % std::uint32_t(g.n[0])]) {
+      ax[a] = ay[a] = az[a] = drho[a] = visc[a] = 0.f;
+      pairs[a] = 0;
+      return;
+    }
     const int rest = int(c / std::uint32_t(g.n[0]));
     const int ic[3] = {int(c % std::uint32_t(g.n[0])), rest % g.n[1], rest / g.n[1]};
     double o[3];
