@@ -81,8 +81,16 @@ TEST(TowChain, TinyTowOnTheDeviceMatchesTheCpuBackend) {
   ASSERT_EQ(run_process(tiny_tow_args(cpu)).exit_code, 0);
   const auto r = run_process(tiny_tow_args(dev, {"--backend", "device"}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(read_file((dev / "runs/V2.0000-dp0.04/summary.json").string()).find("\"backend\": \"device\""),
-            std::string::npos);
+  const std::string summary = read_file((dev / "runs/V2.0000-dp0.04/summary.json").string());
+  EXPECT_NE(summary.find("\"backend\": \"device\""), std::string::npos);
+  // The steps make no copy of the device's state; output and gauges do, at their intervals
+  // (measured: 61 copies in 402 steps, the gauges' 0.01 s).
+  auto number = [&](const std::string& key) {
+    const auto at = summary.find("\"" + key + "\": ");
+    return at == std::string::npos ? -1.0 : std::stod(summary.substr(at + key.size() + 4));
+  };
+  EXPECT_GT(number("host_copies"), 0.0);
+  EXPECT_LT(number("host_copies"), 0.25 * number("steps"));
   auto a = first_row(read_file((cpu / "results.csv").string()));
   auto b = first_row(read_file((dev / "results.csv").string()));
   ASSERT_EQ(b["status"], "finished");

@@ -146,6 +146,8 @@ public:
                             const sph::CreationOrder& order, sph::ZoneCounts& counts) = 0;
   // Takes back what a host feature wrote into host_arrays() (HostEdit bits).
   virtual void take_host(unsigned edits) = 0;
+  // The particles it owns (a partitioned run's ghosts not counted), without a host copy.
+  virtual std::size_t owned_count() const = 0;
   // How often the state was copied to the host (host_arrays() after a stage ran; 0 on the CPU,
   // whose host arrays are the state).
   virtual std::uint64_t host_copies() const = 0;

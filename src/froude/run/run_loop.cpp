@@ -338,8 +338,7 @@ void Runner::step_loop() {
   io::Progress progress(c_.end_time, [this](const std::string& s) { info(s); }, 10.0, sim().time(),
                         long(sim().steps()), !o_.on_step && comm_->rank() == 0);
   while (sim().time() < c_.end_time && (o_.max_steps < 0 || sim().steps() < o_.max_steps) && !sim().instability()) {
-    const ParticleStore& ps = sim().particles();
-    const double n = double(ps.size() - (ps.ghost.empty() ? 0 : std::size_t(std::count(ps.ghost.begin(), ps.ghost.end(), 1))));
+    const double n = double(sim().owned_count()); // on the device without a copy of its state
     const auto t0 = Clock::now();
     if (part_) part_->step();
     else sim_->step();

@@ -95,6 +95,7 @@ public:
   const char* backend_name() const { return backend_->name(); }
   std::string device_name() const { return backend_->device_name(); }
   std::uint64_t host_copies() const { return backend_->host_copies(); }
+  std::size_t owned_count() const { return backend_->owned_count(); } // no host copy
   // The backend the steps run on (tests and benchmarks reach the CPU backend's own pair pass
   // through it).
   Backend& backend() { return *backend_; }

@@ -2,6 +2,7 @@
 // The CPU backend: the stages of a step as OpenMP loops over the host store, the pair terms on
 // the instruction set the machine has (interactions.hpp). Its arrays are the host arrays: the
 // features above it work on them in place.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -56,6 +57,9 @@ public:
   bool correct_boundaries(const std::vector<MdbcBodyFrame>&, MdbcCounts&) override { return false; }
   void take_host(unsigned) override {} // the host arrays are the state
   std::uint64_t host_copies() const override { return 0; }
+  std::size_t owned_count() const override {
+    return store_.size() - std::size_t(std::count(store_.ghost.begin(), store_.ghost.end(), std::uint8_t(1)));
+  }
   double bytes_per_particle() const override;
 
   // One pass of the pair terms over the current state on instruction set `isa`, into `out` (size()

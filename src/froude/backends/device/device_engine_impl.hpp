@@ -224,6 +224,9 @@ public:
 
   double bytes_per_particle() const override { return bytes(); }
   std::uint64_t host_copies() const override { return copies_; }
+  std::size_t owned_count() const override {
+    return n_ - (f_.ghost.empty() ? 0 : Index(thrust::count(thrust::device, f_.ghost.begin(), f_.ghost.end(), std::uint8_t(1))));
+  }
 
 private:
   // A partitioned run's ghost marks (null: the whole domain).
