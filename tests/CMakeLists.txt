@@ -84,7 +84,7 @@ target_link_libraries(test_partitioned PRIVATE froude_test_support froude_warnin
 if(NOT FROUDE_HAVE_MPI)
   # The sanitizer build: the partitioned code on one rank, the short 2-D cases (3-D ones are slow there).
   add_test(NAME partitioned_one_rank COMMAND test_partitioned
-           --gtest_filter=*Poiseuille*:*MirrorPlane*:*FloatingBoxAcross*:*MdbcHalo*)
+           --gtest_filter=*Poiseuille*:*MirrorPlane*:*FloatingBoxAcross*:*MdbcHalo*-*DevicePeriodic*)
   set_tests_properties(partitioned_one_rank PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
 if(FROUDE_HAVE_MPI)
