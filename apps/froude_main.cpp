@@ -17,6 +17,7 @@
 #include "preprocessing_commands.hpp"
 #include "froude/io/atomic_file.hpp"
 #include "froude/io/progress.hpp"
+#include "froude/levels/level_builder.hpp"
 #include "froude/setup/case_builder.hpp"
 #include "froude/setup/case_reader.hpp"
 #include "froude/io/input_error.hpp"
@@ -114,6 +115,23 @@ int run_command(const CaseArgs& a, const std::string& out_dir, const CheckpointA
   return exit_code(r.status);
 }
 
+// Each refinement level: its dp, particles and box (the box's faces moved to the coarser
+// level's lattice cell boundaries) with its buffer shell.
+void print_levels(const froude::CaseConfig& c) {
+  const froude::BuiltLevels l = froude::build_levels(c);
+  for (std::size_t k = 0; k < l.levels.size(); ++k) {
+    const froude::BuiltCase& b = l.levels[k];
+    std::printf("level %zu: dp %.6g m, h %.6g m, %zu particles (%zu fluid-range, %zu boundary)", k, b.physics.dp,
+                b.physics.h, b.particles.size(), b.particles.fluid_count(), b.particles.boundary_count());
+    if (k > 0) {
+      const froude::sph::LevelRegion& r = l.regions[k - 1];
+      std::printf(", box [%.6g, %.6g] x [%.6g, %.6g] x [%.6g, %.6g] m, shell %.6g m", r.lo[0], r.hi[0], r.lo[1],
+                  r.hi[1], r.lo[2], r.hi[2], r.shell);
+    }
+    std::printf("\n");
+  }
+}
+
 int check_command(const CaseArgs& a) {
   const froude::CaseConfig c = froude::parse_case(froude::read_case_text(a.case_file), a.case_file, a.overrides());
   const froude::BuiltCase b = froude::build_case(c);
@@ -128,6 +146,7 @@ int check_command(const CaseArgs& a) {
       if (side == 0 ? d.mirror_lo[ax] : d.mirror_hi[ax])
         std::printf("mirror plane %c%s at %c = %.6g m\n", "xyz"[ax], side == 0 ? "min" : "max", "xyz"[ax],
                     side == 0 ? d.lo[ax] : d.hi[ax]);
+  if (!c.refinement.empty()) print_levels(c);
   for (const auto& f : b.bodies.bodies)
     std::printf("body '%s': %.6g kg, CoG (%.6g, %.6g, %.6g) m%s%s\n", f.body.name.c_str(), f.body.mass, f.body.cog[0],
                 f.body.cog[1], f.body.cog[2], f.imposed ? ", imposed motion" : "",

@@ -27,6 +27,7 @@ add_library(froude_core
   froude/parallel/partition.cpp
   froude/parallel/partitioned_simulation.cpp
   froude/run/run_loop.cpp
+  froude/run/refined_run.cpp
   froude/run/run_report.cpp
   froude/run/run_output.cpp
   froude/run/checkpoint.cpp
@@ -42,6 +43,9 @@ add_library(froude_core
   froude/setup/particle_generator.cpp
   froude/setup/case_builder.cpp
   froude/setup/symmetry_check.cpp
+  froude/levels/level_builder.cpp
+  froude/levels/refined_simulation.cpp
+  froude/levels/refined_gauges.cpp
   froude/boundaries/fluid_sampling.cpp
   froude/boundaries/open_boundary.cpp
   froude/boundaries/corrected_interpolation.cpp

@@ -111,3 +111,6 @@ add_dependencies(test_tow_symmetry froude)
 # Checkpoint / resume, signals, instability guard, full disk: runs the CLI.
 froude_test(test_long_runs integration test_long_runs.cpp)
 add_dependencies(test_long_runs froude)
+froude_test(test_refinement validation test_refinement.cpp)
+froude_test(test_refinement_cli integration test_refinement_cli.cpp)
+add_dependencies(test_refinement_cli froude)

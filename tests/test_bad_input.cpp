@@ -141,3 +141,18 @@ TEST(BadInput, FloatingBodies) {
   expect_rejected(std::string(kGood) + body + "joints:\n  - {name: j, type: hinge, body: b, point: [9, 9]}\n",
                   "key 'joints.0.point': expected a point inside the domain");
 }
+
+// Refinement boxes (key `refinement`): the box must fit in the domain with its shell and the
+// coarser support to spare, the lattice be centred, and what a refined run cannot take is refused.
+TEST(BadInput, Refinement) {
+  const std::string refined = std::string(kGood) + "refinement:\n  - {min: [0.1, 0.1], max: [0.4, 0.3]}\n";
+  expect_rejected(replace(refined, "max: [0.4, 0.3]", "max: [0.4]"), "key 'refinement.0.max'");
+  expect_rejected(replace(refined, "max: [0.4, 0.3]", "max: [0.05, 0.3]"), "key 'refinement.0.max': expected a corner above 'min'");
+  expect_rejected(replace(refined, "max: [0.4, 0.3]}", "max: [0.4, 0.3], ratio: 5}"), "key 'refinement.0.ratio'");
+  expect_rejected(replace(refined, "min: [0.1, 0.1]", "min: [-0.5, 0.1]"), "key 'refinement.0': expected a box inside the domain");
+  expect_rejected(std::string(kGood) + "refinement: []\n", "key 'refinement': expected a non-empty list");
+  expect_rejected(replace(refined, "end_time: 0.01", "end_time: 0.01\nlattice: nodes"), "key 'refinement.0': the centred lattice");
+  expect_rejected(replace(refined, "end_time: 0.01", "end_time: 0.01\nbackend: device"), "key 'refinement.0': the CPU backend");
+  expect_rejected(replace(refined, "end_time: 0.01", "end_time: 0.01\ncontinue_from: elsewhere"),
+                  "key 'refinement': a refined run does not take a continued flow");
+}

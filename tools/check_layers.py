@@ -14,7 +14,7 @@ import tempfile
 
 # From the ground up; folders on one line share a level.
 LAYERS = [["sph"], ["particles"], ["neighbours"], ["backends"], ["boundaries"], ["bodies"],
-          ["solver"], ["gauges"], ["io", "geometry"], ["parallel"], ["setup"], ["run"], ["towtank"]]
+          ["solver"], ["gauges"], ["io", "geometry"], ["parallel"], ["setup"], ["levels"], ["run"], ["towtank"]]
 LEVEL = {name: i for i, group in enumerate(LAYERS) for name in group}
 INCLUDE = re.compile(r'\s*#\s*include\s+"froude/(\w+)/')
 

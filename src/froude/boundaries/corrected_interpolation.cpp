@@ -12,12 +12,13 @@ namespace {
 template <class Kernel>
 sph::CorrectedSample interpolate(const Kernel& kern, const ParticleStore& s, const CellGrid& grid,
                                  const CellRanges& cells, const PhysicsParams& prm, const double g[3],
-                                 double det_threshold) {
+                                 double det_threshold, bool level_particles) {
   sph::CorrectedSums sums(prm.dim);
   const double mass = prm.mass_fluid;
   for_each_near_point(grid, cells.begin.data(), s.boundary_count(), s.x.data(), s.y.data(), s.z.data(), g,
                       prm.support(), [&](std::size_t j, const double* d, double r2, const CellImage& im) {
-    if (s.kind[j] != std::uint8_t(ParticleKind::fluid)) return; // not open-boundary buffers
+    // Not open-boundary buffers; refinement levels' particles where asked.
+    if (s.kind[j] != std::uint8_t(ParticleKind::fluid) && !(level_particles && is_level_particle(s.kind[j]))) return;
     const double r[3] = {-d[0], -d[1], -d[2]}; // from the point to the particle
     const double dist = std::sqrt(r2);
     const double vol = mass / double(s.rho[j]);
@@ -32,9 +33,10 @@ sph::CorrectedSample interpolate(const Kernel& kern, const ParticleStore& s, con
 } // namespace
 
 sph::CorrectedSample corrected_interpolation(const ParticleStore& s, const CellGrid& grid, const CellRanges& fluid_cells,
-                                    const PhysicsParams& prm, const double point[3], double det_threshold) {
+                                    const PhysicsParams& prm, const double point[3], double det_threshold,
+                                    bool level_particles) {
   return sph::with_kernel(prm.kernel, prm.dim, prm.h, [&](const auto& kern) {
-    return interpolate(kern, s, grid, fluid_cells, prm, point, det_threshold);
+    return interpolate(kern, s, grid, fluid_cells, prm, point, det_threshold, level_particles);
   });
 }
 

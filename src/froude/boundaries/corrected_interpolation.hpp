@@ -11,10 +11,12 @@
 
 namespace froude {
 
-// Only particles of kind fluid contribute (not walls, not buffers). Returns neighbours = 0 and
-// zeros where the point has no fluid within the support.
+// Only particles of kind fluid contribute (not walls, not buffers), and with level_particles a
+// refinement level's buffer and passive particles too (levels/: the other level's whole
+// neighbourhood). Returns neighbours = 0 and zeros where the point has no fluid within the support.
 sph::CorrectedSample corrected_interpolation(const ParticleStore& s, const CellGrid& grid, const CellRanges& fluid_cells,
-                                    const PhysicsParams& prm, const double point[3], double det_threshold);
+                                             const PhysicsParams& prm, const double point[3], double det_threshold,
+                                             bool level_particles = false);
 
 // One field's first-order corrected value from kernel moments summed elsewhere (sph/corrected_solve.hpp).
 using sph::CorrectedValue;

@@ -11,13 +11,14 @@ namespace froude {
 namespace {
 
 // Calls f(b, r, image) for every fluid particle b (or its periodic or mirror image) within the
-// kernel support of point p.
+// kernel support of point p: not open-boundary buffers; a refinement level's buffer and passive
+// particles count (the fluid they stand for: a level gauge's line on a level runs through them).
 template <class F>
 void for_fluid_near(const FluidField& field, const double p[3], F&& f) {
   const ParticleStore& s = field.particles;
   for_each_near_point(field.grid, field.cells.begin.data(), s.boundary_count(), s.x.data(), s.y.data(), s.z.data(), p,
                       field.params.support(), [&](std::size_t b, const double*, double r2, const CellImage& im) {
-    if (s.kind[b] == std::uint8_t(ParticleKind::fluid)) f(b, std::sqrt(r2), im); // not open-boundary buffers
+    if (s.kind[b] == std::uint8_t(ParticleKind::fluid) || is_level_particle(s.kind[b])) f(b, std::sqrt(r2), im);
   });
 }
 

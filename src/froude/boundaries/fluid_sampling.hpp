@@ -17,7 +17,8 @@ struct FluidField {
 };
 
 // Kernel-interpolated fluid quantities at a point. Only particles of kind fluid count (not
-// open-boundary buffers); periodic and mirror images do.
+// open-boundary buffers; a refinement level's buffer and passive particles do); periodic and
+// mirror images do.
 struct PointSample {
   double fraction = 0;    // sum_b W V_b over fluid particles
   double pressure = 0;    // Shepard-normalised pressure (Pa), 0 where dry

@@ -167,6 +167,7 @@ void OpenBoundaries::assign_buffers(ParticleStore& s, const CellGrid& grid, cons
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t i = nb; i < n; ++i) {
     if (!is_buffer(s.kind[i]) || s.is_ghost(i)) continue; // a ghost's values come from its owner
+    if (std::size_t(s.kind[i] - 2) >= zones.size()) continue; // a refinement level's: set by its coupling
     const sph::BufferZone& z = zones[std::size_t(s.kind[i] - 2)];
     const double p[3] = {s.x[i], s.y[i], s.z[i]};
     const double d = sph::signed_distance(z, p);

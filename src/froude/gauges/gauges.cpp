@@ -7,6 +7,11 @@
 namespace froude {
 namespace {
 
+bool copy(const double from[3], double to[3]) {
+  for (int a = 0; a < 3; ++a) to[a] = from[a];
+  return true;
+}
+
 class PressureGauge final : public Gauge {
 public:
   PressureGauge(const GaugeSpec& g, double dp)
@@ -16,6 +21,7 @@ public:
   }
   double sample(const Simulation& sim) const override { return sample_point(sim, at_).pressure; }
   double anchor_x() const override { return at_[0]; }
+  bool anchor(double p[3]) const override { return copy(at_, p); }
 
 private:
   double at_[3];
@@ -33,6 +39,7 @@ public:
     return s.fraction > 0.1 ? s.velocity[component_] : 0.0;
   }
   double anchor_x() const override { return at_[0]; }
+  bool anchor(double p[3]) const override { return copy(at_, p); }
 
 private:
   double at_[3];
@@ -44,10 +51,12 @@ public:
   LevelGauge(const GaugeSpec& g, double z_min, double z_max, double spacing)
       : Gauge(g.name, "z_m", g.interval), x_(g.point[0]), y_(g.point[1]), z_min_(z_min), z_max_(z_max),
         spacing_(spacing) {}
-  double sample(const Simulation& sim) const override {
-    return water_level(sim, x_, y_, z_min_, z_max_, spacing_);
-  }
+  double sample(const Simulation& sim) const override { return water_level(sim, x_, y_, z_min_, z_max_, spacing_); }
   double anchor_x() const override { return x_; }
+  bool anchor(double p[3]) const override {
+    p[0] = x_; p[1] = y_; p[2] = std::nan("");
+    return true;
+  }
 
 private:
   double x_, y_, z_min_, z_max_, spacing_;
@@ -77,7 +86,8 @@ public:
     const ParticleStore& s = sim.particles();
     double v2 = 0;
     for (std::size_t i = s.fluid_begin(); i < s.size(); ++i)
-      v2 = std::max(v2, double(s.vx[i]) * s.vx[i] + double(s.vy[i]) * s.vy[i] + double(s.vz[i]) * s.vz[i]);
+      if (!is_level_kind(s.kind[i]))
+        v2 = std::max(v2, double(s.vx[i]) * s.vx[i] + double(s.vy[i]) * s.vy[i] + double(s.vz[i]) * s.vz[i]);
     return std::sqrt(v2);
   }
   GaugeScope scope() const override { return GaugeScope::maximum; }
@@ -89,7 +99,7 @@ std::vector<double> floor_particles_x(const Simulation& sim, double z_floor, dou
   const ParticleStore& s = sim.particles();
   std::vector<double> xs;
   for (std::size_t i = s.fluid_begin(); i < s.size(); ++i)
-    if (s.z[i] < z_floor + band && !s.is_ghost(i)) xs.push_back(s.x[i]);
+    if (s.z[i] < z_floor + band && !s.is_ghost(i) && !is_level_kind(s.kind[i])) xs.push_back(s.x[i]);
   return xs;
 }
 

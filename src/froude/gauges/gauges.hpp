@@ -26,6 +26,10 @@ public:
   virtual double anchor_x() const { return 0; }
   virtual std::vector<double> contribution(const Simulation&) const { return {}; }
   virtual double combine(std::vector<double>) const { return 0; }
+  // Where a point-scope gauge reads, for a refined run, which reads it on the finest level there
+  // (levels/refined_gauges.hpp): a level gauge gives its line's x and y and z NaN (its surface
+  // places it); false where it has no point.
+  virtual bool anchor(double p[3]) const { (void)p; return false; }
   const std::string& name() const { return name_; }
   const std::string& column() const { return column_; }
   double interval() const { return interval_; }
@@ -46,7 +50,7 @@ inline double water_level(const Simulation& sim, double x, double y, double z_mi
   return water_level(fluid_field(sim), x, y, z_min, z_max, spacing);
 }
 
-// Largest x of fluid particles connected to the water body along the floor (z below z_floor +
+// Largest x of fluid particles (not a refinement level's buffer or passive ones) connected to the water body along the floor (z below z_floor +
 // band, gaps of at most max_gap), starting from the lowest x.
 double surge_front(const Simulation& sim, double z_floor, double band, double max_gap);
 // The same from the x of the particles near the floor (any order; repeats change nothing).

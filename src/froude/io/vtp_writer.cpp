@@ -123,15 +123,17 @@ void write_points_vtp(const std::string& path, const std::vector<double>& xyz, c
   write_poly_points(path, xyz.size() / 3, xyz, {}, fields, "");
 }
 
-void PvdSeries::add(double time, const std::string& relative_file) {
+void PvdSeries::add(double time, const std::string& relative_file, int part) {
   entries_.emplace_back(time, relative_file);
+  parts_.push_back(part);
   write();
 }
 
 void PvdSeries::write() const {
   std::string xml = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
-  for (const auto& [t, f] : entries_)
-    xml += fmt::format("<DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", t, f);
+  for (std::size_t k = 0; k < entries_.size(); ++k)
+    xml += fmt::format("<DataSet timestep=\"{:.9g}\" part=\"{}\" file=\"{}\"/>\n", entries_[k].first, parts_[k],
+                       entries_[k].second);
   xml += "</Collection>\n</VTKFile>\n";
   write_file_atomic(path_, xml);
 }

@@ -30,9 +30,11 @@ class PvdSeries {
 public:
   using Entries = std::vector<std::pair<double, std::string>>;
   // `entries`: snapshots already listed (a resumed run); the .pvd is rewritten at the next add().
-  explicit PvdSeries(std::string path, Entries entries = {}) : path_(std::move(path)), entries_(std::move(entries)) {}
-  // Records a snapshot file (relative to the .pvd) and rewrites the .pvd.
-  void add(double time, const std::string& relative_file);
+  explicit PvdSeries(std::string path, Entries entries = {})
+      : path_(std::move(path)), entries_(std::move(entries)), parts_(entries_.size(), 0) {}
+  // Records a snapshot file (relative to the .pvd) and rewrites the .pvd. Several parts at one
+  // time (a refined run's levels) are shown together by ParaView as one multiblock data set.
+  void add(double time, const std::string& relative_file, int part = 0);
   // Rewrites the .pvd with the entries it holds.
   void write() const;
   const Entries& entries() const { return entries_; }
@@ -40,6 +42,7 @@ public:
 private:
   std::string path_;
   Entries entries_;
+  std::vector<int> parts_; // per entry
 };
 
 } // namespace froude::io

@@ -12,10 +12,25 @@
 
 namespace froude {
 
-enum class ParticleKind : std::uint8_t { fluid = 0, fixed_wall = 1 };
+enum class ParticleKind : std::uint8_t {
+  fluid = 0,
+  fixed_wall = 1,
+  level_leaving = 253,
+  level_passive = 254,
+  level_buffer = 255
+};
 // Kinds 2, 3, ... are open boundaries' buffer particles (2 + the zone's index): fluid that the
-// zone drives (boundaries/open_boundary.hpp).
-FROUDE_HD bool is_buffer(std::uint8_t kind) { return kind >= 2; }
+// zone drives (boundaries/open_boundary.hpp). Refinement levels (levels/): level_buffer, a finer
+// level's particle in its buffer shell, held like a zone's buffer and given the coarser level's
+// values; level_passive, a coarser level's particle inside a finer level's box, integrated as
+// fluid and given the finer level's values at each coupling; level_leaving, a level's particle
+// past its shell, held and dropped at the next sort (Simulation::edit_fluid).
+FROUDE_HD bool is_buffer(std::uint8_t kind) { return kind >= 2 && kind != std::uint8_t(ParticleKind::level_passive); }
+// A refinement level's buffer or passive particle (the other level's values on a whole
+// neighbourhood; not one leaving).
+FROUDE_HD bool is_level_particle(std::uint8_t kind) { return kind >= std::uint8_t(ParticleKind::level_passive); }
+// Any of a refinement level's kinds (leaving ones too): not the level's own fluid.
+FROUDE_HD bool is_level_kind(std::uint8_t kind) { return kind >= std::uint8_t(ParticleKind::level_leaving); }
 
 struct ParticleRecord {
   double x = 0, y = 0, z = 0;

@@ -16,6 +16,7 @@
 #include "froude/run/across_ranks.hpp"
 #include "froude/run/continued_start.hpp"
 #include "froude/run/partitioned_checkpoint.hpp"
+#include "froude/run/refined_run.hpp"
 #include "froude/solver/body_loads.hpp"
 #include "froude/solver/body_output.hpp"
 #include "froude/setup/case_builder.hpp"
@@ -287,13 +288,7 @@ void Runner::snapshot_if_due(bool force) {
 
 // One snapshot: a .vtp, or in a partitioned run one piece per rank and the .pvtp that joins them.
 void Runner::write_snapshot() {
-  SnapshotOptions so;
-  so.mirror = c_.output_mirror;
-  so.free_surface_only = c_.output_free_surface_only;
-  if (c_.output_region) {
-    so.region = true;
-    for (int a = 0; a < 3; ++a) { so.lo[a] = c_.output_region->min[a]; so.hi[a] = c_.output_region->max[a]; }
-  }
+  SnapshotOptions so = snapshot_options(c_);
   if (!part_) {
     out_->snapshot(*sim_, so);
     out_->flush();
@@ -509,6 +504,9 @@ RunReport Runner::run() {
 
 } // namespace
 
-RunReport run_case(const CaseConfig& c, const RunOptions& o) { return Runner(c, o).run(); }
+RunReport run_case(const CaseConfig& c, const RunOptions& o) {
+  if (!c.refinement.empty()) return run_refined_case(c, o); // the levels' own loop (run/refined_run.hpp)
+  return Runner(c, o).run();
+}
 
 } // namespace froude

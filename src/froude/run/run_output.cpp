@@ -125,6 +125,17 @@ void RunOutput::add_pieces(double time, std::int64_t k, int ranks) {
   pvd_->add(time, name);
 }
 
+SnapshotOptions snapshot_options(const CaseConfig& c) {
+  SnapshotOptions so;
+  so.mirror = c.output_mirror;
+  so.free_surface_only = c.output_free_surface_only;
+  if (c.output_region) {
+    so.region = true;
+    for (int a = 0; a < 3; ++a) { so.lo[a] = c.output_region->min[a]; so.hi[a] = c.output_region->max[a]; }
+  }
+  return so;
+}
+
 void write_snapshot_file(const std::string& path, const Simulation& sim, const SnapshotOptions& o) {
   // The free-surface flag of every particle (gauges/free_surface.hpp), for ParaView and the
   // spray analysis.
@@ -167,10 +178,12 @@ void write_snapshot_file(const std::string& path, const Simulation& sim, const S
     all = std::move(cut);
     source = std::move(cut_source);
   }
-  if (source.empty() && !(o.region || o.free_surface_only || o.owned_only || (o.mirror && sim.domain().any_mirror())))
-    io::write_vtp(path, s, sim.pressures(), {{"free_surface", {}, fsf.flag, {}}});
-  else
-    io::write_vtp(path, all, gathered(sim.pressures(), source), {{"free_surface", {}, gathered(fsf.flag, source), {}}});
+  const bool whole = source.empty() && !(o.region || o.free_surface_only || o.owned_only ||
+                                         (o.mirror && sim.domain().any_mirror()));
+  std::vector<io::VtpField> fields{{"free_surface", {}, whole ? fsf.flag : gathered(fsf.flag, source), {}}};
+  if (o.level >= 0) fields.push_back({"level", {}, std::vector<std::uint8_t>((whole ? s : all).size(), std::uint8_t(o.level)), {}});
+  if (whole) io::write_vtp(path, s, sim.pressures(), fields);
+  else io::write_vtp(path, all, gathered(sim.pressures(), source), fields);
 }
 
 void RunOutput::flush() {

@@ -13,6 +13,7 @@
 #include "froude/io/csv_series.hpp"
 #include "froude/io/vtp_writer.hpp"
 #include "froude/run/checkpoint.hpp"
+#include "froude/setup/case_config.hpp"
 #include "froude/solver/simulation.hpp"
 
 namespace froude {
@@ -36,7 +37,12 @@ struct SnapshotOptions {
   bool free_surface_only = false;
   // Without the ghosts (a partitioned run's piece: each particle is written by its owner).
   bool owned_only = false;
+  // A refinement level's snapshot: its index as the field `level` (-1: none, a uniform run).
+  int level = -1;
 };
+
+// What the case's key `output` asks of its snapshots.
+SnapshotOptions snapshot_options(const CaseConfig& c);
 
 // Writes one snapshot of the simulation's particles (with their pressure and free-surface flag)
 // as `o` says. Throws io::OutputError.

@@ -83,6 +83,15 @@ struct JointCase {
   double axis[3] = {0, 0, 1}, axis2[3] = {0, 1, 0};
 };
 
+// A refinement level (key `refinement`, levels/ and docs/case-format.md): a box where the
+// particles are `ratio` times finer than the level around it; the next box lies inside it.
+struct RefinementSpec {
+  Box box;
+  int ratio = 2;
+  int buffer_layers = 0;         // the level's buffer shell in its own dp; 0 = the kernel support, plus one
+  double det_threshold = 1e-3;   // the levels' corrected interpolation falls back to Shepard below it
+};
+
 struct CaseConfig {
   std::string file;              // where the case came from (for messages)
   std::string name;
@@ -138,6 +147,7 @@ struct CaseConfig {
   std::vector<GaugeSpec> gauges;
   // Open boundaries; layers = 0 and the level of extrapolated zones are resolved by build_case.
   std::vector<OpenBoundarySpec> open_boundaries;
+  std::vector<RefinementSpec> refinement; // nested, coarsest first (empty: one uniform level)
   std::vector<BodyCase> bodies;
   std::vector<JointCase> joints;
   std::vector<SpringSpec> springs;

@@ -405,6 +405,29 @@ OpenBoundarySpec read_open_boundary(const CaseConfig& c, const YAML::Node& node,
   return z;
 }
 
+// Key `refinement`: nested boxes, coarsest first (their fit is checked by levels/ where h is known).
+void read_refinement(CaseConfig& c, YamlFields& f) {
+  const YAML::Node list = f.child("refinement");
+  if (!list.IsSequence() || list.size() == 0) f.fail("refinement", "a non-empty list of boxes, e.g. [{min: [..], max: [..]}]");
+  if (list.size() > 3) f.fail("refinement", "at most 3 nested boxes");
+  if (c.integrator != IntegratorType::symplectic) f.fail("refinement", "the symplectic integrator (physics.integrator)");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = fmt::format("refinement.{}", i);
+    YamlFields r(list[i], path, c.file);
+    RefinementSpec spec;
+    read_point(r, "min", c.dim, spec.box.min);
+    read_point(r, "max", c.dim, spec.box.max);
+    for (int a = 0; a < 3; ++a)
+      if (!(c.dim == 2 && a == 1) && !(spec.box.max[a] > spec.box.min[a])) r.fail("max", "a corner above 'min' on every axis");
+    spec.ratio = r.integer("ratio", 2, 2);
+    if (spec.ratio > 4) r.fail("ratio", "an integer from 2 to 4");
+    spec.buffer_layers = r.integer("buffer_layers", 0, 0);
+    spec.det_threshold = r.positive("interpolation_threshold", spec.det_threshold);
+    r.reject_unknown();
+    c.refinement.push_back(spec);
+  }
+}
+
 CaseConfig parse_root(const YAML::Node& root, const std::string& file) {
   CaseConfig c;
   c.file = file;
@@ -457,6 +480,7 @@ CaseConfig parse_root(const YAML::Node& root, const std::string& file) {
       f.fail("open_boundaries", "the symplectic integrator (physics.integrator)");
   }
   read_bodies(f, c);
+  if (f.has("refinement")) read_refinement(c, f);
   c.backend = f.choice("backend", "cpu", {"cpu", "device"}) == "device" ? BackendKind::device : BackendKind::cpu;
   if (f.has("continue_from")) {
     std::filesystem::path from(f.required_text("continue_from"));

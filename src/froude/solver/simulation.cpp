@@ -166,7 +166,9 @@ void Simulation::assign_buffers() {
 }
 
 void Simulation::flag_excluded() {
-  // Open-boundary removals, set on the host copy by update_open_boundaries.
+  if (edited_) mark_leaving();
+  // Open-boundary removals, set on the host copy by update_open_boundaries, and the particles an
+  // edit marked leaving.
   const std::uint8_t* zone_remove =
       !zone_remove_.empty() && zone_remove_.size() == particles().fluid_count() ? zone_remove_.data() : nullptr;
   if (backend_->flag_particles(zone_remove)) report_first_flagged();
@@ -310,7 +312,7 @@ void Simulation::correct_boundaries() {
 void Simulation::compute_forces() {
   const auto t0 = Clock::now();
   stats_ = backend_->pair_pass(link_ ? link_->ghost_columns().data() : nullptr);
-  if (!zones_.empty()) backend_->hold_buffers();
+  if (!zones_.empty() || edited_) backend_->hold_buffers();
   interactions_ += stats_.pairs;
   pairs_here_ += stats_.pairs;
   lanes_here_ += stats_.lanes;
@@ -336,6 +338,14 @@ bool Simulation::accept_dt(double& dt) {
     }
     dt = prm_.dtmin;
     ++dt_clamped_;
+  }
+  own_dt_ = dt;
+  dt = std::min(dt, dt_limit_);
+  // step_until: equal steps no longer than dt, the last on `until`.
+  if (std::isfinite(until_)) {
+    const double remaining = until_ - time_;
+    const double n = std::max(1.0, std::ceil(remaining / dt * (1 - 1e-12)));
+    dt = remaining / n;
   }
   dt_ = dt;
   return true;
@@ -400,13 +410,60 @@ void Simulation::verlet_step() {
 }
 
 void Simulation::step() {
+  until_ = INFINITY;
+  take_step();
+}
+
+void Simulation::step_until(double until) {
+  if (!(until > time_)) throw std::logic_error("Simulation::step_until: the end is not ahead");
+  until_ = until;
+  take_step();
+  until_ = INFINITY;
+}
+
+void Simulation::take_step() {
   if (instability_) throw std::logic_error("Simulation::step after an instability");
+  const double end = until_;
   if (prm_.integrator == IntegratorType::symplectic) symplectic_step();
   else verlet_step();
   if (instability_) return; // the step was not taken
-  time_ += dt_;
+  // The last sub-step lands on the end exactly (no rounding drift between levels).
+  time_ = std::isfinite(end) && std::fabs(end - (time_ + dt_)) < 1e-9 * dt_ ? end : time_ + dt_;
   ++steps_;
   after_step();
+}
+
+// The particles an edit_fluid marked leaving join the removals of this sort.
+void Simulation::mark_leaving() {
+  const HostArrays h = host();
+  const ParticleStore& s = *h.store;
+  const std::size_t nb = s.boundary_count(), n = s.size();
+  const auto leaving = std::uint8_t(ParticleKind::level_leaving);
+  if (std::find(s.kind.begin() + std::ptrdiff_t(nb), s.kind.end(), leaving) == s.kind.end()) return;
+  if (zone_remove_.size() != n - nb) zone_remove_.assign(n - nb, 0);
+  for (std::size_t i = nb; i < n; ++i)
+    if (s.kind[i] == leaving) zone_remove_[i - nb] = 1;
+}
+
+void Simulation::edit_fluid(const FluidEdit& edit) {
+  if (instability_) throw std::logic_error("Simulation::edit_fluid after an instability");
+  edited_ = true; // the edit may have made buffer particles (held from the next pass on)
+  const HostArrays h = host();
+  std::vector<std::uint8_t> remove(h.store->fluid_count(), 0);
+  const bool membership = edit(*h.store, remove);
+  if (remove.size() != h.store->fluid_count()) throw std::logic_error("Simulation::edit_fluid: remove does not cover the fluid");
+  if (!membership) {
+    backend_->take_host(fluid_values);
+    return;
+  }
+  backend_->take_host(fluid_appended | fluid_values);
+  zone_remove_ = std::move(remove);
+  flag_excluded();
+  if (instability_) return;
+  hand_over(false);
+  sort_fluid(false);
+  zone_remove_.clear();
+  assign_buffers();
 }
 
 // Between steps: particles back into the domain, open boundaries, the guard, the new order.

@@ -2,7 +2,9 @@
 // A simulation: the particle store, the neighbour structure and the integrator state, advanced
 // one time step at a time. No global state: two simulations can live side by side.
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -76,13 +78,29 @@ public:
   // One time step. If the step goes unstable (see PhysicsParams guards), instability() is set
   // and the simulation must not be stepped again.
   void step();
+  // One step that ends no later than `until` (s): where the own dt would pass it, the remaining
+  // time is split into equal steps no longer than dt, so that the last one lands on it (a
+  // refinement level's sub-steps inside its coarser level's step).
+  void step_until(double until);
   const std::optional<Instability>& instability() const { return instability_; }
+  // Between steps, something outside the step sequence (a refinement level's coupling) edits the
+  // fluid range on the host: kinds and values changed, particles appended after the fluid,
+  // remove[i - boundary_count()] set for those to drop (remove grows with the appended ones).
+  // The edit returns whether it appended or removed any (then the fluid is sorted again at once).
+  // A particle it makes of kind level_leaving is held and dropped at the next step's sort.
+  using FluidEdit = std::function<bool(ParticleStore&, std::vector<std::uint8_t>& remove)>;
+  void edit_fluid(const FluidEdit& edit);
   SimulationClock clock() const;
   VerletHistory verlet_history() const; // empty for Symplectic
 
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }
   double last_dt() const { return dt_; }
+  // The dt the last step's stability criteria gave (before a limit or step_until's split).
+  double own_dt() const { return own_dt_; }
+  // An upper bound on every following step's dt (infinite: none); a coarser refinement level takes
+  // its finer level's dt times the ratio, so that the finer one sub-steps the ratio and no more.
+  void set_dt_limit(double limit) { dt_limit_ = limit; }
   std::size_t excluded() const { return excluded_; }
   std::int64_t dt_clamped_steps() const { return dt_clamped_; }
   std::uint64_t interactions() const { return interactions_; }
@@ -126,6 +144,7 @@ private:
   void compute_forces();
   double compute_dt() const;
   bool accept_dt(double& dt);
+  void take_step();
   void symplectic_step();
   void verlet_step();
   void resort_inside_step();
@@ -134,6 +153,7 @@ private:
   void update_open_boundaries();
   void assign_buffers();
   void flag_excluded();
+  void mark_leaving();
   void report_first_flagged();
   void report_dt_below_min(double dt);
   double max_over_all(double v) const { return link_ ? link_->max_over_all(v) : v; }
@@ -163,6 +183,10 @@ private:
   PhaseTimes phase_;
   std::optional<Instability> instability_;
   SubdomainLink* link_ = nullptr; // one sub-domain of a partitioned run (null: the whole domain)
+  double until_ = INFINITY;       // step_until's end (infinite: a free step)
+  double own_dt_ = 0;
+  double dt_limit_ = INFINITY;
+  bool edited_ = false;           // edit_fluid ran: the fluid range may hold buffer particles
 };
 
 } // namespace froude

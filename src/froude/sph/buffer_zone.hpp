@@ -104,7 +104,7 @@ FROUDE_HD ZoneStep zone_step(const BufferZone* zones, int n, std::uint8_t kind, 
     }
     return st;
   }
-  if (kind < 2) return st; // a wall
+  if (kind < 2 || kind - 2 >= n) return st; // a wall, or a refinement level's buffer (no zone's)
   st.zone = kind - 2;
   const BufferZone& z = zones[st.zone];
   const double d = signed_distance(z, p);

@@ -119,7 +119,7 @@ public:
     with_dim_and_kernel([&](auto dim, const auto& kern) {
       thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(nb_), n_ - nb_,
                          AssignBuffer<decltype(dim)::value, std::decay_t<decltype(kern)>>{
-                             make_pass<decltype(dim)::value>(kern), raw(z), t.empty() ? nullptr : raw(t), constants,
+                             make_pass<decltype(dim)::value>(kern), raw(z), int(zones.size()), t.empty() ? nullptr : raw(t), constants,
                              raw(f_.kind), ghost(), raw(f_.vx), raw(f_.vy), raw(f_.vz), raw(f_.rho)});
     });
     return true;

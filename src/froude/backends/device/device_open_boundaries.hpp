@@ -33,6 +33,7 @@ template <int Dim, class Kernel>
 struct AssignBuffer {
   PairPass<Dim, Kernel> walk;
   const sph::BufferZone* zones;
+  int zone_count;
   const double* table; // the profiles' (z, speed) pairs
   sph::BufferConstants c;
   const std::uint8_t* kind;
@@ -57,6 +58,7 @@ struct AssignBuffer {
 
   FROUDE_HD void operator()(Index i) const {
     if (!is_buffer(kind[i]) || (ghost && ghost[i])) return; // a ghost's values come from its owner
+    if (kind[i] - 2 >= zone_count) return;                   // a refinement level's: set by its coupling
     const Particles& p = walk.p;
     const sph::BufferZone& z = zones[kind[i] - 2];
     double o[3];

@@ -1,0 +1,296 @@
+#include "froude/levels/refined_simulation.hpp"
+
+#include <algorithm>
+#include <memory>
+
+#include "froude/boundaries/corrected_interpolation.hpp"
+
+namespace froude {
+
+// The coarser level's step that the finer level's sub-steps fill: from t0 to t1.
+struct RefinedSimulation::Span {
+  double t0 = 0, t1 = 0;
+};
+
+namespace {
+
+constexpr auto kLevelBuffer = std::uint8_t(ParticleKind::level_buffer);
+constexpr auto kLevelPassive = std::uint8_t(ParticleKind::level_passive);
+constexpr auto kLevelLeaving = std::uint8_t(ParticleKind::level_leaving);
+
+// A level's fluid as sampling reads it (taken once, outside the loops: a device level copies):
+// its fluid and its buffer and passive particles, the whole neighbourhood it gives.
+struct LevelFluid {
+  const Simulation& sim;
+  const ParticleStore& store;
+  const CellRanges& cells;
+  explicit LevelFluid(const Simulation& s) : sim(s), store(s.particles()), cells(s.fluid_cells()) {}
+  sph::CorrectedSample at(const double p[3], double det) const {
+    return corrected_interpolation(store, sim.grid(), cells, sim.params(), p, det, true);
+  }
+};
+
+void set_values(ParticleStore& s, std::size_t i, const float v[4], int dim) {
+  s.vx[i] = v[0];
+  s.vy[i] = dim == 3 ? v[1] : 0.f;
+  s.vz[i] = v[2];
+  s.rho[i] = v[3];
+}
+
+std::uint32_t next_id_of(const ParticleStore& s) {
+  std::uint32_t m = 0;
+  for (std::uint32_t id : s.id) m = std::max(m, id + 1);
+  return m;
+}
+
+} // namespace
+
+RefinedSimulation::RefinedSimulation(std::vector<Simulation> levels, const BuiltLevels& built)
+    : levels_(std::move(levels)), regions_(built.regions), ratios_(built.ratios), det_(built.det_thresholds),
+      within_(levels_.size()), samples_(levels_.size()), epoch_(levels_.size(), 0), next_id_(levels_.size()),
+      counts_(levels_.size()), particle_steps_(levels_.size()) {
+  if (levels_.empty() || regions_.size() + 1 != levels_.size())
+    throw std::invalid_argument("RefinedSimulation: one region per level but the coarsest");
+  for (std::size_t k = 0; k < levels_.size(); ++k) next_id_[k] = next_id_of(levels_[k].particles());
+  // Who is within the next finer level now (no daughters at the start: it has its own particles).
+  for (std::size_t k = 0; k + 1 < levels_.size(); ++k) {
+    const ParticleStore& s = levels_[k].particles();
+    within_[k].assign(next_id_[k], 0);
+    for (std::size_t i = s.fluid_begin(); i < s.size(); ++i) {
+      const double p[3] = {s.x[i], s.y[i], s.z[i]};
+      within_[k][s.id[i]] = sph::within_fine_level(regions_[k], sph::box_depth(regions_[k], p), levels_[k].params().dp,
+                                                   ratios_[k], false);
+    }
+  }
+  // Buffer and passive values consistent with the other levels from the start.
+  for (std::size_t k = levels_.size(); k-- > 0;) {
+    if (k > 0) refresh_samples(k);
+    const Span rest{time(), time()};
+    couple(k, k > 0 ? &rest : nullptr, false);
+  }
+}
+
+void RefinedSimulation::step() {
+  if (instability_) throw std::logic_error("RefinedSimulation::step after an instability");
+  advance(0, 0, nullptr);
+}
+
+void RefinedSimulation::advance(std::size_t k, double until, const Span* coarser) {
+  Simulation& sim = levels_[k];
+  const bool finer = k + 1 < levels_.size();
+  do {
+    const Span span{sim.time(), 0};
+    if (k == 0) sim.step();
+    else sim.step_until(until);
+    if (sim.instability()) {
+      instability_ = sim.instability();
+      return;
+    }
+    particle_steps_[k] += sim.owned_count();
+    if (finer) {
+      refresh_samples(k + 1);
+      const Span done{span.t0, sim.time()};
+      advance(k + 1, sim.time(), &done);
+      if (instability_) return;
+      // The next step no longer than the ratio of the finer level's own steps (a little less, so
+      // that a slightly smaller finer dt does not make one more sub-step).
+      sim.set_dt_limit(0.98 * ratios_[k] * levels_[k + 1].own_dt());
+    }
+    couple(k, coarser, true);
+    if (sim.instability()) {
+      instability_ = sim.instability();
+      return;
+    }
+  } while (k > 0 && sim.time() < until);
+}
+
+// Level j's buffer particles sample the coarser level once per coarser step, where its step ended:
+// the last sample is the start's, and the sub-steps blend the two in time.
+void RefinedSimulation::refresh_samples(std::size_t j) {
+  ++epoch_[j];
+  const LevelFluid coarse(levels_[j - 1]);
+  Simulation& sim = levels_[j];
+  const std::int64_t epoch = epoch_[j];
+  const double det = det_[j - 1];
+  std::vector<BufferSample>& cache = samples_[j];
+  const ParticleStore& s = sim.particles();
+  std::uint32_t top = 0;
+  for (std::size_t i = s.fluid_begin(); i < s.size(); ++i) top = std::max(top, s.id[i] + 1);
+  if (cache.size() < top) cache.resize(top);
+  const std::size_t nb = s.boundary_count(), n = s.size();
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t i = nb; i < n; ++i) {
+    if (s.kind[i] != kLevelBuffer) continue;
+    BufferSample& c = cache[s.id[i]];
+    const double p[3] = {s.x[i], s.y[i], s.z[i]};
+    const sph::CorrectedSample g = coarse.at(p, det);
+    const bool continued = c.epoch == epoch - 1 && c.found_b;
+    for (int q = 0; q < 4; ++q) {
+      c.a[q] = continued ? c.b[q] : float(g.value[q]);
+      c.b[q] = float(g.value[q]);
+    }
+    c.found_b = g.neighbours > 0;
+    c.found_a = continued || c.found_b;
+    c.epoch = epoch;
+  }
+}
+
+// Level k's particles sorted into their roles again, buffers from the coarser level (blended in
+// time between its samples), passive ones from the finer level (now), and daughters for the
+// coarser particles that came into the finer level's shell. Particles beyond the shell, and
+// buffers the coarser level finds no fluid around, leave at the next step's sort.
+void RefinedSimulation::couple(std::size_t k, const Span* coarser, bool spawn) {
+  Simulation& sim = levels_[k];
+  const sph::LevelRegion* own = k > 0 ? &regions_[k - 1] : nullptr;
+  const sph::LevelRegion* finer = k + 1 < levels_.size() ? &regions_[k] : nullptr;
+  const int dim = sim.params().dim;
+  const double t = sim.time();
+  const double w = coarser && coarser->t1 > coarser->t0 ? (t - coarser->t0) / (coarser->t1 - coarser->t0) : 1.0;
+  std::vector<ParticleRecord> mothers;
+  LevelCounts& cnt = counts_[k];
+  std::optional<LevelFluid> coarse_now, fine_now;
+  if (coarser) coarse_now.emplace(levels_[k - 1]);
+  if (finer) fine_now.emplace(levels_[k + 1]);
+  std::vector<BufferSample>* cache = k > 0 ? &samples_[k] : nullptr;
+  const std::int64_t epoch = epoch_[k];
+  sim.edit_fluid([&](ParticleStore& s, std::vector<std::uint8_t>&) {
+    const std::size_t nb = s.boundary_count(), n = s.size();
+    std::uint64_t removed = 0, dry = 0, entered = 0, left = 0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : removed, dry, entered, left)
+    for (std::size_t i = nb; i < n; ++i) {
+      const std::uint8_t kind = s.kind[i];
+      if (kind == kLevelLeaving || (is_buffer(kind) && kind != kLevelBuffer)) continue; // leaving; a zone's
+      const double p[3] = {s.x[i], s.y[i], s.z[i]};
+      const bool was_level = is_level_particle(kind);
+      switch (sph::level_role(own, finer, p)) {
+        case sph::LevelRole::outside: s.kind[i] = kLevelLeaving; ++removed; break;
+        case sph::LevelRole::from_coarser: {
+          left += was_level ? 0 : 1;
+          BufferSample fresh;
+          BufferSample* c = s.id[i] < cache->size() ? &(*cache)[s.id[i]] : &fresh;
+          if (c->epoch != epoch) { // new to the buffer since the samples were taken
+            const sph::CorrectedSample g = coarse_now->at(p, det_[k - 1]);
+            for (int q = 0; q < 4; ++q) c->a[q] = c->b[q] = float(g.value[q]);
+            c->found_a = c->found_b = g.neighbours > 0;
+            c->epoch = epoch;
+          }
+          s.kind[i] = kLevelBuffer;
+          if (!c->found_a && !c->found_b) { s.kind[i] = kLevelLeaving; ++dry; break; }
+          const double wb = !c->found_a ? 1.0 : !c->found_b ? 0.0 : w;
+          float v[4];
+          for (int q = 0; q < 4; ++q) v[q] = float((1 - wb) * c->a[q] + wb * c->b[q]);
+          set_values(s, i, v, dim);
+          break;
+        }
+        case sph::LevelRole::from_finer: {
+          s.kind[i] = kLevelPassive;
+          const sph::CorrectedSample g = fine_now->at(p, det_[k]);
+          if (g.neighbours > 0) {
+            const float v[4] = {float(g.value[0]), float(g.value[1]), float(g.value[2]), float(g.value[3])};
+            set_values(s, i, v, dim);
+          }
+          break;
+        }
+        case sph::LevelRole::fluid:
+          if (was_level) { s.kind[i] = std::uint8_t(ParticleKind::fluid); entered += own ? 1 : 0; }
+          break;
+      }
+    }
+    cnt.removed += removed;
+    cnt.dry_removed += dry;
+    cnt.entered += entered;
+    cnt.left += left;
+    // Serial, in particle order: the coarser particles that came into the finer level's shell.
+    if (finer) {
+      std::vector<std::uint8_t>& within = within_[k];
+      for (std::size_t i = nb; i < n; ++i) {
+        if (s.kind[i] == kLevelLeaving || (is_buffer(s.kind[i]) && s.kind[i] != kLevelBuffer)) continue;
+        const double p[3] = {s.x[i], s.y[i], s.z[i]};
+        if (s.id[i] >= within.size()) within.resize(std::size_t(s.id[i]) + 1, 0);
+        const bool now = sph::within_fine_level(*finer, sph::box_depth(*finer, p), sim.params().dp, ratios_[k],
+                                                within[s.id[i]]);
+        if (spawn && now && !within[s.id[i]]) {
+          ParticleRecord m;
+          m.x = p[0]; m.y = p[1]; m.z = p[2];
+          m.vx = s.vx[i]; m.vy = s.vy[i]; m.vz = s.vz[i];
+          m.rho = s.rho[i];
+          mothers.push_back(m);
+        }
+        within[s.id[i]] = now;
+      }
+    }
+    return false; // the leaving go at the next sort
+  });
+  if (!mothers.empty()) spawn_daughters(k + 1, mothers);
+}
+
+// Each mother's ratio^dim daughters on level j, at the fine lattice's sites of its cell, with its
+// velocity and density (a buffer's are set from the coarser level at the next coupling).
+void RefinedSimulation::spawn_daughters(std::size_t j, const std::vector<ParticleRecord>& mothers) {
+  Simulation& sim = levels_[j];
+  const sph::LevelRegion* own = &regions_[j - 1];
+  const sph::LevelRegion* finer = j + 1 < levels_.size() ? &regions_[j] : nullptr;
+  const int dim = sim.params().dim, ratio = ratios_[j - 1];
+  const double dp = levels_[j - 1].params().dp;
+  std::uint64_t spawned = 0;
+  sim.edit_fluid([&](ParticleStore& s, std::vector<std::uint8_t>& remove) {
+    for (const ParticleRecord& m : mothers) {
+      const double p[3] = {m.x, m.y, m.z};
+      for (int d = 0; d < sph::daughter_count(ratio, dim); ++d) {
+        double q[3];
+        sph::daughter_position(p, dp, ratio, dim, d, q);
+        const sph::LevelRole role = sph::level_role(own, finer, q);
+        s.x.push_back(q[0]); s.y.push_back(q[1]); s.z.push_back(q[2]);
+        s.vx.push_back(m.vx); s.vy.push_back(m.vy); s.vz.push_back(m.vz);
+        s.rho.push_back(m.rho);
+        s.id.push_back(next_id_[j]++);
+        s.kind.push_back(role == sph::LevelRole::fluid        ? std::uint8_t(ParticleKind::fluid)
+                         : role == sph::LevelRole::from_finer ? kLevelPassive
+                         : role == sph::LevelRole::outside    ? kLevelLeaving
+                                                              : kLevelBuffer);
+        if (!s.ghost.empty()) s.ghost.push_back(0);
+        remove.push_back(0);
+        ++spawned;
+      }
+    }
+    return true;
+  });
+  counts_[j].spawned += spawned;
+}
+
+std::size_t RefinedSimulation::finest_level_at(const double p[3]) const {
+  std::size_t k = 0;
+  while (k < regions_.size() && sph::box_depth(regions_[k], p) >= 0) ++k;
+  return k;
+}
+
+std::uint64_t RefinedSimulation::particle_steps() const {
+  std::uint64_t n = 0;
+  for (std::uint64_t v : particle_steps_) n += v;
+  return n;
+}
+
+double RefinedSimulation::fluid_mass() const {
+  double m = 0;
+  for (const Simulation& l : levels_) {
+    const ParticleStore& s = l.particles();
+    const auto fluid = std::count(s.kind.begin() + std::ptrdiff_t(s.fluid_begin()), s.kind.end(),
+                                  std::uint8_t(ParticleKind::fluid));
+    m += double(fluid) * double(l.params().mass_fluid);
+  }
+  return m;
+}
+
+RefinedSimulation make_refined_simulation(const CaseConfig& c) {
+  BuiltLevels built = build_levels(c);
+  return make_refined_simulation(built);
+}
+
+RefinedSimulation make_refined_simulation(BuiltLevels& built) {
+  std::vector<Simulation> levels;
+  for (BuiltCase& b : built.levels)
+    levels.emplace_back(b.physics, std::move(b.particles), b.domain, b.open_boundaries);
+  return RefinedSimulation(std::move(levels), built);
+}
+
+} // namespace froude

@@ -1,0 +1,81 @@
+// `froude run` and `froude check` of a case with a refinement box (run/refined_run.hpp): every
+// level's snapshot as a part of one .pvd entry with its `level` field, and summary.json with each
+// level's counts; `check` lists the levels.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "froude/io/vtp_reader.hpp"
+#include "process.hpp"
+#include "test_support.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The number after "key": in summary.json.
+double json_number(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\":");
+  if (at == std::string::npos) return -1;
+  return std::stod(json.substr(at + key.size() + 3));
+}
+
+} // namespace
+
+TEST(RefinementCli, RunWritesEveryLevelAndItsCounts) {
+  const fs::path out = froude::test::process_scratch("froude_refinement_cli") / "channel";
+  const std::string case_file = froude::test::source_path("tests/data/refinement/channel-2d.yaml");
+  const auto r = froude::test::run_process(
+      {FROUDE_BINARY, "run", case_file, "-o", out.string(), "--threads", "1", "--set", "end_time=0.06", "--set",
+       "output_interval=0.03", "--set",
+       "gauges=[{name: h_box, type: level, position: [1.4]}, {name: h_up, type: level, position: [0.6]}, "
+       "{name: u_box, type: velocity, point: [1.4, 0.3], component: x}]"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Gauges read where the finest level holds them: the box's level on the fine level (0.5 m at the
+  // start, to half a fine dp), upstream on the coarse one (its surface reads 0.48 m at dp 0.04), the
+  // current's speed 3 m/s in the box.
+  auto last = [&](const std::string& name) { // the value column of a gauge's last row
+    const std::string text = froude::test::read_file((out / "gauges" / (name + ".csv")).string());
+    const auto end = text.find_last_not_of('\n'), start = text.rfind('\n', end);
+    const std::string row = text.substr(start + 1, end - start);
+    return std::stod(row.substr(row.find(',') + 1));
+  };
+  EXPECT_NEAR(last("h_box"), 0.5, 0.01);
+  EXPECT_NEAR(last("h_up"), 0.48, 0.01);
+  EXPECT_NEAR(last("u_box"), 3.0, 0.03);
+  const std::string pvd = froude::test::read_file((out / "snapshots" / "particles.pvd").string());
+  for (int k = 0; k < 3; ++k)
+    for (int l = 0; l < 2; ++l) {
+      const std::string file = "particles_0000" + std::to_string(k) + "_level" + std::to_string(l) + ".vtp";
+      EXPECT_NE(pvd.find("part=\"" + std::to_string(l) + "\" file=\"" + file + "\""), std::string::npos) << pvd;
+    }
+  const froude::io::VtpData fine = froude::io::read_vtp((out / "snapshots" / "particles_00002_level1.vtp").string());
+  ASSERT_GT(fine.points, 0u);
+  const auto& level = fine.at("level", "level1").values;
+  EXPECT_EQ(*std::min_element(level.begin(), level.end()), 1.0);
+  EXPECT_EQ(*std::max_element(level.begin(), level.end()), 1.0);
+  const std::string json = froude::test::read_file((out / "summary.json").string());
+  EXPECT_EQ(json_number(json, "levels"), 2);
+  EXPECT_EQ(json_number(json, "level0_dp"), 0.04);
+  EXPECT_EQ(json_number(json, "level1_dp"), 0.02);
+  // The fine level sub-steps twice per coarse step (ratio 2, one more for the first).
+  const double coarse = json_number(json, "level0_steps"), fine_steps = json_number(json, "level1_steps");
+  EXPECT_GT(coarse, 0);
+  EXPECT_LE(fine_steps, 2 * coarse + 2);
+  EXPECT_GE(fine_steps, 2 * coarse);
+  EXPECT_DOUBLE_EQ(json_number(json, "particle_steps"),
+                   json_number(json, "level0_particle_steps") + json_number(json, "level1_particle_steps"));
+  EXPECT_GT(json_number(json, "level1_daughters"), 0); // the current brings coarse particles into the shell
+}
+
+TEST(RefinementCli, CheckListsTheLevels) {
+  const fs::path out = froude::test::process_scratch("froude_refinement_cli") / "check.txt";
+  const std::string case_file = froude::test::source_path("tests/data/refinement/still-water-2d.yaml");
+  const std::string cmd = std::string(FROUDE_BINARY) + " check " + case_file + " > " + out.string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string text = froude::test::read_file(out.string());
+  EXPECT_NE(text.find("level 0: dp 0.02 m"), std::string::npos) << text;
+  EXPECT_NE(text.find("level 1: dp 0.01 m"), std::string::npos) << text;
+  EXPECT_NE(text.find("box [0.34, 0.66]"), std::string::npos) << text; // moved out to the coarse cells
+}
