@@ -10,7 +10,12 @@ target_compile_definitions(froude_test_support PUBLIC FROUDE_SOURCE_DIR="${PROJE
 set(FROUDE_TWO_CORE_TESTS test_tow_chain test_device_backend test_partitioned_cli)
 
 # Fast unit tests (label "unit") and physical validations (label "validation"); CI runs both.
+# The sanitizer build runs only unit and integration tests (run-tests.sh --sanitize), so it does
+# not build the validations (their compile time was 2-3 minutes of CI's sanitizer stage).
 function(froude_test name label)
+  if(FROUDE_SANITIZE AND label STREQUAL "validation")
+    return()
+  endif()
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE froude_test_support GTest::gtest_main froude_warnings)
   target_compile_definitions(${name} PRIVATE FROUDE_BINARY="$<TARGET_FILE:froude>")
@@ -20,6 +25,13 @@ function(froude_test name label)
     set(procs 2)
   endif()
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} PROCESSORS ${procs} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# A test that runs the froude binary: built after it (where the test is built at all).
+function(froude_test_runs_cli name)
+  if(TARGET ${name})
+    add_dependencies(${name} froude)
+  endif()
 endfunction()
 
 froude_test(test_kernels unit test_kernels.cpp)
@@ -53,13 +65,13 @@ add_dependencies(test_fuzz_regressions froude)
 add_dependencies(test_bad_input froude)
 froude_test(test_still_water validation test_still_water.cpp)
 froude_test(test_mdbc_validation validation test_mdbc_validation.cpp)
-add_dependencies(test_mdbc_validation froude)
+froude_test_runs_cli(test_mdbc_validation)
 froude_test(test_dambreak_lobovsky validation test_dambreak_lobovsky.cpp)
 froude_test(test_poiseuille validation test_poiseuille.cpp)
 froude_test(test_open_boundaries validation test_open_boundaries.cpp)
 froude_test(test_floating_bodies validation test_floating_bodies.cpp)
 froude_test(test_symmetry_runs validation test_symmetry_runs.cpp)
-add_dependencies(test_floating_bodies froude)
+froude_test_runs_cli(test_floating_bodies)
 
 # The 2-D planing plate's reference (tools/planing_theory.py) against its closed-form limits.
 add_test(NAME planing_theory_limits COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/planing_theory.py --check)
@@ -106,7 +118,7 @@ froude_test(test_tow unit test_tow.cpp)
 froude_test(test_tow_chain integration test_tow_chain.cpp)
 add_dependencies(test_tow_chain froude)
 froude_test(test_tow_symmetry validation test_tow_symmetry.cpp)
-add_dependencies(test_tow_symmetry froude)
+froude_test_runs_cli(test_tow_symmetry)
 
 # Checkpoint / resume, signals, instability guard, full disk: runs the CLI.
 froude_test(test_long_runs integration test_long_runs.cpp)

@@ -258,3 +258,35 @@ TEST(Refinement, DamBreakFrontCrossesTheInterfaces2D) {
   std::printf("daughters %llu, removed %llu\n", (unsigned long long)r.counts(1).spawned,
               (unsigned long long)r.counts(1).removed);
 }
+
+// tests/data/refinement/still-water-3-levels-2d.yaml: two nested boxes (dp 0.02, 0.01, 0.005), the
+// chain of levels each sub-stepping inside the coarser one's step; 0.2 s of still water: no
+// instability, speeds of the start's transient only (measured 1.7e-2 sqrt(gH)), the mass kept to a
+// few particles (measured 2e-4).
+TEST(Refinement, ThreeNestedLevelsHoldStillWater2D) {
+  const CaseConfig c = test::load_case("tests/data/refinement/still-water-3-levels-2d.yaml");
+  RefinedSimulation r = make_refined_simulation(c);
+  ASSERT_EQ(r.level_count(), 3u);
+  EXPECT_NEAR(r.level(2).params().dp, 0.005, 1e-12);
+  const double m0 = r.fluid_mass();
+  double worst_mass = 0, speed = 0;
+  while (r.time() < c.end_time) {
+    r.step();
+    ASSERT_FALSE(r.instability()) << r.instability()->what << ": " << r.instability()->detail;
+    worst_mass = std::max(worst_mass, std::fabs(r.fluid_mass() / m0 - 1));
+  }
+  for (std::size_t k = 0; k < 3; ++k) speed = std::max(speed, max_fluid_speed(r.level(k)));
+  speed /= std::sqrt(9.81 * 0.5);
+  std::printf("three levels: steps %lld / %lld / %lld, |v|max %.2e sqrt(gH), mass within %.1e\n",
+              (long long)r.level(0).steps(), (long long)r.level(1).steps(), (long long)r.level(2).steps(), speed,
+              worst_mass);
+  // Each level about twice as many steps as the one around it (measured 2.12 and 2.00: a middle
+  // level's dt is held to half its finer level's too, so it splits its coarser step unevenly).
+  for (std::size_t k = 1; k < 3; ++k) {
+    const double ratio = double(r.level(k).steps()) / double(r.level(k - 1).steps());
+    EXPECT_GT(ratio, 1.9) << "level " << k;
+    EXPECT_LT(ratio, 2.5) << "level " << k;
+  }
+  EXPECT_LT(speed, 3e-2);
+  EXPECT_LT(worst_mass, 2e-3);
+}
