@@ -13,11 +13,12 @@ if [ "${1:-}" = "--sanitize" ]; then
   # halt_on_error: the first report fails the test; the leak check covers the forked CLI runs too.
   export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
   # The tiny tow's full chain takes 3 minutes alone under the sanitizers (it runs on both cores),
-  # its equilibrium search as long, the half tank against the whole about 2.5, the held body moved
-  # in settled water 2.6 minutes: they run in the release suite; the tow's other CLI tests and the
-  # continued flow's other cases run here.
+  # its equilibrium search as long, the held body moved in settled water 2.6 minutes, the SIGKILL
+  # and SIGTERM runs 36 s each (their checkpoints are written and read as in the stop-and-resume
+  # run here): they run in the release suite; the tow's other CLI tests and the continued flow's
+  # other cases run here.
   ctest --test-dir build-sanitize --output-on-failure -j2 --timeout 1500 -L "unit|integration" \
-        -E "TowChain.TinyTowRunsReportsAndResumes|TowChain.EquilibriumSearchRunsHeldCaptiveRuns|TowChain.HalfTankMatchesTheWholeTank|ContinuedFlow.HeldBodyMovedInSettledWaterCarriesItsNewBuoyancy" "$@"
+        -E "TowChain.TinyTowRunsReportsAndResumes|TowChain.EquilibriumSearchRunsHeldCaptiveRuns|LongRuns.SigkillMidRunThenResumeMatches|LongRuns.SigtermCheckpointsAndExitsThree|ContinuedFlow.HeldBodyMovedInSettledWaterCarriesItsNewBuoyancy" "$@"
   exit
 fi
 preset="${FROUDE_PRESET:-release}" # .ci/run sets ci: warnings as errors
