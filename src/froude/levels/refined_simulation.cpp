@@ -97,10 +97,8 @@ void RefinedSimulation::advance(std::size_t k, double until, const Span* coarser
       sim.set_dt_limit(0.98 * ratios_[k] * levels_[k + 1].own_dt());
     }
     couple(k, coarser, true);
-    if (sim.instability()) {
-      instability_ = sim.instability();
-      return;
-    }
+    if (sim.instability()) instability_ = sim.instability();
+    if (instability_) return;
   } while (k > 0 && sim.time() < until);
 }
 
@@ -221,7 +219,10 @@ void RefinedSimulation::couple(std::size_t k, const Span* coarser, bool spawn) {
     }
     return false; // the leaving go at the next sort
   });
-  if (!mothers.empty()) spawn_daughters(k + 1, mothers);
+  if (mothers.empty()) return;
+  spawn_daughters(k + 1, mothers);
+  // The finer level's guard looks at the daughters as they are sorted in.
+  if (levels_[k + 1].instability()) instability_ = levels_[k + 1].instability();
 }
 
 // Each mother's ratio^dim daughters on level j, at the fine lattice's sites of its cell, with its
