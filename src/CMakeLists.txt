@@ -28,6 +28,8 @@ add_library(froude_core
   froude/parallel/partitioned_simulation.cpp
   froude/run/run_loop.cpp
   froude/run/refined_run.cpp
+  froude/run/refined_checkpoint.cpp
+  froude/run/time_series.cpp
   froude/run/run_report.cpp
   froude/run/run_output.cpp
   froude/run/checkpoint.cpp
@@ -71,6 +73,7 @@ add_library(froude_core
   froude/towtank/tow_reader.cpp
   froude/towtank/tow_hull.cpp
   froude/towtank/tank_case.cpp
+  froude/towtank/tank_refinement.cpp
   froude/towtank/tow_statistics.cpp
   froude/towtank/tow_analysis.cpp
   froude/towtank/tow_surface.cpp

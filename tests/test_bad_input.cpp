@@ -143,7 +143,8 @@ TEST(BadInput, FloatingBodies) {
 }
 
 // Refinement boxes (key `refinement`): the box must fit in the domain with its shell and the
-// coarser support to spare, the lattice be centred, and what a refined run cannot take is refused.
+// coarser support to spare, the lattice be centred, the bodies deep inside the finest box, and what a
+// refined run cannot take is refused.
 TEST(BadInput, Refinement) {
   const std::string refined = std::string(kGood) + "refinement:\n  - {min: [0.1, 0.1], max: [0.4, 0.3]}\n";
   expect_rejected(replace(refined, "max: [0.4, 0.3]", "max: [0.4]"), "key 'refinement.0.max'");
@@ -155,4 +156,7 @@ TEST(BadInput, Refinement) {
   expect_rejected(replace(refined, "end_time: 0.01", "end_time: 0.01\nbackend: device"), "key 'refinement.0': the CPU backend");
   expect_rejected(replace(refined, "end_time: 0.01", "end_time: 0.01\ncontinue_from: elsewhere"),
                   "key 'refinement': a refined run does not take a continued flow");
+  // A floating body lives on the finest level, deep in its box: one across its face is refused.
+  expect_rejected(refined + "bodies:\n  - {name: b, box: {min: [0.3, 0.25], max: [0.45, 0.4]}, density: 500}\n",
+                  "key 'refinement.0': expected the floating body 'b' inside the finest box");
 }

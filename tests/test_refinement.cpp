@@ -4,10 +4,12 @@
 // either dp (docs/validation.md) rest to 1e-3 sqrt(g H) and keep their mass exactly.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "froude/gauges/gauges.hpp"
 #include "froude/levels/refined_simulation.hpp"
+#include "froude/solver/body_output.hpp"
 #include "test_support.hpp"
 
 using namespace froude;
@@ -289,4 +291,75 @@ TEST(Refinement, ThreeNestedLevelsHoldStillWater2D) {
   }
   EXPECT_LT(speed, 3e-2);
   EXPECT_LT(worst_mass, 2e-3);
+}
+
+namespace {
+
+// Body 0's vertical velocity at the times ts (linear between the steps either side), stepping `step`.
+template <class Step>
+std::vector<double> body_vz_at(const std::vector<double>& ts, const Simulation& holder, Step step) {
+  const std::vector<std::string> cols = body_columns();
+  const std::size_t vz = std::size_t(std::find(cols.begin(), cols.end(), "vz_mps") - cols.begin());
+  std::vector<double> out;
+  double t_prev = holder.time(), v_prev = body_row(holder.time(), *holder.bodies(), 0)[vz];
+  for (double t : ts) {
+    while (holder.time() < t) {
+      t_prev = holder.time();
+      v_prev = body_row(holder.time(), *holder.bodies(), 0)[vz];
+      if (!step()) return out;
+    }
+    const double v = body_row(holder.time(), *holder.bodies(), 0)[vz];
+    out.push_back(v_prev + (v - v_prev) * (t - t_prev) / (holder.time() - t_prev));
+  }
+  return out;
+}
+
+} // namespace
+
+// tests/data/refinement/wedge-drop-2d.yaml: the 25 deg wedge falling into water at 5.05 m/s, on the
+// fine level (dp 0.01 m) of a box round it in a dp 0.02 m tank, against the uniform dp 0.01 m run:
+// its vertical velocity every 0.005 s over the 0.03 s of the entry (5.05 down to 2.1 m/s) within 2 %
+// of the uniform run's (issue 24's tolerance; measured within 0.1 %). The half case
+// (wedge-drop-half-2d.yaml: mirrored at the wedge's centre plane, the box reaching across it) within
+// the same 2 % of the whole uniform run (measured 0.1 %).
+TEST(Refinement, WedgeDropInAFineBox2D) {
+  CaseConfig c = test::load_case("tests/data/refinement/wedge-drop-2d.yaml");
+  const std::vector<double> ts = {0.005, 0.01, 0.015, 0.02, 0.025, 0.03};
+  auto refined_vz = [&](const CaseConfig& cc, std::uint64_t& particle_steps) {
+    RefinedSimulation r = make_refined_simulation(cc);
+    EXPECT_EQ(r.level(0).bodies(), nullptr); // the body lives on the fine level alone
+    if (!r.level(1).bodies()) return std::vector<double>{};
+    const std::vector<double> v = body_vz_at(ts, r.level(1), [&] {
+      r.step();
+      EXPECT_FALSE(r.instability());
+      return !r.instability();
+    });
+    particle_steps = r.particle_steps();
+    return v;
+  };
+  std::uint64_t refined_steps = 0, half_steps = 0;
+  const std::vector<double> refined = refined_vz(c, refined_steps);
+  const std::vector<double> half = refined_vz(test::load_case("tests/data/refinement/wedge-drop-half-2d.yaml"), half_steps);
+  ASSERT_EQ(refined.size(), ts.size());
+  ASSERT_EQ(half.size(), ts.size());
+  c.refinement.clear();
+  c.dp /= 2;
+  BuiltCase b = build_case(c);
+  Simulation u(b.physics, std::move(b.particles), b.domain, {}, &b.bodies);
+  std::uint64_t uniform_steps = 0;
+  const std::vector<double> uniform = body_vz_at(ts, u, [&] {
+    uniform_steps += u.owned_count();
+    u.step();
+    return true;
+  });
+  for (std::size_t k = 0; k < ts.size(); ++k) {
+    std::printf("t %.3f: vz %.4f refined, %.4f refined half, %.4f uniform (%+.2f, %+.2f %%)\n", ts[k], refined[k],
+                half[k], uniform[k], 100 * (refined[k] / uniform[k] - 1), 100 * (half[k] / uniform[k] - 1));
+    EXPECT_NEAR(refined[k], uniform[k], 0.02 * std::fabs(uniform[k])) << "t = " << ts[k];
+    EXPECT_NEAR(half[k], uniform[k], 0.02 * std::fabs(uniform[k])) << "half, t = " << ts[k];
+  }
+  std::printf("particle-steps %llu refined (%llu its half), %llu uniform\n", (unsigned long long)refined_steps,
+              (unsigned long long)half_steps, (unsigned long long)uniform_steps);
+  // The wedge slows: the entry is under way (from 5.05 m/s to about 2.1 by 0.03 s).
+  EXPECT_LT(std::fabs(uniform.back()), 0.5 * 5.05);
 }

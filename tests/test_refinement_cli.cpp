@@ -79,3 +79,71 @@ TEST(RefinementCli, CheckListsTheLevels) {
   EXPECT_NE(text.find("level 1: dp 0.01 m"), std::string::npos) << text;
   EXPECT_NE(text.find("box [0.34, 0.66]"), std::string::npos) << text; // moved out to the coarse cells
 }
+
+namespace {
+
+// Every file under the given folders of run `a` exists in run `b` with the same bytes, and the
+// other way round; returns how many were compared.
+std::size_t expect_same_files(const fs::path& a, const fs::path& b, const std::vector<std::string>& folders) {
+  std::size_t files = 0;
+  for (const std::string& sub : folders) {
+    if (!fs::exists(a / sub)) continue;
+    for (const auto& e : fs::recursive_directory_iterator(a / sub)) {
+      if (!e.is_regular_file()) continue;
+      const fs::path other = b / fs::relative(e.path(), a);
+      EXPECT_TRUE(fs::exists(other)) << other;
+      if (!fs::exists(other)) continue;
+      EXPECT_TRUE(froude::test::read_file(e.path().string()) == froude::test::read_file(other.string()))
+          << "differs: " << other;
+      ++files;
+    }
+    EXPECT_EQ(std::distance(fs::recursive_directory_iterator(a / sub), fs::recursive_directory_iterator{}),
+              std::distance(fs::recursive_directory_iterator(b / sub), fs::recursive_directory_iterator{}))
+        << sub;
+  }
+  return files;
+}
+
+} // namespace
+
+// A refined run stopped and resumed from its checkpoint writes what the uninterrupted run writes,
+// byte for byte: the channel (open boundaries on the coarse level, daughters crossing into the
+// box) and the wedge drop (a floating body on the fine level).
+TEST(RefinementCli, ResumeGoesOnBitForBit) {
+  struct Case {
+    const char* name;
+    const char* file;
+    double half, end;
+    std::vector<std::string> extra;
+  };
+  const std::vector<Case> cases = {
+      {"channel", "tests/data/refinement/channel-2d.yaml", 0.04, 0.08,
+       {"--set", "output_interval=0.02", "--set", "gauges=[{name: u_box, type: velocity, point: [1.4, 0.3], component: x}]"}},
+      {"wedge", "tests/data/refinement/wedge-drop-2d.yaml", 0.008, 0.016, {"--set", "output_interval=0.004"}}};
+  for (const Case& k : cases) {
+    const fs::path dir = froude::test::process_scratch("froude_refinement_cli") / k.name;
+    fs::remove_all(dir);
+    const fs::path ref = dir / "reference", out = dir / "resumed";
+    auto args = [&](const fs::path& o, double end, bool resume) {
+      std::vector<std::string> a{FROUDE_BINARY, "run", froude::test::source_path(k.file), "-o", o.string(), "--threads",
+                                 "1", "--end-time", std::to_string(end)};
+      a.insert(a.end(), k.extra.begin(), k.extra.end());
+      if (resume) a.push_back("--resume");
+      return a;
+    };
+    auto r = froude::test::run_process(args(ref, k.end, false));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    r = froude::test::run_process(args(out, k.half, false));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    r = froude::test::run_process(args(out, k.end, true));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("resumed from"), std::string::npos) << r.err;
+    const std::size_t n = expect_same_files(ref, out, {"gauges", "bodies", "joints", "loads", "snapshots"});
+    EXPECT_GE(n, 9u) << k.name; // the .pvd, 4 output times x 2 levels, the series
+    const std::string a = froude::test::read_file((ref / "summary.json").string());
+    const std::string b = froude::test::read_file((out / "summary.json").string());
+    for (const char* key : {"particle_steps", "level1_particles", "level1_daughters", "level1_removed",
+                            "fluid_mass_end_kg", "level0_steps", "level1_steps"})
+      EXPECT_EQ(json_number(a, key), json_number(b, key)) << k.name << ": " << key;
+  }
+}

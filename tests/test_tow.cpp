@@ -13,7 +13,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include "froude/geometry/mesh_transform.hpp"
 #include "froude/io/input_error.hpp"
+#include "froude/levels/level_builder.hpp"
+#include "froude/setup/case_reader.hpp"
+#include "froude/towtank/tank_refinement.hpp"
 #include "froude/towtank/planing_hulls.hpp"
 #include "froude/towtank/tank_case.hpp"
 #include "froude/towtank/tow_analysis.hpp"
@@ -25,6 +29,7 @@
 namespace {
 
 using namespace froude;
+namespace fs = std::filesystem;
 
 struct Series {
   std::vector<double> t, v;
@@ -591,4 +596,58 @@ TEST(PlaningBottom, ChineDryLineStaysOnTheWettedKeel) {
   EXPECT_LT(w.stagnation_reach, 0.05);
   EXPECT_GT(w.stagnation_angle_deg, 80.0); // a ridge across the keel strip
   for (const auto& p : w.stagnation_points) EXPECT_GT(p[0], 0.5);
+}
+
+// tank.refinement: the run's case is the tank at twice the tow's dp with a fine box at it round
+// the hull, reaching across the centre plane and (in this shallow tank) down through the floor,
+// the bow moved back from the inlet to make room for the box ahead of it; built, the hull lives on
+// the fine level alone, deep enough in its box (level_builder's check), and the fine level holds
+// less than the whole tank.
+TEST(TankLayout, RefinedTankHoldsTheHullOnItsFineLevel) {
+  const TowConfig c = parse_tow(kTow, "t.yaml", {"resolutions=[0.02]", "tank.refinement=auto"});
+  EXPECT_TRUE(c.tank.refinement.on);
+  EXPECT_FALSE(parse_tow(kTow, "t.yaml", {}).tank.refinement.on); // the uniform tank by default
+  const TowHullModel hull = make_tow_hull(c);
+  const TankLayout tank = layout_tank(c, hull);
+  const LevelSpacing s = level_spacing(c, 0.02);
+  EXPECT_DOUBLE_EQ(s.coarse, 0.04);
+  EXPECT_NEAR(s.shell, 0.12, 1e-12);     // ceil((2 h + dp) / coarse dp) coarse dp, h = 2 dp
+  EXPECT_NEAR(s.clearance, 0.24, 1e-12); // the coarse support (0.16) and two coarse dp
+  EXPECT_NEAR(tank.unit, 0.04, 1e-12);   // whole numbers of the coarse dp too
+  EXPECT_GE(tank.bow_x, refined_bow_room(c, hull) - 1e-12);
+  const TowRun run{TowRunKind::resistance, 2.0, 0.02, "x"};
+  const std::string text = tank_case_text(c, hull, tank, run, "../../hull.stl");
+  EXPECT_NE(text.find("dp: 0.04\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("refinement:\n  - {min: ["), std::string::npos) << text;
+  const fs::path dir = test::process_scratch("froude_tow_refined");
+  fs::create_directories(dir / "runs" / "x");
+  write_stl(hull.mesh, (dir / "hull.stl").string(), "test");
+  const CaseConfig cc = parse_case(text, (dir / "runs" / "x" / "case.yaml").string(), {});
+  ASSERT_EQ(cc.refinement.size(), 1u);
+  EXPECT_DOUBLE_EQ(cc.finest_dp(), 0.02);
+  const BuiltLevels built = build_levels(cc);
+  ASSERT_EQ(built.levels.size(), 2u);
+  EXPECT_TRUE(built.levels[0].bodies.bodies.empty());
+  ASSERT_EQ(built.levels[1].bodies.bodies.size(), 1u);
+  const sph::LevelRegion& box = built.regions[0];
+  EXPECT_TRUE(box.open_lo[1]); // across the centre plane, the half tank's mirror
+  EXPECT_LT(box.lo[2], 0.0);   // through the floor of a tank shallower than the room under the box
+  // The hull within the box by the clearance, the box within the tank's length.
+  const HullPlacement pl = place_hull(c, hull, tank, run);
+  double xlo = 1e9, xhi = -1e9;
+  for (const auto& v : hull.mesh.vertices) {
+    double w[3];
+    pl.to_world(v.data(), w);
+    xlo = std::min(xlo, w[0]);
+    xhi = std::max(xhi, w[0]);
+  }
+  EXPECT_LE(box.lo[0], xlo - s.clearance + 1e-9);
+  EXPECT_GE(box.hi[0], xhi + s.clearance - 1e-9);
+  EXPECT_GE(box.lo[0] - box.shell, 0.0);
+  EXPECT_LE(box.hi[0] + box.shell, tank.length);
+  // An equilibrium search continuing its flow, or the device backend, is refused at once.
+  EXPECT_THROW((void)parse_tow(kTow, "t.yaml", {"tank.refinement=auto", "hull.mode=equilibrium"}), InputError);
+  EXPECT_THROW((void)parse_tow(kTow, "t.yaml", {"tank.refinement=auto", "backend=device"}), InputError);
+  EXPECT_THROW((void)parse_tow(kTow, "t.yaml", {"tank.refinement=fine"}), InputError);
+  EXPECT_THROW((void)parse_tow(kTow, "t.yaml", {"tank.refinement.ratio=5"}), InputError);
 }

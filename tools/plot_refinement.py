@@ -4,7 +4,9 @@
   tools/plot_refinement.py RUNS_DIR OUT_DIR    (RUNS_DIR from tools/run_refinement_validation.sh)
 
 Writes OUT_DIR/refinement.png: the 2-D dam break's surge front and the channel's levels and speeds
-in and behind the refined box, for the refined run and the uniform runs at both dp.
+in and behind the refined box, for the refined run and the uniform runs at both dp; and the falling
+wedge's vertical velocity on the fine level of a box round it (whole and half tank) against the
+uniform runs.
 """
 import csv
 import os
@@ -20,7 +22,7 @@ def series(path):
 
 
 def main(runs, out):
-    fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
+    fig, ax = plt.subplots(1, 4, figsize=(20, 4.2))
     styles = {"refined": ("C3", "-", "refined (0.02 / 0.01 m; 0.04 / 0.02 m)"),
               "fine": ("k", "--", "uniform fine"), "coarse": ("C0", ":", "uniform coarse")}
     for run, (colour, line, label) in styles.items():
@@ -36,6 +38,14 @@ def main(runs, out):
     ax[0].set(xlabel="t (s)", ylabel="surge front x (m)", title="2-D dam break: column and surge in the box")
     ax[1].set(xlabel="t (s)", ylabel="water level (m)", title="channel 3 m/s: level in (1.4) and behind (2.2) the box")
     ax[2].set(xlabel="t (s)", ylabel="u at z = 0.2 m (m/s)", title="channel: speed in and behind the box")
+    wedge = dict(styles)
+    wedge["half"] = ("C2", "-.", "refined, half tank (symmetry plane)")
+    for run, (colour, line, label) in wedge.items():
+        with open(os.path.join(runs, f"wedge-{run}", "bodies", "wedge.csv")) as f:
+            rows = list(csv.DictReader(f))
+        ax[3].plot([float(r["time_s"]) for r in rows], [-float(r["vz_mps"]) for r in rows], color=colour, ls=line,
+                   label=label.replace("0.02 / 0.01 m; 0.04 / 0.02 m", "0.02 / 0.01 m"))
+    ax[3].set(xlabel="t (s)", ylabel="downward velocity (m/s)", title="wedge drop: the wedge on the fine level")
     for a in ax:
         a.grid(alpha=0.3)
         a.legend(fontsize=7)

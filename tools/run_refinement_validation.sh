@@ -1,22 +1,25 @@
 #!/usr/bin/env bash
-# Variable resolution (docs/validation.md "Refinement levels"): the 2-D dam break and channel of
-# tests/data/refinement/ refined, uniform at the coarse dp and uniform at the fine dp, their gauges
-# in docs/img/refinement.png, then each run's particle-steps and wall time from its summary.json
+# Variable resolution (docs/validation.md "Refinement levels"): the 2-D dam break, channel and wedge
+# drop of tests/data/refinement/ refined, uniform at the coarse dp and uniform at the fine dp (and
+# the wedge's half tank refined), their gauges and the wedge's velocity in docs/img/refinement.png, then each run's particle-steps and wall time from its summary.json
 # (one sitting: the runs follow one another).
-#   tools/run_refinement_validation.sh [RUNS_DIR]   (default runs/refinement; about 2 minutes on 2 cores)
+#   tools/run_refinement_validation.sh [RUNS_DIR]   (default runs/refinement; about 45 s on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-runs/refinement}
 froude=${FROUDE:-./build/apps/froude}
 mkdir -p "$runs"
-for c in dambreak channel; do
+for c in dambreak channel wedge; do
   src=tests/data/refinement/$c-2d.yaml
+  [ $c = wedge ] && src=tests/data/refinement/wedge-drop-2d.yaml
   dp=$(sed -n 's/^dp: //p' "$src")
   fine=$(/usr/bin/python3 -c "print($dp / 2)")
-  # The uniform cases: the same file without its refinement key.
+  # The uniform cases: the same file without its refinement key (mesh paths made absolute).
   /usr/bin/python3 - "$src" "$runs/$c-uniform.yaml" <<'PY'
-import sys
+import os, sys
+folder = os.path.dirname(os.path.abspath(sys.argv[1]))
 lines = open(sys.argv[1]).read().split("\n")
+lines = [l.replace("mesh: ", "mesh: " + folder + "/") if l.strip().startswith("mesh: ") else l for l in lines]
 out, skip = [], False
 for l in lines:
     if l.startswith("refinement:"):
@@ -32,8 +35,10 @@ PY
   $froude run "$runs/$c-uniform.yaml" -o "$runs/$c-coarse" --set output_interval=0 > "$runs/$c-coarse.log" 2>&1
   $froude run "$runs/$c-uniform.yaml" -o "$runs/$c-fine" --set output_interval=0 --set dp=$fine > "$runs/$c-fine.log" 2>&1
 done
+$froude run tests/data/refinement/wedge-drop-half-2d.yaml -o "$runs/wedge-half" > "$runs/wedge-half.log" 2>&1
 MPLBACKEND=Agg /usr/bin/python3 tools/plot_refinement.py "$runs" docs/img
-for r in dambreak-refined dambreak-coarse dambreak-fine channel-refined channel-coarse channel-fine; do
+for r in dambreak-refined dambreak-coarse dambreak-fine channel-refined channel-coarse channel-fine wedge-refined \
+         wedge-half wedge-coarse wedge-fine; do
   /usr/bin/python3 -c "
 import json, sys
 s = json.load(open('$runs/$r/summary.json'))

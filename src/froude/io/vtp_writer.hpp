@@ -30,14 +30,18 @@ class PvdSeries {
 public:
   using Entries = std::vector<std::pair<double, std::string>>;
   // `entries`: snapshots already listed (a resumed run); the .pvd is rewritten at the next add().
-  explicit PvdSeries(std::string path, Entries entries = {})
-      : path_(std::move(path)), entries_(std::move(entries)), parts_(entries_.size(), 0) {}
+  // `parts`: theirs (empty: all 0).
+  explicit PvdSeries(std::string path, Entries entries = {}, std::vector<int> parts = {})
+      : path_(std::move(path)), entries_(std::move(entries)), parts_(std::move(parts)) {
+    parts_.resize(entries_.size(), 0);
+  }
   // Records a snapshot file (relative to the .pvd) and rewrites the .pvd. Several parts at one
   // time (a refined run's levels) are shown together by ParaView as one multiblock data set.
   void add(double time, const std::string& relative_file, int part = 0);
   // Rewrites the .pvd with the entries it holds.
   void write() const;
   const Entries& entries() const { return entries_; }
+  const std::vector<int>& parts() const { return parts_; }
 
 private:
   std::string path_;

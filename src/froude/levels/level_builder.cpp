@@ -25,13 +25,20 @@ void keep_particles(ParticleStore& s, const std::vector<char>& keep) {
 // The box with its faces moved out to the coarser level's lattice cell boundaries (the centred
 // lattice's sites lie half a dp inside them), so that each coarser particle is wholly inside or
 // outside it and its daughters tile its cell; the shell a whole number of coarser dp, at least the
-// finer kernel support plus one finer dp.
-sph::LevelRegion region_of(const CaseConfig& c, const RefinementSpec& r, double coarse_dp, const PhysicsParams& fine) {
+// finer kernel support plus one finer dp. A face reaching across a mirror plane of the domain is
+// open (the levels meet their own images there), as are both along a periodic axis it spans.
+sph::LevelRegion region_of(const CaseConfig& c, const RefinementSpec& r, double coarse_dp, const PhysicsParams& fine,
+                           const Domain& d) {
   sph::LevelRegion g;
   for (int a = 0; a < 3; ++a) {
     const double o = c.lattice_origin[a];
     g.lo[a] = o + std::floor((r.box.min[a] - o) / coarse_dp + 1e-9) * coarse_dp;
     g.hi[a] = o + std::ceil((r.box.max[a] - o) / coarse_dp - 1e-9) * coarse_dp;
+    const bool spans = r.box.min[a] <= d.lo[a] && r.box.max[a] >= d.hi[a];
+    g.open_lo[a] = (d.mirror_lo[a] && r.box.min[a] <= d.lo[a]) || (d.periodic[a] && spans);
+    g.open_hi[a] = (d.mirror_hi[a] && r.box.max[a] >= d.hi[a]) || (d.periodic[a] && spans);
+    if (g.open_lo[a]) g.lo[a] = d.lo[a];
+    if (g.open_hi[a]) g.hi[a] = d.hi[a];
   }
   g.dim = c.dim;
   const double least = r.buffer_layers > 0 ? r.buffer_layers * fine.dp : fine.support() + fine.dp;
@@ -44,17 +51,70 @@ sph::LevelRegion region_of(const CaseConfig& c, const RefinementSpec& r, double 
 }
 
 // Box k + 1 with its shell must lie inside box k (the coarsest: the domain) with level k's kernel
-// support to spare, so that level k's fluid around it is whole.
-void check_nesting(const CaseConfig& c, std::size_t k, const sph::LevelRegion& inner, const double lo[3],
-                   const double hi[3], double margin) {
+// support to spare, so that level k's fluid around it is whole; an open face only where the box
+// around it is open too (the same mirror plane or periodic axis).
+void check_nesting(const CaseConfig& c, std::size_t k, const sph::LevelRegion& inner, const sph::LevelRegion& outer,
+                   double margin) {
   for (int a = 0; a < 3; ++a) {
     if (c.dim == 2 && a == 1) continue;
-    if (inner.lo[a] - inner.shell - margin < lo[a] || inner.hi[a] + inner.shell + margin > hi[a])
+    const bool lo_ok = inner.open_lo[a] ? outer.open_lo[a] : inner.lo[a] - inner.shell - margin >= outer.lo[a];
+    const bool hi_ok = inner.open_hi[a] ? outer.open_hi[a] : inner.hi[a] + inner.shell + margin <= outer.hi[a];
+    if (!lo_ok || !hi_ok)
       misfit(c, k, fmt::format("expected a box inside {} with {:.4g} m to spare along {} (its buffer shell of "
-                               "{:.4g} m and the kernel support of the level around it), got [{:.6g}, {:.6g}]",
+                               "{:.4g} m and the kernel support of the level around it; a face may reach across a "
+                               "symmetry plane, or the box span a periodic axis), got [{:.6g}, {:.6g}]",
                                k == 0 ? "the domain" : "the box before it", inner.shell + margin, "xyz"[a], inner.shell,
                                inner.lo[a], inner.hi[a]));
   }
+}
+
+// The domain as a region whose faces are open where it is mirrored or periodic.
+sph::LevelRegion domain_region(const Domain& d, int dim) {
+  sph::LevelRegion g;
+  g.dim = dim;
+  for (int a = 0; a < 3; ++a) {
+    g.lo[a] = d.lo[a];
+    g.hi[a] = d.hi[a];
+    g.open_lo[a] = d.mirror_lo[a] || d.periodic[a];
+    g.open_hi[a] = d.mirror_hi[a] || d.periodic[a];
+  }
+  return g;
+}
+
+// Floating bodies live on the finest level, deep enough in its box that the coarser level's fluid
+// and the passive particles it sees (a kernel support inside the box) never reach them, nor the
+// finer level's buffer: the coarser levels keep the fluid cut round them but not their particles.
+void check_bodies(const CaseConfig& c, const BuiltLevels& b) {
+  const ParticleStore& s = b.levels.back().particles;
+  if (!s.has_bodies()) return;
+  const PhysicsParams& coarser = b.levels[b.levels.size() - 2].physics;
+  const double least = coarser.support() + coarser.dp;
+  for (std::size_t i = 0; i < s.boundary_count(); ++i) {
+    if (s.body[i] == 0) continue;
+    const double p[3] = {s.x[i], s.y[i], s.z[i]};
+    const double d = sph::box_depth(b.regions.back(), p);
+    if (d < least)
+      misfit(c, b.regions.size() - 1,
+             fmt::format("expected the floating body '{}' inside the finest box at least {:.4g} m from its faces "
+                         "(the coarser level's kernel support and dp), got a particle at ({:.6g}, {:.6g}, {:.6g}) "
+                         "{:.4g} m {}",
+                         b.levels.back().bodies.bodies[std::size_t(s.body[i] - 1)].body.name, least, p[0], p[1], p[2], std::fabs(d),
+                         d >= 0 ? "inside" : "outside"));
+  }
+}
+
+// A coarser level without the bodies' particles (their fluid stays cut round them).
+void drop_bodies(BuiltCase& b) {
+  ParticleStore& s = b.particles;
+  if (!s.has_bodies()) return;
+  std::vector<char> keep(s.size(), 1);
+  for (std::size_t i = 0; i < s.boundary_count(); ++i) keep[i] = s.body[i] == 0;
+  keep_particles(s, keep);
+  s.body.clear();
+  s.body_lx.clear();
+  s.body_ly.clear();
+  s.body_lz.clear();
+  b.bodies = BodySystemSpec{};
 }
 
 } // namespace
@@ -70,22 +130,22 @@ CaseConfig level_case(const CaseConfig& c, int k, double reference_depth) {
 BuiltLevels build_levels(const CaseConfig& c) {
   if (c.lattice != Lattice::centred) misfit(c, 0, "the centred lattice (key 'lattice'), whose cells the finer levels tile");
   if (c.backend == BackendKind::device) misfit(c, 0, "the CPU backend (the levels' coupling runs on the host; key 'backend')");
-  if (!c.bodies.empty()) misfit(c, 0, "floating bodies in a refined case are not supported yet (remove one or the other)");
   BuiltLevels out;
   out.levels.push_back(build_case(level_case(c, 0, c.reference_depth)));
   const double depth = out.levels[0].reference_depth;
   for (std::size_t k = 0; k < c.refinement.size(); ++k) {
     BuiltCase b = build_case(level_case(c, int(k) + 1, depth));
     const BuiltCase& coarser = out.levels.back();
-    const sph::LevelRegion region = region_of(c, c.refinement[k], coarser.physics.dp, b.physics);
-    if (k == 0) check_nesting(c, k, region, coarser.domain.lo, coarser.domain.hi, coarser.physics.support());
-    else check_nesting(c, k, region, out.regions.back().lo, out.regions.back().hi, coarser.physics.support());
+    const sph::LevelRegion region = region_of(c, c.refinement[k], coarser.physics.dp, b.physics, out.levels[0].domain);
+    check_nesting(c, k, region, k == 0 ? domain_region(out.levels[0].domain, c.dim) : out.regions.back(), coarser.physics.support());
     out.regions.push_back(region);
     out.ratios.push_back(c.refinement[k].ratio);
     out.det_thresholds.push_back(c.refinement[k].det_threshold);
     b.open_boundaries.clear();
     out.levels.push_back(std::move(b));
   }
+  check_bodies(c, out);
+  for (std::size_t k = 0; k + 1 < out.levels.size(); ++k) drop_bodies(out.levels[k]);
   // Every level keeps what its region holds: the walls its fluid and buffer can reach, the fluid
   // of its box (and shell, as level buffers), passive particles inside the next finer box.
   for (std::size_t k = 0; k < out.levels.size(); ++k) {

@@ -18,9 +18,10 @@ struct BuiltLevels {
 };
 
 // Throws InputError (the case file and key 'refinement') for a box that does not fit: it must lie
-// inside the coarser level's box with that level's kernel support to spare beyond its own shell,
-// hold no open boundary's buffer; no floating body may be in the case and the backend must be the
-// CPU's (neither is supported yet), the lattice centred.
+// inside the coarser level's box with that level's kernel support to spare beyond its own shell
+// (a face may reach across a symmetry plane, the box span a periodic axis), hold no open
+// boundary's buffer, and the floating bodies deep inside the finest box (they live on the finest
+// level alone); the backend must be the CPU's, the lattice centred.
 BuiltLevels build_levels(const CaseConfig& c);
 
 // The case at level k (dp / ratios^k, the coarsest level's reference depth and speed).

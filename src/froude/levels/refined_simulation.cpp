@@ -49,8 +49,7 @@ RefinedSimulation::RefinedSimulation(std::vector<Simulation> levels, const Built
     : levels_(std::move(levels)), regions_(built.regions), ratios_(built.ratios), det_(built.det_thresholds),
       within_(levels_.size()), samples_(levels_.size()), epoch_(levels_.size(), 0), next_id_(levels_.size()),
       counts_(levels_.size()), particle_steps_(levels_.size()) {
-  if (levels_.empty() || regions_.size() + 1 != levels_.size())
-    throw std::invalid_argument("RefinedSimulation: one region per level but the coarsest");
+  check_levels();
   for (std::size_t k = 0; k < levels_.size(); ++k) next_id_[k] = next_id_of(levels_[k].particles());
   // Who is within the next finer level now (no daughters at the start: it has its own particles).
   for (std::size_t k = 0; k + 1 < levels_.size(); ++k) {
@@ -68,6 +67,67 @@ RefinedSimulation::RefinedSimulation(std::vector<Simulation> levels, const Built
     const Span rest{time(), time()};
     couple(k, k > 0 ? &rest : nullptr, false);
   }
+}
+
+void RefinedSimulation::check_levels() const {
+  if (levels_.empty() || regions_.size() + 1 != levels_.size())
+    throw std::invalid_argument("RefinedSimulation: one region per level but the coarsest");
+}
+
+RefinedSimulation::RefinedSimulation(std::vector<Simulation> levels, const BuiltLevels& built, const RefinedState& st)
+    : levels_(std::move(levels)), regions_(built.regions), ratios_(built.ratios), det_(built.det_thresholds),
+      within_(st.within), samples_(levels_.size()), epoch_(st.epochs), next_id_(st.next_ids), counts_(levels_.size()),
+      particle_steps_(st.particle_steps) {
+  check_levels();
+  const std::size_t n = levels_.size();
+  if (within_.size() != n || st.samples.size() != n || st.found.size() != n || st.sample_epochs.size() != n ||
+      epoch_.size() != n || next_id_.size() != n || st.counts.size() != 5 * n || particle_steps_.size() != n ||
+      st.dt_limits.size() != n)
+    throw std::invalid_argument("RefinedSimulation: a state of another number of levels");
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t m = st.found[k].size();
+    if (st.samples[k].size() != 8 * m || st.sample_epochs[k].size() != m)
+      throw std::invalid_argument("RefinedSimulation: buffer samples of mismatched sizes");
+    samples_[k].resize(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      BufferSample& c = samples_[k][i];
+      std::copy_n(&st.samples[k][8 * i], 4, c.a);
+      std::copy_n(&st.samples[k][8 * i + 4], 4, c.b);
+      c.found_a = st.found[k][i] & 1;
+      c.found_b = st.found[k][i] & 2;
+      c.epoch = st.sample_epochs[k][i];
+    }
+    const std::uint64_t* q = &st.counts[5 * k];
+    counts_[k] = LevelCounts{q[0], q[1], q[2], q[3], q[4]};
+    levels_[k].set_dt_limit(st.dt_limits[k]);
+    // As after a coupling: the levels hold buffer and leaving particles, which their next sort
+    // treats as the uninterrupted run's does (the values are the checkpoint's own).
+    levels_[k].edit_fluid([](ParticleStore&, std::vector<std::uint8_t>&) { return false; });
+  }
+}
+
+RefinedState RefinedSimulation::state() const {
+  RefinedState st;
+  st.within = within_;
+  st.epochs = epoch_;
+  st.next_ids = next_id_;
+  st.particle_steps = particle_steps_;
+  for (std::size_t k = 0; k < levels_.size(); ++k) {
+    const std::vector<BufferSample>& c = samples_[k];
+    st.samples.emplace_back(8 * c.size());
+    st.found.emplace_back(c.size());
+    st.sample_epochs.emplace_back(c.size());
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      std::copy_n(c[i].a, 4, &st.samples.back()[8 * i]);
+      std::copy_n(c[i].b, 4, &st.samples.back()[8 * i + 4]);
+      st.found.back()[i] = std::uint8_t((c[i].found_a ? 1 : 0) | (c[i].found_b ? 2 : 0));
+      st.sample_epochs.back()[i] = c[i].epoch;
+    }
+    const LevelCounts& n = counts_[k];
+    st.counts.insert(st.counts.end(), {n.spawned, n.removed, n.dry_removed, n.entered, n.left});
+    st.dt_limits.push_back(levels_[k].dt_limit());
+  }
+  return st;
 }
 
 void RefinedSimulation::step() {
@@ -290,8 +350,22 @@ RefinedSimulation make_refined_simulation(const CaseConfig& c) {
 RefinedSimulation make_refined_simulation(BuiltLevels& built) {
   std::vector<Simulation> levels;
   for (BuiltCase& b : built.levels)
-    levels.emplace_back(b.physics, std::move(b.particles), b.domain, b.open_boundaries);
+    levels.emplace_back(b.physics, std::move(b.particles), b.domain, b.open_boundaries,
+                        b.bodies.bodies.empty() ? nullptr : &b.bodies);
   return RefinedSimulation(std::move(levels), built);
+}
+
+RefinedSimulation make_refined_simulation(const BuiltLevels& built, std::vector<LevelStart> starts,
+                                          const RefinedState& state) {
+  if (starts.size() != built.levels.size()) throw std::invalid_argument("a checkpoint of another number of levels");
+  std::vector<Simulation> levels;
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const BuiltCase& b = built.levels[k];
+    LevelStart& l = starts[k];
+    levels.emplace_back(b.physics, std::move(l.particles), b.domain, l.clock, std::move(l.history), b.open_boundaries,
+                        b.bodies.bodies.empty() ? nullptr : &b.bodies, l.body_state);
+  }
+  return RefinedSimulation(std::move(levels), built, state);
 }
 
 } // namespace froude

@@ -28,10 +28,28 @@ struct LevelCounts {
   std::uint64_t left = 0;        // fluid that became buffer
 };
 
+// The coupling's own state between two coarsest steps, per level (what a checkpoint holds beyond
+// each level's Simulation, so that a resumed run goes on bit for bit): who is within the finer
+// level, the buffer particles' samples (per id: 8 floats a then b, found_a | found_b << 1, the
+// coarser step they were taken for), the sampling epochs, the next daughter ids, the counts
+// (spawned, removed, dry_removed, entered, left), particle-steps and each level's dt limit.
+struct RefinedState {
+  std::vector<std::vector<std::uint8_t>> within, found;
+  std::vector<std::vector<float>> samples;
+  std::vector<std::vector<std::int64_t>> sample_epochs;
+  std::vector<std::int64_t> epochs;
+  std::vector<std::uint32_t> next_ids;
+  std::vector<std::uint64_t> counts, particle_steps;
+  std::vector<double> dt_limits;
+};
+
 class RefinedSimulation {
 public:
   // levels: coarsest first, built by build_levels (their particles' kinds as it set them).
   RefinedSimulation(std::vector<Simulation> levels, const BuiltLevels& built);
+  // Levels restored from a checkpoint (Simulation's restoring constructor) and the coupling's state.
+  RefinedSimulation(std::vector<Simulation> levels, const BuiltLevels& built, const RefinedState& state);
+  RefinedState state() const;
 
   // One step of the coarsest level, the finer levels sub-stepping to its end. If a level goes
   // unstable, instability() is set and no level may be stepped again.
@@ -60,6 +78,7 @@ private:
     bool found_a = false, found_b = false;
     std::int64_t epoch = -1; // the coarser step they were taken for
   };
+  void check_levels() const;
   void advance(std::size_t k, double until, const Span* coarser);
   void refresh_samples(std::size_t j);
   void couple(std::size_t k, const Span* coarser, bool spawn);
@@ -82,5 +101,17 @@ private:
 // already (their particles are moved out).
 RefinedSimulation make_refined_simulation(const CaseConfig& c);
 RefinedSimulation make_refined_simulation(BuiltLevels& built);
+
+// A level as a checkpoint left it (moved into its Simulation).
+struct LevelStart {
+  ParticleStore particles;
+  SimulationClock clock;
+  VerletHistory history;
+  std::vector<double> body_state; // the finest level's bodies' (FloatingBodies::saved_state)
+};
+// The levels restored (their physics, domains, zones and bodies from `built`, the case's) and
+// coupled with the checkpoint's state.
+RefinedSimulation make_refined_simulation(const BuiltLevels& built, std::vector<LevelStart> starts,
+                                          const RefinedState& state);
 
 } // namespace froude

@@ -11,6 +11,10 @@
 #include "froude/solver/simulation.hpp"
 
 namespace froude {
+namespace io {
+class Hdf5Writer;
+class Hdf5Reader;
+} // namespace io
 
 // Where the output schedule of a run stands; restoring it makes a resumed run write exactly the
 // rows and snapshots an uninterrupted run would.
@@ -20,6 +24,8 @@ struct RunSchedule {
   std::vector<double> snapshot_times;       // snapshots written so far (the .pvd entries)
   std::vector<std::string> snapshot_files;
   std::vector<std::uint64_t> csv_bytes;     // per CSV series (gauges, bodies, joints): its length
+  std::vector<int> snapshot_parts;          // per snapshot file: its part (a refined run's level; only
+                                            // its checkpoints hold them, the others' are all 0)
 };
 
 // The case a run was started from: its text and command-line overrides, stored in every
@@ -54,6 +60,7 @@ public:
   // throws io::OutputError.
   std::string write(const CaseSource& source, const Simulation& sim, const RunSchedule& schedule) const;
   std::vector<std::string> list() const; // oldest first
+  std::string path_for(std::int64_t step) const; // DIR/checkpoint_<step>.h5
   const std::string& dir() const { return dir_; }
   // Removes all but the newest `keep` (with a partitioned checkpoint's folder of parts).
   void prune() const;
@@ -62,6 +69,23 @@ private:
   std::string dir_;
   int keep_;
 };
+
+// The pieces of a checkpoint file for other layouts of it (a refined run's: run/refined_checkpoint.hpp),
+// in the order they must be read: a simulation's state under the prefix `at` ("level1/"), the
+// output schedule with the case's overrides, and the checksum of everything before it (its
+// reader throws io::ArchiveError where it does not match).
+void write_simulation_state(io::Hdf5Writer& w, const std::string& at, const Simulation& sim);
+void read_simulation_state(io::Hdf5Reader& r, const std::string& at, CheckpointData& into);
+void write_schedule(io::Hdf5Writer& w, const CaseSource& source, const RunSchedule& schedule);
+void read_schedule(io::Hdf5Reader& r, CheckpointData& into);
+void check_sum(io::Hdf5Reader& r, const std::string& path);
+
+// The version of froude that checkpoints record (the build's FROUDE_VERSION).
+const char* froude_version();
+
+// A resume continues the same case: only the end time and the backend may differ (InputError
+// naming the case file otherwise).
+void check_same_case(const CaseSource& now, const CheckpointData& checkpoint);
 
 // One file; read_checkpoint throws io::ArchiveError for anything that does not check out.
 void write_checkpoint(const std::string& path, const CaseSource& source, const Simulation& sim,

@@ -3,15 +3,16 @@
 // the levels stepped together (each on its own dt), a snapshot of every level at each output time
 // (snapshots/particles_NNNNN_levelK.vtp with a `level` field, all in snapshots/particles.pvd as the
 // parts of one multiblock data set, so that ParaView shows them together), the gauges (each read
-// where the finest level holds it, levels/refined_gauges.hpp), run.log and summary.json with each
-// level's particles, steps, particle-steps and interface counts.
+// where the finest level holds it, levels/refined_gauges.hpp), the floating bodies' series (on the
+// finest level), checkpoints on the case's schedule (run/refined_checkpoint.hpp; --resume goes on
+// bit for bit), run.log and summary.json with each level's particles, steps, particle-steps and
+// interface counts.
 #include "froude/run/run_loop.hpp"
 
 namespace froude {
 
 // run_case's path for a refined case. Throws InputError, before writing anything, for what a
-// refined run does not do yet: checkpoints and resume, several ranks, a continued flow
-// (and build_levels' own refusals: floating bodies, the nodes lattice).
+// refined run does not do yet: several ranks, a continued flow (and build_levels' own refusals).
 RunReport run_refined_case(const CaseConfig& c, const RunOptions& o);
 
 } // namespace froude

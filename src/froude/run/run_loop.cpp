@@ -18,7 +18,7 @@
 #include "froude/run/partitioned_checkpoint.hpp"
 #include "froude/run/refined_run.hpp"
 #include "froude/solver/body_loads.hpp"
-#include "froude/solver/body_output.hpp"
+#include "froude/run/time_series.hpp"
 #include "froude/setup/case_builder.hpp"
 #include "froude/io/input_error.hpp"
 #include "froude/run/run_output.hpp"
@@ -34,28 +34,6 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 // The next multiple of `interval` strictly after t (the tolerance keeps t = k * interval, reached
 // up to rounding, from being scheduled twice).
 double next_multiple(double t, double interval) { return (std::floor(t / interval + 1e-9) + 1) * interval; }
-
-// The options a resumed run may change: the end time, and the backend (a checkpoint holds the
-// host's state, which either backend takes; the two differ by float rounding, so a run resumed on
-// the other backend is not bit for bit the uninterrupted one).
-std::vector<std::string> fixed_options(const std::vector<std::string>& overrides) {
-  std::vector<std::string> v;
-  for (const auto& o : overrides)
-    if (!o.starts_with("end_time=") && !o.starts_with("backend=")) v.push_back(o);
-  return v;
-}
-
-// A resume continues the same case: only the end time and the backend may differ.
-void check_same_case(const CaseSource& now, const CheckpointData& ck) {
-  if (now.text != ck.source.text)
-    throw InputError(fmt::format("{}: differs from the case file the checkpoint {} was written from ({}); resume with "
-                                 "the same case file (only --end-time and --backend may change)",
-                                 now.file, ck.path, ck.source.file));
-  if (fixed_options(now.overrides) != fixed_options(ck.source.overrides))
-    throw InputError(fmt::format("{}: the --set/--dp options differ from those of the checkpoint {} ({}); resume with "
-                                 "the same options (only --end-time and --backend may change)",
-                                 now.file, ck.path, fmt::join(ck.source.overrides, " ")));
-}
 
 // One run of a case: the simulation, its output and the schedules that drive them.
 class Runner {
@@ -112,12 +90,8 @@ private:
 };
 
 std::vector<CsvFile> Runner::csv_files() const {
-  std::vector<CsvFile> f;
-  for (const auto& g : gauges_) f.push_back({"gauges/" + g->name() + ".csv", {"time_s", g->column()}});
-  for (const auto& b : bodies_.bodies) f.push_back({"bodies/" + b.body.name + ".csv", body_columns()});
-  for (std::size_t j = 0; j < bodies_.joints.size(); ++j)
-    if (bodies_.joint_reported[j]) f.push_back({"joints/" + bodies_.joints[j].name + ".csv", joint_columns()});
-  for (const auto& b : bodies_.bodies) f.push_back({"loads/" + b.body.name + ".csv", load_columns()});
+  std::vector<CsvFile> f = gauge_files(gauges_);
+  for (CsvFile& b : body_files(bodies_)) f.push_back(std::move(b));
   return f;
 }
 
@@ -251,28 +225,17 @@ void Runner::sample_gauges(bool force) {
     const double iv = gauges_[i]->interval();
     if (iv > 0) schedule_.next_sample[i] = next_multiple(sim.time(), iv);
   }
-  // Bodies, then the joints named in the case, after the gauges.
-  if (const FloatingBodies* fb = sim.bodies()) {
-    const std::size_t k = gauges_.size();
+  // Bodies, then the joints named in the case, then the loads, after the gauges.
+  const std::size_t k = gauges_.size();
+  if (sim.bodies() && (force || sim.time() >= schedule_.next_sample[k])) {
+    // The bodies' motion and the joints are the same on every rank; rank 0 writes them.
+    const auto rows = body_rows(sim, bodies_, [&](std::size_t b) {
+      return part_ ? body_loads_across_ranks(*part_, b) : body_loads(sim, b);
+    });
+    for (std::size_t i = 0; out_ && i < rows.size(); ++i) out_->csv(k + i).row(rows[i]);
     const double iv = bodies_.output_interval;
-    if (force || sim.time() >= schedule_.next_sample[k]) {
-      // The bodies' motion and the joints are the same on every rank; rank 0 writes them.
-      for (std::size_t b = 0; out_ && b < fb->size(); ++b) out_->csv(k + b).row(body_row(sim.time(), *fb, b));
-      const std::vector<bodies::Wrench> r = fb->reactions();
-      std::size_t n = k + fb->size();
-      for (std::size_t j = 0; j < r.size(); ++j)
-        if (bodies_.joint_reported[j]) {
-          if (out_) out_->csv(n).row(joint_row(sim.time(), r[j]));
-          ++n;
-        }
-      for (std::size_t b = 0; b < fb->size(); ++b) {
-        const BodyLoads l = part_ ? body_loads_across_ranks(*part_, b) : body_loads(sim, b);
-        if (out_) out_->csv(n).row(load_row(sim.time(), l));
-        ++n;
-      }
-      const double next = iv > 0 ? next_multiple(sim.time(), iv) : 0.0;
-      for (std::size_t i = k; i < schedule_.next_sample.size(); ++i) schedule_.next_sample[i] = next;
-    }
+    const double next = iv > 0 ? next_multiple(sim.time(), iv) : 0.0;
+    for (std::size_t i = k; i < schedule_.next_sample.size(); ++i) schedule_.next_sample[i] = next;
   }
   output_s_ += since(t0);
 }

@@ -50,7 +50,7 @@ RunOutput::RunOutput(const std::string& dir, const std::vector<CsvFile>& files, 
   };
   for (const auto& e : fs::directory_iterator(snaps))
     if (!kept(e.path())) fs::remove_all(e.path());
-  pvd_ = std::make_unique<io::PvdSeries>((snaps / "particles.pvd").string(), std::move(entries));
+  pvd_ = std::make_unique<io::PvdSeries>((snaps / "particles.pvd").string(), std::move(entries), at.snapshot_parts);
   pvd_->write();
   fs::remove_all(fs::path(dir) / "instability");
   open_log(true);
@@ -116,6 +116,8 @@ void RunOutput::snapshot(const Simulation& sim, const SnapshotOptions& o) {
   write_snapshot_file(snapshot_path(dir_, name), sim, o);
   pvd_->add(sim.time(), name);
 }
+
+void RunOutput::add_snapshot(double time, const std::string& name, int part) { pvd_->add(time, name, part); }
 
 void RunOutput::add_pieces(double time, std::int64_t k, int ranks) {
   const std::string name = fmt::format("particles_{:05d}.pvtp", k);
@@ -200,6 +202,7 @@ void RunOutput::record(RunSchedule& s) {
     s.snapshot_times.push_back(t);
     s.snapshot_files.push_back(f);
   }
+  s.snapshot_parts = pvd_->parts();
 }
 
 std::string RunOutput::checkpoint_dir() const { return (fs::path(dir_) / "checkpoints").string(); }

@@ -62,6 +62,9 @@ public:
   spdlog::logger& log() { return *log_; }
   io::CsvSeries& csv(std::size_t i) { return *csv_[i]; }
   void snapshot(const Simulation& sim, const SnapshotOptions& o = {});
+  // A snapshot file written by the caller (snapshots/NAME), as a part of the series' entry at `time`
+  // (a refined run's levels).
+  void add_snapshot(double time, const std::string& name, int part);
   // A partitioned run's snapshot k, written by `ranks` ranks in pieces: its .pvtp and .pvd entry.
   void add_pieces(double time, std::int64_t k, int ranks);
   void flush();

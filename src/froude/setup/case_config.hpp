@@ -148,6 +148,11 @@ struct CaseConfig {
   // Open boundaries; layers = 0 and the level of extrapolated zones are resolved by build_case.
   std::vector<OpenBoundarySpec> open_boundaries;
   std::vector<RefinementSpec> refinement; // nested, coarsest first (empty: one uniform level)
+  double finest_dp() const { // the finest level's dp: dp over every box's ratio
+    double d = dp;
+    for (const RefinementSpec& r : refinement) d /= r.ratio;
+    return d;
+  }
   std::vector<BodyCase> bodies;
   std::vector<JointCase> joints;
   std::vector<SpringSpec> springs;

@@ -557,6 +557,7 @@ CaseConfig read_case_frame(const std::string& path) {
     read_dimensions_and_dp(c, f);
     read_domain(c, f);
     read_physics(c, f.has("physics") ? f.child("physics") : YAML::Node(YAML::NodeType::Map));
+    if (f.has("refinement")) read_refinement(c, f);
     return c;
   });
 }

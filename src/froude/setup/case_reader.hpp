@@ -18,8 +18,8 @@ CaseConfig read_case(const std::string& path, const std::vector<std::string>& ov
 // dimensions and spacing dp would read them, everything else at its default: what a tow file's
 // physics means before the tow writes its cases. Throws InputError naming `file` and the key.
 CaseConfig read_case_physics(const YAML::Node& physics, const std::string& file, int dim, double dp);
-// The frame of a case file: its dimensions, dp, domain (periodic axes, mirror faces) and physics,
-// read and checked as read_case does; the other keys are neither read nor checked (what the tow's
+// The frame of a case file: its dimensions, dp, domain (periodic axes, mirror faces), physics and
+// refinement boxes, read and checked as read_case does; the other keys are neither read nor checked (what the tow's
 // analysis reads back from a run's generated case, without loading its meshes).
 CaseConfig read_case_frame(const std::string& path);
 // The file's text; throws InputError if it cannot be read.

@@ -101,6 +101,7 @@ public:
   // An upper bound on every following step's dt (infinite: none); a coarser refinement level takes
   // its finer level's dt times the ratio, so that the finer one sub-steps the ratio and no more.
   void set_dt_limit(double limit) { dt_limit_ = limit; }
+  double dt_limit() const { return dt_limit_; }
   std::size_t excluded() const { return excluded_; }
   std::int64_t dt_clamped_steps() const { return dt_clamped_; }
   std::uint64_t interactions() const { return interactions_; }

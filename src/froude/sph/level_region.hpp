@@ -16,6 +16,9 @@ struct LevelRegion {
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0}; // the refined box
   double shell = 0;                             // the fine level's buffer depth outside it (m)
   int dim = 3;                                  // 2: the box spans every y
+  // Faces that are no interface: the box reaches across a mirror plane there (the levels meet
+  // their own images) or spans a periodic axis. Their depth is not counted.
+  bool open_lo[3] = {false, false, false}, open_hi[3] = {false, false, false};
 };
 
 // The depth of p inside the box along the nearest face: positive inside, negative outside (the
@@ -23,8 +26,8 @@ struct LevelRegion {
 FROUDE_HD double box_depth(const LevelRegion& r, const double p[3]) {
   double inside = 1e300, outside = 0;
   for (int a = 0; a < 3; ++a) {
-    if (r.dim == 2 && a == 1) continue;
-    const double below = r.lo[a] - p[a], above = p[a] - r.hi[a];
+    if ((r.dim == 2 && a == 1) || (r.open_lo[a] && r.open_hi[a])) continue;
+    const double below = r.open_lo[a] ? -1e300 : r.lo[a] - p[a], above = r.open_hi[a] ? -1e300 : p[a] - r.hi[a];
     const double out = below > above ? below : above; // > 0: outside this pair of faces
     if (out > outside) outside = out;
     if (-out < inside) inside = -out;

@@ -7,24 +7,28 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <utility>
 
 #include "froude/io/atomic_file.hpp"
 #include "froude/io/input_error.hpp"
 #include "froude/setup/case_reader.hpp"
+#include "froude/towtank/tank_refinement.hpp"
 
 namespace froude {
 namespace {
 
 constexpr double kDeg = M_PI / 180;
 
-// The smallest length that is a whole number of every dp (to 1e-7 relative), searched up to `limit`.
+// The smallest length that is a whole number of every dp (to 1e-7 relative), searched up to `limit`
+// (a refined tow's coarse levels' dp too).
 double common_unit(const TowConfig& c, double limit) {
-  const double finest = *std::min_element(c.resolutions.begin(), c.resolutions.end());
+  const std::vector<double> spacings = tow_spacings(c);
+  const double finest = *std::min_element(spacings.begin(), spacings.end());
   for (long k = 1; k * finest <= limit; ++k) {
     const double q = double(k) * finest;
     bool whole = true;
-    for (double dp : c.resolutions) {
+    for (double dp : spacings) {
       const double n = q / dp;
       whole = whole && std::fabs(n - std::round(n)) < 1e-7 * n;
     }
@@ -33,7 +37,7 @@ double common_unit(const TowConfig& c, double limit) {
   throw InputError(fmt::format("{}: key 'resolutions': the spacings {} have no common multiple below {:.4g} m, so no tank "
                                "width holds a whole number of each (periodic side walls need that); choose spacings "
                                "such as 0.012, 0.009, 0.006",
-                               c.file, fmt::join(c.resolutions, ", "), limit));
+                               c.file, fmt::join(spacings, ", "), limit));
 }
 
 double rounded(double target, double unit) { return std::max(unit, std::round(target / unit) * unit); }
@@ -132,6 +136,13 @@ TankLayout layout_tank(const TowConfig& c, const TowHullModel& hull) {
   t.depth = std::max(t.unit, std::ceil(depth_target / t.unit - 1e-9) * t.unit);
   t.hydrostatic_length = rounded(2.0 * hull.loa, t.unit);
   t.bow_x = c.tank.bow_to_inlet ? *c.tank.bow_to_inlet : c.tank.bow_to_inlet_loa * hull.loa;
+  // A refined tank's fine box ahead of the bow needs room from the inlet.
+  const double room = refined_bow_room(c, hull);
+  if (!c.tank.bow_to_inlet && t.bow_x < room) {
+    t.notes.push_back(fmt::format("the bow {:.6g} m behind the inlet, not {:.6g} m: room for the fine box ahead of it "
+                                  "(tank.refinement)", std::ceil(room / t.unit - 1e-9) * t.unit, t.bow_x));
+    t.bow_x = std::ceil(room / t.unit - 1e-9) * t.unit;
+  }
   const auto note = [&](const char* what, double target, double got) {
     if (std::fabs(target - got) > 1e-12)
       t.notes.push_back(fmt::format("tank {} {:.6g} m rounded to {:.6g} m (a whole number of every dp: {:.6g} m units)",
@@ -268,7 +279,9 @@ HullPlacement place_hull(const TowConfig& c, const TowHullModel& hull, const Tan
 std::string tank_case_text(const TowConfig& c, const TowHullModel& hull, const TankLayout& tank, const TowRun& run,
                            const std::string& hull_path) {
   const bool still = run.kind == TowRunKind::hydrostatic;
-  const double dp = run.dp, V = still ? 0.0 : run.speed;
+  const bool refined = c.tank.refinement.on;
+  // A refined run's case is the tank at the coarse dp, its refinement box at the run's.
+  const double dp = refined ? c.tank.refinement.ratio * run.dp : run.dp, V = still ? 0.0 : run.speed;
   const double hr = tow_h_over_dp(c);
   const int support_layers = int(std::ceil(2 * hr - 1e-9));
   const double margin = (support_layers + 5) * dp; // room behind the inlet and outlet for their buffers
@@ -280,9 +293,17 @@ std::string tank_case_text(const TowConfig& c, const TowHullModel& hull, const T
     pl.to_world(v.data(), w);
     top = std::max(top, w[2]);
   }
-  const double z_hi = std::max(d + c.tank.air_loa * hull.loa, top + 4 * hr * dp);
+  double z_hi = std::max(d + c.tank.air_loa * hull.loa, top + 4 * hr * dp);
   const double x_lo = still ? 0.0 : -margin, x_hi = still ? L : L + margin;
-  const double z_lo = -(support_layers + 2) * dp;
+  double z_lo = -(support_layers + 2) * dp;
+  const bool half = c.tank.symmetry;
+  std::optional<RefinementBox> box;
+  if (refined) {
+    const double lo[3] = {x_lo, half ? 0.5 * W : 0.0, z_lo}, hi[3] = {x_hi, W, z_hi};
+    box = refinement_box(c, hull, tank, run, pl, lo, hi);
+    z_lo = box->domain_z_lo;
+    z_hi = box->domain_z_hi;
+  }
   for (const double* p : {pl.cog, pl.towing_point})
     if (!(p[0] > x_lo && p[0] < x_hi && p[2] > 0 && p[2] < z_hi))
       throw InputError(fmt::format("{}: key 'hull': the CoG or towing point falls outside the tank at {} m", c.file, pt(p)));
@@ -297,7 +318,6 @@ std::string tank_case_text(const TowConfig& c, const TowHullModel& hull, const T
                    dp, run_end_time(c, run), c.time.output_interval);
   // Symmetry: the half y >= W/2, mirrored at the centre plane and at the side wall (for a
   // symmetric flow the same as the periodic side walls of the whole tank); the hull is given whole.
-  const bool half = c.tank.symmetry;
   s += fmt::format("domain: {{min: [{:.10g}, {:.10g}, {:.10g}], max: [{:.10g}, {:.10g}, {:.10g}]}}\n", x_lo,
                    half ? 0.5 * W : 0.0, z_lo, x_hi, W, z_hi);
   s += still ? (half ? "periodic: [x]\n" : "periodic: [x, y]\n") : (half ? "" : "periodic: [y]\n");
@@ -338,6 +358,12 @@ std::string tank_case_text(const TowConfig& c, const TowHullModel& hull, const T
   const bool captive = hull_held(c.hull.mode, run);
   s += fmt::format("floating: {{hold: {:.10g}, ramp: {:.10g}, output_interval: {:.10g}}}\n",
                    captive ? 2 * run_end_time(c, run) : c.time.hold, c.time.release_ramp, c.time.body_output_interval);
+  if (box) {
+    s += fmt::format("# The fine level: dp {:.6g} m in the box round the hull (tank.refinement){}{}.\n", run.dp,
+                     box->notes.empty() ? "" : "; ", fmt::join(box->notes, "; "));
+    s += fmt::format("refinement:\n  - {{min: {}, max: {}, ratio: {}}}\n", pt(box->min), pt(box->max),
+                     c.tank.refinement.ratio);
+  }
   // An equilibrium search's later run: the previous run's flow, the hull at this run's attitude.
   if (!run.continue_from.empty()) s += fmt::format("continue_from: ../{}\n", run.continue_from);
   if (still) return s;

@@ -54,6 +54,22 @@ struct TowHull {
   bool conforming_particles = false;
 };
 
+// A fine level round the hull (the case key `refinement`, levels/refined_simulation.hpp): the
+// tow's `resolutions` name its dp, the tank's is `ratio` times coarser. The box reaches from the
+// hull's extent at its start attitude by these margins (each at least the clearance the body
+// needs from the box's faces: the coarse kernel support and two coarse dp), across the centre
+// plane (the half tank's mirror), and down through the floor where the water under the box would
+// be thinner than the coarse kernel support and shell.
+struct TowRefinement {
+  bool on = false;
+  int ratio = 2;
+  double ahead_loa = 0.1;      // ahead of the bow, in L_OA
+  double behind_loa = 0.3;     // behind the transom (the wake hollow), in L_OA
+  double outboard_beams = 0.5; // beyond the widest beam on each side (the spray root), in B
+  double below_drafts = 1.0;   // under the keel, in T_max
+  double above_loa = 0.05;     // above the hull's top (and the spray's first rise), in L_OA
+};
+
 // The tank in hull dimensions (seed section 4); an absolute value in metres replaces a ratio.
 struct TowTank {
   double bow_to_inlet_loa = 0.2; // bow behind the inlet, in L_OA
@@ -68,6 +84,7 @@ struct TowTank {
   double coefsound = 10;         // c0 = coefsound x max(V, sqrt(g d))
   bool symmetry = true;          // mirror planes at the centre plane and the side wall: half the tank
   bool mirror_output = true;     // with symmetry: snapshots hold both halves (twice the snapshot bytes)
+  TowRefinement refinement;      // `refinement`: none (the uniform tank), auto or a map of margins
 };
 
 // The hull's attitude at the start of a resistance run, held until the release: Savitsky's

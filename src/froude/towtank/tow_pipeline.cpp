@@ -19,6 +19,7 @@
 #include "froude/setup/case_builder.hpp"
 #include "froude/setup/case_reader.hpp"
 #include "froude/io/input_error.hpp"
+#include "froude/levels/level_builder.hpp"
 #include "froude/run/run_loop.hpp"
 #include "froude/towtank/plot_script.hpp"
 #include "froude/towtank/tow_equilibrium.hpp"
@@ -123,6 +124,14 @@ int print_plan(const Sweep& s, int threads) {
   write_stl(s.hull.mesh, (tmp / "hull.stl").string(), "froude tow plan");
   CaseConfig cc = parse_case(s.texts[bi], (tmp / "runs" / "x" / "case.yaml").string(), backend_option(s.c));
   cc.end_time = 1e30;
+  // A refined tank's levels: their particles as built (each run's scaled as its whole count).
+  std::vector<double> level_share;
+  if (!cc.refinement.empty()) {
+    const BuiltLevels built = build_levels(cc);
+    double all = 0;
+    for (const BuiltCase& l : built.levels) all += double(l.particles.size());
+    for (const BuiltCase& l : built.levels) level_share.push_back(double(l.particles.size()) / all);
+  }
   RunOptions ro;
   ro.write_output = false;
   ro.max_steps = 10;
@@ -139,7 +148,11 @@ int print_plan(const Sweep& s, int threads) {
   for (const TowRun& r : s.runs) {
     const double n = estimated_particles(s, r) * n_b / est_b;
     const double dt = dt_b * (r.dp / b.dp) * (sound_speed(s, b) / sound_speed(s, r));
-    const double steps = run_end_time(s.c, r) / dt, wall = steps * n / pps;
+    const double steps = run_end_time(s.c, r) / dt;
+    // Refined: dt is the coarse level's, each finer level takes `ratio` steps per step of the one round it.
+    double wall = level_share.empty() ? steps * n / pps : 0;
+    for (std::size_t k = 0; k < level_share.size(); ++k)
+      wall += level_share[k] * n * steps * std::pow(double(s.c.tank.refinement.ratio), double(k)) / pps;
     const double snaps = s.c.time.output_interval > 0 ? run_end_time(s.c, r) / s.c.time.output_interval + 1 : 0;
     // VTP ~45 B/particle per snapshot (twice with the mirror images), 3 checkpoints ~60 B/particle.
     double images = s.c.tank.symmetry && s.c.tank.mirror_output ? 2.0 : 1.0;
@@ -150,6 +163,12 @@ int print_plan(const Sweep& s, int threads) {
     total_b += disk;
     std::printf("%-26s %12.4g %10.3g %10.4g %12s %9.3g GB\n", r.id.c_str(), n, dt, steps, io::format_duration(wall).c_str(),
                 disk / 1e9);
+    const double ratio = s.c.tank.refinement.ratio;
+    for (std::size_t k = 0; k < level_share.size(); ++k) {
+      const double sub = std::pow(ratio, double(k)), dp_k = r.dp * std::pow(ratio, double(level_share.size() - 1 - k));
+      std::printf("  %-24s %12.4g %10.3g %10.4g %12s\n", fmt::format("level {} (dp {:.4g})", k, dp_k).c_str(),
+                  level_share[k] * n, dt / sub, steps * sub, io::format_duration(level_share[k] * n * steps * sub / pps).c_str());
+    }
   }
   std::printf("total: %s wall time, %.3g GB on disk (particles scaled from the measured run by the fluid, floor and "
               "hull volumes; dt by dp / c0)\n", io::format_duration(total_s).c_str(), total_b / 1e9);

@@ -133,7 +133,29 @@ TowHull read_hull(YamlFields& f, const std::string& file) {
   return h;
 }
 
-TowTank read_tank(YamlFields& f) {
+// `tank.refinement`: none, auto (the defaults) or a map of them.
+TowRefinement read_refinement(YamlFields& f, const std::string& file) {
+  TowRefinement r;
+  const YAML::Node n = f.child("refinement");
+  if (n.IsScalar()) {
+    r.on = f.choice("refinement", "none", {"none", "auto"}) == "auto";
+    return r;
+  }
+  if (!n.IsMap()) f.fail("refinement", "none, auto or a map of the fine box's margins (docs/towing-tank.md)");
+  YamlFields m(n, f.key_path("refinement"), file);
+  r.on = true;
+  r.ratio = m.integer("ratio", r.ratio, 2);
+  if (r.ratio > 4) m.fail("ratio", "a ratio of 2, 3 or 4");
+  r.ahead_loa = m.non_negative("ahead_loa", r.ahead_loa);
+  r.behind_loa = m.non_negative("behind_loa", r.behind_loa);
+  r.outboard_beams = m.non_negative("outboard_beams", r.outboard_beams);
+  r.below_drafts = m.non_negative("below_drafts", r.below_drafts);
+  r.above_loa = m.non_negative("above_loa", r.above_loa);
+  m.reject_unknown();
+  return r;
+}
+
+TowTank read_tank(YamlFields& f, const std::string& file) {
   TowTank t;
   t.bow_to_inlet_loa = f.positive("bow_to_inlet_loa", t.bow_to_inlet_loa);
   t.length_loa = f.positive("length_loa", t.length_loa);
@@ -151,6 +173,7 @@ TowTank read_tank(YamlFields& f) {
   t.coefsound = f.positive("coefsound", t.coefsound);
   t.symmetry = f.boolean("symmetry", t.symmetry);
   t.mirror_output = f.boolean("mirror_output", t.mirror_output);
+  if (f.has("refinement")) t.refinement = read_refinement(f, file);
   f.reject_unknown();
   const double bow = t.bow_to_inlet ? *t.bow_to_inlet : -1, len = t.length ? *t.length : -1;
   if (bow >= 0 && len >= 0 && bow >= len) f.fail("bow_to_inlet", "a bow position inside the tank (less than its length)");
@@ -209,7 +232,7 @@ TowConfig parse_root(const YAML::Node& root, const std::string& file) {
   std::sort(c.resolutions.begin(), c.resolutions.end(), std::greater<>()); // coarse to fine
   if (f.has("tank")) {
     YamlFields t(f.child("tank"), "tank", file);
-    c.tank = read_tank(t);
+    c.tank = read_tank(t, file);
   }
   if (f.has("time")) {
     YamlFields t(f.child("time"), "time", file);
@@ -233,6 +256,14 @@ TowConfig parse_root(const YAML::Node& root, const std::string& file) {
   c.nu = f.positive("nu", c.nu);
   c.device = f.choice("backend", "cpu", {"cpu", "device"}) == "device";
   f.reject_unknown();
+  // A refined run neither continues another's flow nor runs on the device (levels/ says why).
+  if (c.tank.refinement.on && c.hull.mode == HullMode::equilibrium && c.hull.continue_flow)
+    throw InputError(fmt::format("{}: key 'tank.refinement': an equilibrium search continues each run's flow, which a "
+                                 "refined tank does not take yet; set hull.continue_flow: false or tank.refinement: none",
+                                 file));
+  if (c.tank.refinement.on && c.device)
+    throw InputError(fmt::format("{}: key 'tank.refinement': a refined tank runs on the CPU backend; set backend: cpu or "
+                                 "tank.refinement: none", file));
   return c;
 }
 

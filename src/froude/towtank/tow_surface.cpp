@@ -98,16 +98,25 @@ Pose pose_at(const CsvTable& b, const std::string& file, double t) {
   return p;
 }
 
-// The snapshots listed in a run's particles.pvd: (time, file).
+// The snapshots listed in a run's particles.pvd: (time, file). Of a refined run's levels, written as
+// the parts of one entry, the finest (the hull's, whose box holds the flow round it).
 std::vector<std::pair<double, std::string>> snapshot_list(const std::string& pvd) {
   std::vector<std::pair<double, std::string>> out;
+  std::vector<long> parts;
   std::ifstream in(pvd);
   for (std::string line; std::getline(in, line);) {
-    const auto t = line.find("timestep=\""), f = line.find("file=\"");
+    const auto t = line.find("timestep=\""), f = line.find("file=\""), p = line.find("part=\"");
     if (t == std::string::npos || f == std::string::npos) continue;
     const double time = std::strtod(line.c_str() + t + 10, nullptr);
+    const long part = p == std::string::npos ? 0 : std::strtol(line.c_str() + p + 6, nullptr, 10);
     const auto e = line.find('"', f + 6);
-    out.emplace_back(time, line.substr(f + 6, e - f - 6));
+    std::string file = line.substr(f + 6, e - f - 6);
+    if (!out.empty() && out.back().first == time) {
+      if (part > parts.back()) { out.back().second = std::move(file); parts.back() = part; }
+      continue;
+    }
+    out.emplace_back(time, std::move(file));
+    parts.push_back(part);
   }
   return out;
 }
@@ -265,7 +274,8 @@ SurfaceResult analyse_surface(const TowConfig& c, const TowHullModel& hull, cons
                               const std::string& dir, double trim_deg) {
   SurfaceResult r;
   // The run's own physics and mirror planes (its generated case): kernel, h, particle mass, rho0, g.
-  const CaseConfig frame = run_case_frame(dir);
+  CaseConfig frame = run_case_frame(dir);
+  frame.dp = frame.finest_dp(); // a refined run's snapshots are read on its finest level
   const PhysicsParams prm = derive_physics(frame, tank.depth);
   const Domain domain = frame.domain.value_or(Domain{});
   const double dp = run.dp, support = prm.support(), rho0 = prm.eos.rho0, m = prm.mass_fluid;
