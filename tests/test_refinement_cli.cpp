@@ -147,3 +147,21 @@ TEST(RefinementCli, ResumeGoesOnBitForBit) {
       EXPECT_EQ(json_number(a, key), json_number(b, key)) << k.name << ": " << key;
   }
 }
+
+// A floating body that falls too near its box's faces (the wedge, its box's floor 0.14 m under the
+// keel, 0.077 m the least clearance at dp 0.02 / 0.01) stops the run as unstable, saying why,
+// rather than let the coarse level, which does not hold it, see the water it displaces.
+TEST(RefinementCli, BodyLeavingItsBoxStopsTheRun) {
+  const fs::path out = froude::test::process_scratch("froude_refinement_cli") / "wedge_out_of_box";
+  fs::remove_all(out);
+  const auto r = froude::test::run_process(
+      {FROUDE_BINARY, "run", froude::test::source_path("tests/data/refinement/wedge-drop-2d.yaml"), "-o", out.string(),
+       "--threads", "1", "--set", "refinement=[{min: [0.44, 0.96], max: [2.04, 1.75]}]"});
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  EXPECT_NE(r.err.find("floating body near its refinement box's faces"), std::string::npos) << r.err;
+  const std::string json = froude::test::read_file((out / "summary.json").string());
+  EXPECT_NE(json.find("\"status\": \"unstable\""), std::string::npos) << json;
+  // It stopped as the keel came within the clearance, about 0.012 s into the 0.03 s drop.
+  EXPECT_GT(json_number(json, "sim_time_s"), 0.005);
+  EXPECT_LT(json_number(json, "sim_time_s"), 0.025);
+}

@@ -86,21 +86,14 @@ sph::LevelRegion domain_region(const Domain& d, int dim) {
 // finer level's buffer: the coarser levels keep the fluid cut round them but not their particles.
 void check_bodies(const CaseConfig& c, const BuiltLevels& b) {
   const ParticleStore& s = b.levels.back().particles;
-  if (!s.has_bodies()) return;
-  const PhysicsParams& coarser = b.levels[b.levels.size() - 2].physics;
-  const double least = coarser.support() + coarser.dp;
-  for (std::size_t i = 0; i < s.boundary_count(); ++i) {
-    if (s.body[i] == 0) continue;
-    const double p[3] = {s.x[i], s.y[i], s.z[i]};
-    const double d = sph::box_depth(b.regions.back(), p);
-    if (d < least)
-      misfit(c, b.regions.size() - 1,
-             fmt::format("expected the floating body '{}' inside the finest box at least {:.4g} m from its faces "
-                         "(the coarser level's kernel support and dp), got a particle at ({:.6g}, {:.6g}, {:.6g}) "
-                         "{:.4g} m {}",
-                         b.levels.back().bodies.bodies[std::size_t(s.body[i] - 1)].body.name, least, p[0], p[1], p[2], std::fabs(d),
-                         d >= 0 ? "inside" : "outside"));
-  }
+  const BodyClearance near = body_too_close(s, b.regions.back(), b.levels[b.levels.size() - 2].physics);
+  if (near.index == BodyClearance::none) return;
+  const std::size_t i = near.index;
+  misfit(c, b.regions.size() - 1,
+         fmt::format("expected the floating body '{}' inside the finest box at least {:.4g} m from its faces (the "
+                     "coarser level's kernel support and dp), got a particle at ({:.6g}, {:.6g}, {:.6g}) {:.4g} m {}",
+                     b.levels.back().bodies.bodies[std::size_t(s.body[i] - 1)].body.name, near.least, s.x[i], s.y[i],
+                     s.z[i], std::fabs(near.depth), near.depth >= 0 ? "inside" : "outside"));
 }
 
 // A coarser level without the bodies' particles (their fluid stays cut round them).
@@ -118,6 +111,23 @@ void drop_bodies(BuiltCase& b) {
 }
 
 } // namespace
+
+BodyClearance body_too_close(const ParticleStore& s, const sph::LevelRegion& box, const PhysicsParams& coarser) {
+  BodyClearance r;
+  r.least = coarser.support() + coarser.dp;
+  if (!s.has_bodies()) return r;
+  r.depth = r.least;
+  for (std::size_t i = 0; i < s.boundary_count(); ++i) {
+    if (s.body[i] == 0) continue;
+    const double p[3] = {s.x[i], s.y[i], s.z[i]};
+    const double d = sph::box_depth(box, p);
+    if (d < r.depth) {
+      r.depth = d;
+      r.index = i;
+    }
+  }
+  return r;
+}
 
 CaseConfig level_case(const CaseConfig& c, int k, double reference_depth) {
   CaseConfig l = c;

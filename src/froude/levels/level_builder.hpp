@@ -24,6 +24,16 @@ struct BuiltLevels {
 // level alone); the backend must be the CPU's, the lattice centred.
 BuiltLevels build_levels(const CaseConfig& c);
 
+// A floating body lives on the finest level, at least the coarser level's kernel support plus its
+// dp inside the box (least), so that the coarser fluid and the passive particles it sees never
+// reach it: the body particle nearest the faces (or beyond them) where one is nearer than that.
+struct BodyClearance {
+  static constexpr std::size_t none = std::size_t(-1);
+  std::size_t index = none; // in the store; none: every body particle is deep enough
+  double depth = 0, least = 0; // its depth in the box (negative: outside); the depth needed
+};
+BodyClearance body_too_close(const ParticleStore& s, const sph::LevelRegion& box, const PhysicsParams& coarser);
+
 // The case at level k (dp / ratios^k, the coarsest level's reference depth and speed).
 CaseConfig level_case(const CaseConfig& c, int k, double reference_depth);
 

@@ -1,5 +1,7 @@
 #include "froude/levels/refined_simulation.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <memory>
 
@@ -133,6 +135,29 @@ RefinedState RefinedSimulation::state() const {
 void RefinedSimulation::step() {
   if (instability_) throw std::logic_error("RefinedSimulation::step after an instability");
   advance(0, 0, nullptr);
+  if (!instability_) check_bodies_in_box();
+}
+
+// A body that moved too near its box's faces would be seen by the coarser level, which does not
+// hold it: the run stops there rather than go on wrong.
+void RefinedSimulation::check_bodies_in_box() {
+  const std::size_t k = levels_.size() - 1;
+  const ParticleStore& s = levels_[k].particles();
+  const BodyClearance near = body_too_close(s, regions_[k - 1], levels_[k - 1].params());
+  if (near.index == BodyClearance::none) return;
+  const std::size_t i = near.index;
+  Instability u;
+  u.what = "floating body near its refinement box's faces";
+  u.detail = fmt::format("a body particle {:.4g} m {} the finest box, at least {:.4g} m inside needed (the coarser "
+                         "level's kernel support and dp): enlarge the box for the body's motion",
+                         std::fabs(near.depth), near.depth >= 0 ? "inside" : "outside", near.least);
+  u.step = levels_[0].steps();
+  u.time = time();
+  u.id = s.id[i];
+  u.position[0] = s.x[i];
+  u.position[1] = s.y[i];
+  u.position[2] = s.z[i];
+  instability_ = u;
 }
 
 void RefinedSimulation::advance(std::size_t k, double until, const Span* coarser) {

@@ -52,7 +52,8 @@ public:
   RefinedState state() const;
 
   // One step of the coarsest level, the finer levels sub-stepping to its end. If a level goes
-  // unstable, instability() is set and no level may be stepped again.
+  // unstable, or a floating body comes nearer its box's faces than level_builder allows (the
+  // coarser level would see it), instability() is set and no level may be stepped again.
   void step();
   const std::optional<Instability>& instability() const { return instability_; }
 
@@ -79,6 +80,7 @@ private:
     std::int64_t epoch = -1; // the coarser step they were taken for
   };
   void check_levels() const;
+  void check_bodies_in_box();
   void advance(std::size_t k, double until, const Span* coarser);
   void refresh_samples(std::size_t j);
   void couple(std::size_t k, const Span* coarser, bool spawn);
