@@ -159,4 +159,10 @@ TEST(BadInput, Refinement) {
   // A floating body lives on the finest level, deep in its box: one across its face is refused.
   expect_rejected(refined + "bodies:\n  - {name: b, box: {min: [0.3, 0.25], max: [0.45, 0.4]}, density: 500}\n",
                   "key 'refinement.0': expected the floating body 'b' inside the finest box");
+  // A following box names a body of the case, and axes along which it has faces.
+  const std::string body = "bodies:\n  - {name: b, box: {min: [0.2, 0.15], max: [0.3, 0.25]}, density: 500}\n";
+  const std::string follows = replace(refined, "max: [0.4, 0.3]}", "max: [0.4, 0.3], follow: b}") + body;
+  expect_rejected(replace(follows, "follow: b", "follow: c"), "key 'refinement.0': expected 'follow' to name a floating body (b), got 'c'");
+  expect_rejected(replace(follows, "follow: b", "follow: b, follow_axes: [y]"), "key 'refinement.0.follow_axes': expected a non-empty list of axes from x and z");
+  expect_rejected(replace(follows, "follow: b", "follow_axes: [z]"), "key 'refinement.0.follow_axes': expected a body to follow");
 }

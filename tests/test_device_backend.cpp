@@ -154,14 +154,16 @@ TEST(DeviceBackend, StepsWithoutCopiesToTheHost) {
 
 // mDBC: the walls' densities and velocities from their ghost nodes (summed on the device), the
 // pair pass with those velocities and no wall continuity; on a floating body too. The box starts
-// at rest, so the velocity scale (the largest speed, about 0.1 m/s after 100 steps) is small: the
-// no-slip box measured 8.6e-4 of it (9e-5 m/s), tolerance 3e-3; positions within 5e-6 dp.
+// at rest, so the velocity scale (the largest speed, about 0.1 m/s after 100 steps) is small and
+// the summation order's rounding weighs more in it: the no-slip box measured 7.1e-4 to 8.6e-4 of
+// it (9e-5 m/s), the free-slip one 4.1e-4 (release build), 4.4e-4 (sanitizers at -O2) and
+// 6.3e-4 (sanitizers at -O1): tolerance 3e-3 for both; positions within 5e-6 dp.
 TEST(DeviceBackend, MdbcMatchesTheCpuBackend) {
   expect_equivalent("dam break 2-D mDBC", from_file("cases/dambreak-2d.yaml", {"dp=0.02", "physics.boundary=mdbc"}));
-  expect_equivalent("floating box 2-D mDBC free slip",
-                    from_file("cases/floating-box-2d.yaml", {"dp=0.02", "physics.boundary=mdbc"}));
   Tolerance tol;
   tol.velocity = 3e-3;
+  expect_equivalent("floating box 2-D mDBC free slip",
+                    from_file("cases/floating-box-2d.yaml", {"dp=0.02", "physics.boundary=mdbc"}), 100, tol);
   expect_equivalent("floating box 2-D mDBC no-slip",
                     from_file("cases/floating-box-2d.yaml", {"dp=0.02", "physics.boundary=mdbc", "physics.wall_slip=no_slip"}),
                     100, tol);

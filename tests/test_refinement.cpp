@@ -200,11 +200,16 @@ TEST(Refinement, ChannelCurrentThroughARefinedBox2D) {
   for (int k = 0; k < 3; ++k)
     std::printf("  x %d: level %.4f / %.4f m, speed %.4f / %.4f m/s\n", k, refined.level[k], uniform.level[k],
                 refined.speed[k], uniform.speed[k]);
-  // The speed within 1 % of the uniform fine run at every station (issue 24's tolerance).
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(refined.speed[k], uniform.speed[k], 0.01 * uniform.speed[k]) << "station " << k;
+  // The level and the speed within 1 % of the uniform fine run at every station (issue 24's
+  // tolerance; measured 0.04 % and 0.1 %): the water 0.48 m deep, a whole number of the coarse dp,
+  // so that both lattices hold the same water (at 0.5 m the coarse lattice fills 0.48 and the fine
+  // 0.50: the refined run then carries the coarse level's depth into the box, 4 % under the fine).
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(refined.speed[k], uniform.speed[k], 0.01 * uniform.speed[k]) << "station " << k;
+    EXPECT_NEAR(refined.level[k], uniform.level[k], 0.01 * uniform.level[k]) << "station " << k;
+  }
   // The interface invisible: in the box and downstream of it the level within 1 % of the level the
-  // coarse current brings from upstream. (Against the uniform fine run the levels are 4 % low: the
-  // coarse level's own depth, 0.479 m there as in a uniform dp 0.04 run; issue 24 asks 1 %.)
+  // coarse current brings from upstream.
   for (int k = 1; k < 3; ++k) EXPECT_NEAR(refined.level[k], refined.level[0], 0.01 * refined.level[0]) << "station " << k;
   // As much mass into the box as out of it over the last 0.5 s (1.7 flow-throughs of the box): the
   // fine level's fluid within 1 %.
@@ -320,28 +325,43 @@ std::vector<double> body_vz_at(const std::vector<double>& ts, const Simulation& 
 // fine level (dp 0.01 m) of a box round it in a dp 0.02 m tank, against the uniform dp 0.01 m run:
 // its vertical velocity every 0.005 s over the 0.03 s of the entry (5.05 down to 2.1 m/s) within 2 %
 // of the uniform run's (issue 24's tolerance; measured within 0.1 %). The half case
-// (wedge-drop-half-2d.yaml: mirrored at the wedge's centre plane, the box reaching across it) within
-// the same 2 % of the whole uniform run (measured 0.1 %).
+// (wedge-drop-half-2d.yaml: mirrored at the wedge's centre plane, the box reaching across it) and
+// a smaller box following the wedge down (wedge-drop-following-2d.yaml) within the same 2 % of the
+// whole uniform run (measured 0.1 % and 0.3 %); the following box moves with the wedge's CoG to
+// 1e-9 m.
 TEST(Refinement, WedgeDropInAFineBox2D) {
   CaseConfig c = test::load_case("tests/data/refinement/wedge-drop-2d.yaml");
   const std::vector<double> ts = {0.005, 0.01, 0.015, 0.02, 0.025, 0.03};
-  auto refined_vz = [&](const CaseConfig& cc, std::uint64_t& particle_steps) {
+  struct Refined {
+    std::vector<double> vz;
+    std::uint64_t particle_steps = 0;
+    double box_moved = 0, body_moved = 0; // z, since the start
+  };
+  auto refined_vz = [&](const CaseConfig& cc) {
     RefinedSimulation r = make_refined_simulation(cc);
+    Refined out;
     EXPECT_EQ(r.level(0).bodies(), nullptr); // the body lives on the fine level alone
-    if (!r.level(1).bodies()) return std::vector<double>{};
-    const std::vector<double> v = body_vz_at(ts, r.level(1), [&] {
+    if (!r.level(1).bodies()) return out;
+    const double box0 = r.region(1).lo[2], cog0 = r.level(1).bodies()->state(0).x[2];
+    out.vz = body_vz_at(ts, r.level(1), [&] {
       r.step();
       EXPECT_FALSE(r.instability());
       return !r.instability();
     });
-    particle_steps = r.particle_steps();
-    return v;
+    out.particle_steps = r.particle_steps();
+    out.box_moved = r.region(1).lo[2] - box0;
+    out.body_moved = r.level(1).bodies()->state(0).x[2] - cog0;
+    return out;
   };
-  std::uint64_t refined_steps = 0, half_steps = 0;
-  const std::vector<double> refined = refined_vz(c, refined_steps);
-  const std::vector<double> half = refined_vz(test::load_case("tests/data/refinement/wedge-drop-half-2d.yaml"), half_steps);
-  ASSERT_EQ(refined.size(), ts.size());
-  ASSERT_EQ(half.size(), ts.size());
+  const Refined fixed = refined_vz(c);
+  const Refined half = refined_vz(test::load_case("tests/data/refinement/wedge-drop-half-2d.yaml"));
+  const Refined following = refined_vz(test::load_case("tests/data/refinement/wedge-drop-following-2d.yaml"));
+  ASSERT_EQ(fixed.vz.size(), ts.size());
+  ASSERT_EQ(half.vz.size(), ts.size());
+  ASSERT_EQ(following.vz.size(), ts.size());
+  EXPECT_EQ(fixed.box_moved, 0.0);
+  EXPECT_LT(following.body_moved, -0.05); // the wedge went down about 0.1 m
+  EXPECT_NEAR(following.box_moved, following.body_moved, 1e-9);
   c.refinement.clear();
   c.dp /= 2;
   BuiltCase b = build_case(c);
@@ -353,13 +373,17 @@ TEST(Refinement, WedgeDropInAFineBox2D) {
     return true;
   });
   for (std::size_t k = 0; k < ts.size(); ++k) {
-    std::printf("t %.3f: vz %.4f refined, %.4f refined half, %.4f uniform (%+.2f, %+.2f %%)\n", ts[k], refined[k],
-                half[k], uniform[k], 100 * (refined[k] / uniform[k] - 1), 100 * (half[k] / uniform[k] - 1));
-    EXPECT_NEAR(refined[k], uniform[k], 0.02 * std::fabs(uniform[k])) << "t = " << ts[k];
-    EXPECT_NEAR(half[k], uniform[k], 0.02 * std::fabs(uniform[k])) << "half, t = " << ts[k];
+    const double ref = uniform[k];
+    std::printf("t %.3f: vz %.4f refined, %.4f its half, %.4f following, %.4f uniform (%+.2f, %+.2f, %+.2f %%)\n",
+                ts[k], fixed.vz[k], half.vz[k], following.vz[k], ref, 100 * (fixed.vz[k] / ref - 1),
+                100 * (half.vz[k] / ref - 1), 100 * (following.vz[k] / ref - 1));
+    EXPECT_NEAR(fixed.vz[k], ref, 0.02 * std::fabs(ref)) << "t = " << ts[k];
+    EXPECT_NEAR(half.vz[k], ref, 0.02 * std::fabs(ref)) << "half, t = " << ts[k];
+    EXPECT_NEAR(following.vz[k], ref, 0.02 * std::fabs(ref)) << "following, t = " << ts[k];
   }
-  std::printf("particle-steps %llu refined (%llu its half), %llu uniform\n", (unsigned long long)refined_steps,
-              (unsigned long long)half_steps, (unsigned long long)uniform_steps);
+  std::printf("particle-steps %llu refined (%llu its half, %llu following), %llu uniform\n",
+              (unsigned long long)fixed.particle_steps, (unsigned long long)half.particle_steps,
+              (unsigned long long)following.particle_steps, (unsigned long long)uniform_steps);
   // The wedge slows: the entry is under way (from 5.05 m/s to about 2.1 by 0.03 s).
   EXPECT_LT(std::fabs(uniform.back()), 0.5 * 5.05);
 }

@@ -28,13 +28,15 @@ TEST(RefinementCli, RunWritesEveryLevelAndItsCounts) {
   const std::string case_file = froude::test::source_path("tests/data/refinement/channel-2d.yaml");
   const auto r = froude::test::run_process(
       {FROUDE_BINARY, "run", case_file, "-o", out.string(), "--threads", "1", "--set", "end_time=0.06", "--set",
-       "output_interval=0.03", "--set",
+       "output_interval=0.03", "--set", "geometry.1.fluid.max=[2.6, 0.5]", "--set",
+       "open_boundaries.0.level.z=0.5", "--set",
        "gauges=[{name: h_box, type: level, position: [1.4]}, {name: h_up, type: level, position: [0.6]}, "
        "{name: u_box, type: velocity, point: [1.4, 0.3], component: x}]"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // Gauges read where the finest level holds them: the box's level on the fine level (0.5 m at the
-  // start, to half a fine dp), upstream on the coarse one (its surface reads 0.48 m at dp 0.04), the
-  // current's speed 3 m/s in the box.
+  // Gauges read where the finest level holds them: the water set 0.5 m deep (not a whole number of
+  // the coarse dp), the box's level on the fine level (0.5 m at the start, to half a fine dp),
+  // upstream on the coarse one (its lattice fills 0.48 m at dp 0.04), the current's speed 3 m/s in
+  // the box.
   auto last = [&](const std::string& name) { // the value column of a gauge's last row
     const std::string text = froude::test::read_file((out / "gauges" / (name + ".csv")).string());
     const auto end = text.find_last_not_of('\n'), start = text.rfind('\n', end);
@@ -108,7 +110,7 @@ std::size_t expect_same_files(const fs::path& a, const fs::path& b, const std::v
 
 // A refined run stopped and resumed from its checkpoint writes what the uninterrupted run writes,
 // byte for byte: the channel (open boundaries on the coarse level, daughters crossing into the
-// box) and the wedge drop (a floating body on the fine level).
+// box) and the wedge drop (a floating body on the fine level, its box following it down).
 TEST(RefinementCli, ResumeGoesOnBitForBit) {
   struct Case {
     const char* name;
@@ -119,7 +121,7 @@ TEST(RefinementCli, ResumeGoesOnBitForBit) {
   const std::vector<Case> cases = {
       {"channel", "tests/data/refinement/channel-2d.yaml", 0.04, 0.08,
        {"--set", "output_interval=0.02", "--set", "gauges=[{name: u_box, type: velocity, point: [1.4, 0.3], component: x}]"}},
-      {"wedge", "tests/data/refinement/wedge-drop-2d.yaml", 0.008, 0.016, {"--set", "output_interval=0.004"}}};
+      {"wedge", "tests/data/refinement/wedge-drop-following-2d.yaml", 0.008, 0.016, {"--set", "output_interval=0.004"}}};
   for (const Case& k : cases) {
     const fs::path dir = froude::test::process_scratch("froude_refinement_cli") / k.name;
     fs::remove_all(dir);
@@ -143,14 +145,15 @@ TEST(RefinementCli, ResumeGoesOnBitForBit) {
     const std::string a = froude::test::read_file((ref / "summary.json").string());
     const std::string b = froude::test::read_file((out / "summary.json").string());
     for (const char* key : {"particle_steps", "level1_particles", "level1_daughters", "level1_removed",
-                            "fluid_mass_end_kg", "level0_steps", "level1_steps"})
+                            "fluid_mass_end_kg", "level0_steps", "level1_steps", "level1_box_zmin_m"})
       EXPECT_EQ(json_number(a, key), json_number(b, key)) << k.name << ": " << key;
   }
 }
 
 // A floating body that falls too near its box's faces (the wedge, its box's floor 0.14 m under the
 // keel, 0.077 m the least clearance at dp 0.02 / 0.01) stops the run as unstable, saying why,
-// rather than let the coarse level, which does not hold it, see the water it displaces.
+// rather than let the coarse level, which does not hold it, see the water it displaces; the same
+// box following the wedge goes down with it (0.101 m in the 0.03 s) to the end.
 TEST(RefinementCli, BodyLeavingItsBoxStopsTheRun) {
   const fs::path out = froude::test::process_scratch("froude_refinement_cli") / "wedge_out_of_box";
   fs::remove_all(out);
@@ -164,4 +167,15 @@ TEST(RefinementCli, BodyLeavingItsBoxStopsTheRun) {
   // It stopped as the keel came within the clearance, about 0.012 s into the 0.03 s drop.
   EXPECT_GT(json_number(json, "sim_time_s"), 0.005);
   EXPECT_LT(json_number(json, "sim_time_s"), 0.025);
+  fs::remove_all(out);
+  const auto f = froude::test::run_process(
+      {FROUDE_BINARY, "run", froude::test::source_path("tests/data/refinement/wedge-drop-2d.yaml"), "-o", out.string(),
+       "--threads", "1", "--set", "refinement=[{min: [0.44, 0.96], max: [2.04, 1.75], follow: wedge}]"});
+  EXPECT_EQ(f.exit_code, 0) << f.err;
+  const std::string followed = froude::test::read_file((out / "summary.json").string());
+  EXPECT_NE(followed.find("\"status\": \"finished\""), std::string::npos) << followed;
+  EXPECT_GE(json_number(followed, "sim_time_s"), 0.03);
+  // From 0.96 down by the wedge's fall (about 0.1 m; the box's x faces followed a drift of none).
+  EXPECT_NEAR(json_number(followed, "level1_box_zmin_m"), 0.96 - 0.101, 0.01);
+  EXPECT_NEAR(json_number(followed, "level1_box_xmin_m"), 0.44, 1e-9);
 }

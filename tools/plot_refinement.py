@@ -5,8 +5,8 @@
 
 Writes OUT_DIR/refinement.png: the 2-D dam break's surge front and the channel's levels and speeds
 in and behind the refined box, for the refined run and the uniform runs at both dp; and the falling
-wedge's vertical velocity on the fine level of a box round it (whole and half tank) against the
-uniform runs.
+wedge's vertical velocity on the fine level of a box round it (whole and half tank, and a smaller
+box following it) against the uniform runs.
 """
 import csv
 import os
@@ -40,6 +40,7 @@ def main(runs, out):
     ax[2].set(xlabel="t (s)", ylabel="u at z = 0.2 m (m/s)", title="channel: speed in and behind the box")
     wedge = dict(styles)
     wedge["half"] = ("C2", "-.", "refined, half tank (symmetry plane)")
+    wedge["following"] = ("C4", ":", "refined, a smaller box following the wedge")
     for run, (colour, line, label) in wedge.items():
         with open(os.path.join(runs, f"wedge-{run}", "bodies", "wedge.csv")) as f:
             rows = list(csv.DictReader(f))

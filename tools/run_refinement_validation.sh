@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Variable resolution (docs/validation.md "Refinement levels"): the 2-D dam break, channel and wedge
 # drop of tests/data/refinement/ refined, uniform at the coarse dp and uniform at the fine dp (and
-# the wedge's half tank refined), their gauges and the wedge's velocity in docs/img/refinement.png, then each run's particle-steps and wall time from its summary.json
+# the wedge's half tank refined, and a smaller box following the wedge down), their gauges and the wedge's velocity in docs/img/refinement.png, then each run's particle-steps and wall time from its summary.json
 # (one sitting: the runs follow one another).
 #   tools/run_refinement_validation.sh [RUNS_DIR]   (default runs/refinement; about 45 s on 2 cores)
 set -euo pipefail
@@ -36,9 +36,10 @@ PY
   $froude run "$runs/$c-uniform.yaml" -o "$runs/$c-fine" --set output_interval=0 --set dp=$fine > "$runs/$c-fine.log" 2>&1
 done
 $froude run tests/data/refinement/wedge-drop-half-2d.yaml -o "$runs/wedge-half" > "$runs/wedge-half.log" 2>&1
+$froude run tests/data/refinement/wedge-drop-following-2d.yaml -o "$runs/wedge-following" > "$runs/wedge-following.log" 2>&1
 MPLBACKEND=Agg /usr/bin/python3 tools/plot_refinement.py "$runs" docs/img
 for r in dambreak-refined dambreak-coarse dambreak-fine channel-refined channel-coarse channel-fine wedge-refined \
-         wedge-half wedge-coarse wedge-fine; do
+         wedge-half wedge-following wedge-coarse wedge-fine; do
   /usr/bin/python3 -c "
 import json, sys
 s = json.load(open('$runs/$r/summary.json'))

@@ -110,6 +110,46 @@ void drop_bodies(BuiltCase& b) {
   b.bodies = BodySystemSpec{};
 }
 
+// The body a box follows (by name among the finest level's) and its axes: as given, or every axis
+// the box has faces along. A box inside a following box moves with it.
+LevelFollow follow_of(const CaseConfig& c, std::size_t k, const BuiltLevels& b) {
+  const RefinementSpec& r = c.refinement[k];
+  LevelFollow f;
+  if (r.follow.empty()) {
+    if (k > 0 && b.follows[k - 1].follows())
+      misfit(c, k, "expected a box inside a following box to follow the same body (key 'follow')");
+    return f;
+  }
+  const std::vector<FloatingBodySpec>& bodies = b.levels.back().bodies.bodies;
+  std::string names;
+  for (std::size_t j = 0; j < bodies.size(); ++j) {
+    names += (j ? ", " : "") + bodies[j].body.name;
+    if (bodies[j].body.name == r.follow) f.body = int(j);
+  }
+  if (f.body < 0)
+    misfit(c, k, fmt::format("expected 'follow' to name a floating body ({}), got '{}'", names.empty() ? "the case has none" : names, r.follow));
+  if (!c.open_boundaries.empty())
+    misfit(c, k, "expected a fixed box (no key 'follow') in a case with open boundaries, whose buffers a moving box could reach");
+  const sph::LevelRegion& g = b.regions[k];
+  for (int a = 0; a < 3; ++a) {
+    if (c.dim == 2 && a == 1) continue;
+    const bool open = g.open_lo[a] || g.open_hi[a];
+    const bool asked = r.follow_axes ? (r.follow_axes >> a & 1) : !open;
+    if (asked && open)
+      misfit(c, k, fmt::format("expected 'follow_axes' without {}: the box reaches across a symmetry plane or spans a "
+                               "periodic axis there", "xyz"[a]));
+    f.axis[a] = asked;
+  }
+  if (!(f.axis[0] || f.axis[1] || f.axis[2]))
+    misfit(c, k, "expected a box that has faces along some axis to follow the body along");
+  if (k > 0 && b.follows[k - 1].follows()) {
+    const LevelFollow& o = b.follows[k - 1];
+    if (o.body != f.body || o.axis[0] != f.axis[0] || o.axis[1] != f.axis[1] || o.axis[2] != f.axis[2])
+      misfit(c, k, "expected a box inside a following box to follow the same body along the same axes");
+  }
+  return f;
+}
+
 } // namespace
 
 BodyClearance body_too_close(const ParticleStore& s, const sph::LevelRegion& box, const PhysicsParams& coarser) {
@@ -143,31 +183,35 @@ BuiltLevels build_levels(const CaseConfig& c) {
   BuiltLevels out;
   out.levels.push_back(build_case(level_case(c, 0, c.reference_depth)));
   const double depth = out.levels[0].reference_depth;
+  out.domain_region = domain_region(out.levels[0].domain, c.dim);
   for (std::size_t k = 0; k < c.refinement.size(); ++k) {
     BuiltCase b = build_case(level_case(c, int(k) + 1, depth));
     const BuiltCase& coarser = out.levels.back();
     const sph::LevelRegion region = region_of(c, c.refinement[k], coarser.physics.dp, b.physics, out.levels[0].domain);
-    check_nesting(c, k, region, k == 0 ? domain_region(out.levels[0].domain, c.dim) : out.regions.back(), coarser.physics.support());
+    check_nesting(c, k, region, k == 0 ? out.domain_region : out.regions.back(), coarser.physics.support());
     out.regions.push_back(region);
     out.ratios.push_back(c.refinement[k].ratio);
     out.det_thresholds.push_back(c.refinement[k].det_threshold);
     b.open_boundaries.clear();
     out.levels.push_back(std::move(b));
   }
+  for (std::size_t k = 0; k < out.regions.size(); ++k) out.follows.push_back(follow_of(c, k, out));
   check_bodies(c, out);
   for (std::size_t k = 0; k + 1 < out.levels.size(); ++k) drop_bodies(out.levels[k]);
-  // Every level keeps what its region holds: the walls its fluid and buffer can reach, the fluid
-  // of its box (and shell, as level buffers), passive particles inside the next finer box.
+  // Every level keeps what its region holds: the walls its fluid and buffer can reach (wherever a
+  // following box may go), the fluid of its box (and shell, as level buffers), passive particles
+  // inside the next finer box.
   for (std::size_t k = 0; k < out.levels.size(); ++k) {
     ParticleStore& s = out.levels[k].particles;
     const sph::LevelRegion* own = k > 0 ? &out.regions[k - 1] : nullptr;
     const sph::LevelRegion* finer = k < out.regions.size() ? &out.regions[k] : nullptr;
     std::vector<char> keep(s.size(), 1);
     const double reach = out.levels[k].physics.support();
+    const sph::LevelRegion swept = own ? swept_region(*own, out.follows[k - 1]) : sph::LevelRegion{};
     for (std::size_t i = 0; i < s.size(); ++i) {
       const double p[3] = {s.x[i], s.y[i], s.z[i]};
       if (i < s.boundary_count()) {
-        keep[i] = !own || sph::box_depth(*own, p) >= -(own->shell + reach);
+        keep[i] = !own || sph::box_depth(swept, p) >= -(own->shell + reach);
         continue;
       }
       const sph::LevelRole role = sph::level_role(own, finer, p);

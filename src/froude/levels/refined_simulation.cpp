@@ -48,8 +48,8 @@ std::uint32_t next_id_of(const ParticleStore& s) {
 } // namespace
 
 RefinedSimulation::RefinedSimulation(std::vector<Simulation> levels, const BuiltLevels& built)
-    : levels_(std::move(levels)), regions_(built.regions), ratios_(built.ratios), det_(built.det_thresholds),
-      within_(levels_.size()), samples_(levels_.size()), epoch_(levels_.size(), 0), next_id_(levels_.size()),
+    : levels_(std::move(levels)), regions_(built.regions), base_regions_(built.regions), follows_(built.follows),
+      domain_region_(built.domain_region), ratios_(built.ratios), det_(built.det_thresholds), within_(levels_.size()), samples_(levels_.size()), epoch_(levels_.size(), 0), next_id_(levels_.size()),
       counts_(levels_.size()), particle_steps_(levels_.size()) {
   check_levels();
   for (std::size_t k = 0; k < levels_.size(); ++k) next_id_[k] = next_id_of(levels_[k].particles());
@@ -72,13 +72,13 @@ RefinedSimulation::RefinedSimulation(std::vector<Simulation> levels, const Built
 }
 
 void RefinedSimulation::check_levels() const {
-  if (levels_.empty() || regions_.size() + 1 != levels_.size())
+  if (levels_.empty() || regions_.size() + 1 != levels_.size() || follows_.size() != regions_.size())
     throw std::invalid_argument("RefinedSimulation: one region per level but the coarsest");
 }
 
 RefinedSimulation::RefinedSimulation(std::vector<Simulation> levels, const BuiltLevels& built, const RefinedState& st)
-    : levels_(std::move(levels)), regions_(built.regions), ratios_(built.ratios), det_(built.det_thresholds),
-      within_(st.within), samples_(levels_.size()), epoch_(st.epochs), next_id_(st.next_ids), counts_(levels_.size()),
+    : levels_(std::move(levels)), regions_(built.regions), base_regions_(built.regions), follows_(built.follows),
+      domain_region_(built.domain_region), ratios_(built.ratios), det_(built.det_thresholds), within_(st.within), samples_(levels_.size()), epoch_(st.epochs), next_id_(st.next_ids), counts_(levels_.size()),
       particle_steps_(st.particle_steps) {
   check_levels();
   const std::size_t n = levels_.size();
@@ -106,6 +106,7 @@ RefinedSimulation::RefinedSimulation(std::vector<Simulation> levels, const Built
     // treats as the uninterrupted run's does (the values are the checkpoint's own).
     levels_[k].edit_fluid([](ParticleStore&, std::vector<std::uint8_t>&) { return false; });
   }
+  move_boxes(); // where the uninterrupted run's step left them
 }
 
 RefinedState RefinedSimulation::state() const {
@@ -135,7 +136,24 @@ RefinedState RefinedSimulation::state() const {
 void RefinedSimulation::step() {
   if (instability_) throw std::logic_error("RefinedSimulation::step after an instability");
   advance(0, 0, nullptr);
-  if (!instability_) check_bodies_in_box();
+  if (instability_) return;
+  move_boxes();
+  check_bodies_in_box();
+}
+
+// Each following box moved by its body's CoG displacement since the start, outer boxes first (an
+// inner box follows the same body and keeps inside the outer one where that one stopped).
+void RefinedSimulation::move_boxes() {
+  const FloatingBodies* bodies = levels_.back().bodies();
+  for (std::size_t k = 0; k < regions_.size(); ++k) {
+    const LevelFollow& f = follows_[k];
+    if (!f.follows() || !bodies) continue;
+    const bodies::BodyState now = bodies->state(std::size_t(f.body));
+    const double* cog0 = bodies->spec().bodies[std::size_t(f.body)].body.cog;
+    const double d[3] = {now.x[0] - cog0[0], now.x[1] - cog0[1], now.x[2] - cog0[2]};
+    const sph::LevelRegion& outer = k == 0 ? domain_region_ : regions_[k - 1];
+    regions_[k] = followed_region(base_regions_[k], f, d, outer, levels_[k].params().support());
+  }
 }
 
 // A body that moved too near its box's faces would be seen by the coarser level, which does not

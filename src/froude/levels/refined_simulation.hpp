@@ -51,7 +51,8 @@ public:
   RefinedSimulation(std::vector<Simulation> levels, const BuiltLevels& built, const RefinedState& state);
   RefinedState state() const;
 
-  // One step of the coarsest level, the finer levels sub-stepping to its end. If a level goes
+  // One step of the coarsest level, the finer levels sub-stepping to its end, then the following
+  // boxes moved with their bodies (for the next step's coupling). If a level goes
   // unstable, or a floating body comes nearer its box's faces than level_builder allows (the
   // coarser level would see it), instability() is set and no level may be stepped again.
   void step();
@@ -60,7 +61,7 @@ public:
   double time() const { return levels_.front().time(); }
   std::size_t level_count() const { return levels_.size(); }
   const Simulation& level(std::size_t k) const { return levels_[k]; }
-  const sph::LevelRegion& region(std::size_t k) const { return regions_[k - 1]; } // k >= 1
+  const sph::LevelRegion& region(std::size_t k) const { return regions_[k - 1]; } // k >= 1, where it is now
   const LevelCounts& counts(std::size_t k) const { return counts_[k]; }
   // The finest level whose box holds p (0 where none does): where gauges and probes read the flow.
   std::size_t finest_level_at(const double p[3]) const;
@@ -81,13 +82,17 @@ private:
   };
   void check_levels() const;
   void check_bodies_in_box();
+  void move_boxes();
   void advance(std::size_t k, double until, const Span* coarser);
   void refresh_samples(std::size_t j);
   void couple(std::size_t k, const Span* coarser, bool spawn);
   void spawn_daughters(std::size_t k, const std::vector<ParticleRecord>& mothers);
 
   std::vector<Simulation> levels_;
-  std::vector<sph::LevelRegion> regions_; // regions_[k - 1]: level k's
+  std::vector<sph::LevelRegion> regions_; // regions_[k - 1]: level k's, where it is now
+  std::vector<sph::LevelRegion> base_regions_; // as built (a following box moves from there)
+  std::vector<LevelFollow> follows_;
+  sph::LevelRegion domain_region_;             // the coarsest level's (what the first box keeps inside)
   std::vector<int> ratios_;
   std::vector<double> det_;
   std::vector<std::vector<std::uint8_t>> within_; // per level k but the finest, by id: within level k + 1

@@ -55,6 +55,12 @@ void report_levels(const RefinedSimulation& r, double mass0, io::JsonSummary& j)
     j.set(p + "dry_removed", double(n.dry_removed));
     j.set(p + "buffer_to_fluid", double(n.entered));
     j.set(p + "fluid_to_buffer", double(n.left));
+    // Where the box ended (a following box moves with its body).
+    const sph::LevelRegion& g = r.region(l);
+    for (int a = 0; a < 3; ++a) {
+      j.set(fmt::format("{}box_{}min_m", p, "xyz"[a]), g.lo[a]);
+      j.set(fmt::format("{}box_{}max_m", p, "xyz"[a]), g.hi[a]);
+    }
   }
 }
 

@@ -90,6 +90,8 @@ struct RefinementSpec {
   int ratio = 2;
   int buffer_layers = 0;         // the level's buffer shell in its own dp; 0 = the kernel support, plus one
   double det_threshold = 1e-3;   // the levels' corrected interpolation falls back to Shepard below it
+  std::string follow;            // a floating body whose CoG the box follows (empty: fixed in the domain)
+  std::uint8_t follow_axes = 0;  // bit a: it follows along axis a; 0 = every axis the box has faces along
 };
 
 struct CaseConfig {

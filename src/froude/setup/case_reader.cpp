@@ -405,6 +405,21 @@ OpenBoundarySpec read_open_boundary(const CaseConfig& c, const YAML::Node& node,
   return z;
 }
 
+// A following box's axes: a non-empty list of x, y (3-D) and z, each at most once.
+std::uint8_t read_follow_axes(YamlFields& r, int dim) {
+  const YAML::Node list = r.child("follow_axes");
+  const char* expected = dim == 2 ? "a non-empty list of axes from x and z, e.g. [z]" : "a non-empty list of axes from x, y and z, e.g. [z]";
+  if (!list.IsSequence() || list.size() == 0) r.fail("follow_axes", expected);
+  std::uint8_t m = 0;
+  for (const YAML::Node& n : list) {
+    const std::string a = n.IsScalar() ? n.Scalar() : "";
+    const int k = a == "x" ? 0 : a == "y" && dim == 3 ? 1 : a == "z" ? 2 : -1;
+    if (k < 0 || (m >> k & 1)) r.fail("follow_axes", expected);
+    m = std::uint8_t(m | 1u << k);
+  }
+  return m;
+}
+
 // Key `refinement`: nested boxes, coarsest first (their fit is checked by levels/ where h is known).
 void read_refinement(CaseConfig& c, YamlFields& f) {
   const YAML::Node list = f.child("refinement");
@@ -423,6 +438,9 @@ void read_refinement(CaseConfig& c, YamlFields& f) {
     if (spec.ratio > 4) r.fail("ratio", "an integer from 2 to 4");
     spec.buffer_layers = r.integer("buffer_layers", 0, 0);
     spec.det_threshold = r.positive("interpolation_threshold", spec.det_threshold);
+    if (r.has("follow")) spec.follow = r.text("follow", "");
+    if (r.has("follow_axes")) spec.follow_axes = read_follow_axes(r, c.dim);
+    if (spec.follow_axes && spec.follow.empty()) r.fail("follow_axes", "a body to follow (key 'follow')");
     r.reject_unknown();
     c.refinement.push_back(spec);
   }
