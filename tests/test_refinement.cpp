@@ -387,3 +387,42 @@ TEST(Refinement, WedgeDropInAFineBox2D) {
   // The wedge slows: the entry is under way (from 5.05 m/s to about 2.1 by 0.03 s).
   EXPECT_LT(std::fabs(uniform.back()), 0.5 * 5.05);
 }
+
+// A following box (levels/following_box.hpp) moves by the body's displacement along its own axes
+// only, stops where its shell and the margin would leave the box around it (saying so), and its
+// level keeps walls along the whole of its axes.
+TEST(Refinement, FollowingBoxMovesAlongItsAxesAndStopsAtItsLimit) {
+  sph::LevelRegion base, outer;
+  for (int a = 0; a < 3; ++a) {
+    base.lo[a] = 1.0;
+    base.hi[a] = 2.0;
+    outer.lo[a] = 0.0;
+    outer.hi[a] = 3.0;
+  }
+  base.shell = 0.1;
+  LevelFollow f;
+  f.body = 0;
+  f.axis[0] = f.axis[2] = true;
+  bool held = true;
+  const double d[3] = {0.3, 0.5, -0.2};
+  sph::LevelRegion r = followed_region(base, f, d, outer, 0.2, &held);
+  EXPECT_FALSE(held);
+  EXPECT_DOUBLE_EQ(r.lo[0], 1.3);
+  EXPECT_DOUBLE_EQ(r.hi[0], 2.3);
+  EXPECT_DOUBLE_EQ(r.lo[1], 1.0); // y is not followed
+  EXPECT_DOUBLE_EQ(r.lo[2], 0.8);
+  // Down by 0.9 along z: the box's lower face may go to 0 + 0.1 + 0.2 = 0.3, a move of 0.7.
+  const double far[3] = {0, 0, -0.9};
+  r = followed_region(base, f, far, outer, 0.2, &held);
+  EXPECT_TRUE(held);
+  EXPECT_DOUBLE_EQ(r.lo[2], 0.3);
+  EXPECT_DOUBLE_EQ(r.hi[2], 1.3);
+  // A fixed box does not move; the swept region of a following one ignores its axes.
+  const LevelFollow fixed;
+  EXPECT_DOUBLE_EQ(followed_region(base, fixed, far, outer, 0.2, &held).lo[2], 1.0);
+  EXPECT_FALSE(held);
+  const sph::LevelRegion swept = swept_region(base, f);
+  const double below[3] = {1.5, 1.5, -5.0}, beside[3] = {1.5, 2.5, 1.5};
+  EXPECT_GT(sph::box_depth(swept, below), 0.0);
+  EXPECT_LT(sph::box_depth(swept, beside), 0.0);
+}

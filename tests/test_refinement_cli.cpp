@@ -179,3 +179,21 @@ TEST(RefinementCli, BodyLeavingItsBoxStopsTheRun) {
   EXPECT_NEAR(json_number(followed, "level1_box_zmin_m"), 0.96 - 0.101, 0.01);
   EXPECT_NEAR(json_number(followed, "level1_box_xmin_m"), 0.44, 1e-9);
 }
+
+// A following box that reaches the limit of its travel (its shell and the coarse support inside
+// the domain: 0.1374 m under the wedge tank's floor) stops there while its body goes on, and the
+// run log says when (the box starts 0.0174 m above that limit, the wedge falls at 5 m/s).
+TEST(RefinementCli, FollowingBoxStopsAtItsLimit) {
+  const fs::path out = froude::test::process_scratch("froude_refinement_cli") / "wedge_box_held";
+  fs::remove_all(out);
+  const auto h = froude::test::run_process(
+      {FROUDE_BINARY, "run", froude::test::source_path("tests/data/refinement/wedge-drop-2d.yaml"), "-o", out.string(),
+       "--threads", "1", "--end-time", "0.006", "--set",
+       "refinement=[{min: [0.44, -0.12], max: [2.04, 1.75], follow: wedge}]"});
+  ASSERT_EQ(h.exit_code, 0) << h.err;
+  const std::string log = froude::test::read_file((out / "run.log").string());
+  EXPECT_NE(log.find("level 1's box stopped following its body"), std::string::npos) << log;
+  const std::string held = froude::test::read_file((out / "summary.json").string());
+  EXPECT_NEAR(json_number(held, "level1_box_zmin_m"), -0.1374, 1e-3);
+  EXPECT_NEAR(json_number(held, "level1_box_xmin_m"), 0.44, 1e-9); // x followed a drift of none
+}

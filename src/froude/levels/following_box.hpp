@@ -17,16 +17,20 @@ struct LevelFollow {
 };
 
 // The box built as `base`, moved by `displacement` along f's axes, held inside `outer` with its
-// shell and `margin` to spare (base itself is, as build_levels checked).
+// shell and `margin` to spare (base itself is, as build_levels checked); `held` (if given) says
+// whether that stopped it short along some axis.
 inline sph::LevelRegion followed_region(const sph::LevelRegion& base, const LevelFollow& f,
-                                        const double displacement[3], const sph::LevelRegion& outer, double margin) {
+                                        const double displacement[3], const sph::LevelRegion& outer, double margin,
+                                        bool* held = nullptr) {
   sph::LevelRegion r = base;
+  if (held) *held = false;
   if (!f.follows()) return r;
   const double spare = base.shell + margin;
   for (int a = 0; a < 3; ++a) {
     if (!f.axis[a]) continue;
     const double least = outer.lo[a] + spare - base.lo[a], most = outer.hi[a] - spare - base.hi[a];
     const double s = displacement[a] < least ? least : displacement[a] > most ? most : displacement[a];
+    if (held && s != displacement[a]) *held = true;
     r.lo[a] = base.lo[a] + s;
     r.hi[a] = base.hi[a] + s;
   }

@@ -49,7 +49,8 @@ std::uint32_t next_id_of(const ParticleStore& s) {
 
 RefinedSimulation::RefinedSimulation(std::vector<Simulation> levels, const BuiltLevels& built)
     : levels_(std::move(levels)), regions_(built.regions), base_regions_(built.regions), follows_(built.follows),
-      domain_region_(built.domain_region), ratios_(built.ratios), det_(built.det_thresholds), within_(levels_.size()), samples_(levels_.size()), epoch_(levels_.size(), 0), next_id_(levels_.size()),
+      domain_region_(built.domain_region), held_(built.regions.size(), 0), ratios_(built.ratios), det_(built.det_thresholds),
+      within_(levels_.size()), samples_(levels_.size()), epoch_(levels_.size(), 0), next_id_(levels_.size()),
       counts_(levels_.size()), particle_steps_(levels_.size()) {
   check_levels();
   for (std::size_t k = 0; k < levels_.size(); ++k) next_id_[k] = next_id_of(levels_[k].particles());
@@ -78,7 +79,8 @@ void RefinedSimulation::check_levels() const {
 
 RefinedSimulation::RefinedSimulation(std::vector<Simulation> levels, const BuiltLevels& built, const RefinedState& st)
     : levels_(std::move(levels)), regions_(built.regions), base_regions_(built.regions), follows_(built.follows),
-      domain_region_(built.domain_region), ratios_(built.ratios), det_(built.det_thresholds), within_(st.within), samples_(levels_.size()), epoch_(st.epochs), next_id_(st.next_ids), counts_(levels_.size()),
+      domain_region_(built.domain_region), held_(built.regions.size(), 0), ratios_(built.ratios), det_(built.det_thresholds),
+      within_(st.within), samples_(levels_.size()), epoch_(st.epochs), next_id_(st.next_ids), counts_(levels_.size()),
       particle_steps_(st.particle_steps) {
   check_levels();
   const std::size_t n = levels_.size();
@@ -152,7 +154,9 @@ void RefinedSimulation::move_boxes() {
     const double* cog0 = bodies->spec().bodies[std::size_t(f.body)].body.cog;
     const double d[3] = {now.x[0] - cog0[0], now.x[1] - cog0[1], now.x[2] - cog0[2]};
     const sph::LevelRegion& outer = k == 0 ? domain_region_ : regions_[k - 1];
-    regions_[k] = followed_region(base_regions_[k], f, d, outer, levels_[k].params().support());
+    bool held = false;
+    regions_[k] = followed_region(base_regions_[k], f, d, outer, levels_[k].params().support(), &held);
+    held_[k] = held;
   }
 }
 

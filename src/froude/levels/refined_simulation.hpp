@@ -62,6 +62,8 @@ public:
   std::size_t level_count() const { return levels_.size(); }
   const Simulation& level(std::size_t k) const { return levels_[k]; }
   const sph::LevelRegion& region(std::size_t k) const { return regions_[k - 1]; } // k >= 1, where it is now
+  // Whether level k's following box was stopped short of its body by the box around it (k >= 1).
+  bool box_held(std::size_t k) const { return held_[k - 1] != 0; }
   const LevelCounts& counts(std::size_t k) const { return counts_[k]; }
   // The finest level whose box holds p (0 where none does): where gauges and probes read the flow.
   std::size_t finest_level_at(const double p[3]) const;
@@ -93,6 +95,7 @@ private:
   std::vector<sph::LevelRegion> base_regions_; // as built (a following box moves from there)
   std::vector<LevelFollow> follows_;
   sph::LevelRegion domain_region_;             // the coarsest level's (what the first box keeps inside)
+  std::vector<std::uint8_t> held_;             // per region: box_held
   std::vector<int> ratios_;
   std::vector<double> det_;
   std::vector<std::vector<std::uint8_t>> within_; // per level k but the finest, by id: within level k + 1

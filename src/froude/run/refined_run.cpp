@@ -77,6 +77,7 @@ private:
   void checkpoint(const char* why);
   void checkpoint_if_due();
   void step_loop();
+  void report_held_boxes();
   void finish();
   void info(const std::string& s) { if (out_) out_->log().info(s); }
 
@@ -88,6 +89,7 @@ private:
   BodySystemSpec bodies_; // on the finest level (level_builder.hpp)
   std::vector<CsvFile> files_;
   std::optional<RefinedSimulation> r_;
+  std::vector<std::uint8_t> held_ = std::vector<std::uint8_t>(4, 0); // per level (at most 4): box_held as last said
   std::unique_ptr<RunOutput> out_;
   std::unique_ptr<CheckpointFolder> folder_;
   RunSchedule schedule_;
@@ -211,6 +213,20 @@ void RefinedRunner::checkpoint_if_due() {
   if (wall_min > 0 && since(checkpoint_wall_) >= 60.0 * wall_min) checkpoint("wall clock");
 }
 
+// A following box that the box around it stops (its body goes on): said once each time it starts
+// or stops being held, so that a body then stopping the run near the faces is no surprise.
+void RefinedRunner::report_held_boxes() {
+  for (std::size_t k = 1; k < r_->level_count(); ++k) {
+    const bool held = r_->box_held(k);
+    if (held == (held_[k] != 0)) continue;
+    held_[k] = held;
+    const sph::LevelRegion& g = r_->region(k);
+    info(fmt::format("level {}'s box {} its body at t = {:.6g} s (box [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] x [{:.6g}, "
+                     "{:.6g}] m)", k, held ? "stopped following" : "follows", r_->time(), g.lo[0], g.hi[0], g.lo[1],
+                     g.hi[1], g.lo[2], g.hi[2]));
+  }
+}
+
 void RefinedRunner::step_loop() {
   io::Progress progress(c_.end_time, [&](const std::string& s) { info(s); }, 10.0, r_->time(),
                         long(r_->level(0).steps()), !o_.on_step);
@@ -226,6 +242,7 @@ void RefinedRunner::step_loop() {
       if (out_) out_->log().error(rep_.message);
       break;
     }
+    report_held_boxes();
     sample(false);
     snapshot_if_due(false);
     checkpoint_if_due();
