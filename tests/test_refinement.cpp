@@ -234,17 +234,16 @@ double front(const Levels& levels) {
 
 } // namespace
 
-// tests/data/refinement/dambreak-2d.yaml: the column and the surge in the refined box until the
-// front leaves it at x = 1.0 m (about 0.29 s); the front every 0.025 s against the uniform run at the
-// fine dp. In the box within 1 % (issue 24's tolerance; measured 0.04 %). Out of it the front runs
-// on the coarse level, which is slower (a uniform dp 0.02 run is 3.6 % behind at 0.25 s) and loses
-// more at the hand-over: measured -2.0, -3.9 and -7.0 % at 0.30, 0.325 and 0.35 s, bounded here at
-// 8 % (the 1 % target is not met once the front is on the coarse level).
-TEST(Refinement, DamBreakFrontCrossesTheInterfaces2D) {
-  CaseConfig c = test::load_case("tests/data/refinement/dambreak-2d.yaml");
+namespace {
+
+// The refined dam break's surge front every 0.025 s to t_end against the uniform run at the fine
+// dp: within 1 % while it is in the box (x below `in_box`), within `outside` once it runs on the
+// coarse level.
+void expect_front_as_uniform(const std::string& file, double t_end, double in_box, double outside) {
+  CaseConfig c = test::load_case(file);
   RefinedSimulation r = make_refined_simulation(c);
   std::vector<double> refined;
-  for (double t = 0.025; t < 0.3501; t += 0.025) {
+  for (double t = 0.025; t < t_end + 1e-4; t += 0.025) {
     while (r.time() < t - 1e-12) {
       r.step();
       ASSERT_FALSE(r.instability()) << r.instability()->detail;
@@ -252,18 +251,42 @@ TEST(Refinement, DamBreakFrontCrossesTheInterfaces2D) {
     refined.push_back(front(std::vector<const Simulation*>{&r.level(0), &r.level(1)}));
   }
   c.refinement.clear();
+  BuiltCase bc = build_case(c); // the uniform coarse run, for the record
+  Simulation uc(bc.physics, std::move(bc.particles), bc.domain);
   c.dp /= 2;
   BuiltCase b = build_case(c);
   Simulation u(b.physics, std::move(b.particles), b.domain);
   std::size_t k = 0;
-  for (double t = 0.025; t < 0.3501; t += 0.025, ++k) {
+  for (double t = 0.025; t < t_end + 1e-4; t += 0.025, ++k) {
     while (u.time() < t - 1e-12) u.step();
-    const double x = front(std::vector<const Simulation*>{&u});
-    std::printf("t %.3f: front %.4f refined, %.4f uniform (%+.2f %%)\n", t, refined[k], x, 100 * (refined[k] / x - 1));
-    EXPECT_NEAR(refined[k], x, (x < 0.98 ? 0.01 : 0.08) * x) << "t = " << t;
+    while (uc.time() < t - 1e-12) uc.step();
+    const double x = front(std::vector<const Simulation*>{&u}), xc = front(std::vector<const Simulation*>{&uc});
+    std::printf("t %.3f: front %.4f refined, %.4f uniform (%+.2f %%; uniform coarse %+.2f %%)\n", t, refined[k], x,
+                100 * (refined[k] / x - 1), 100 * (xc / x - 1));
+    EXPECT_NEAR(refined[k], x, (x < in_box ? 0.01 : outside) * x) << "t = " << t;
   }
   std::printf("daughters %llu, removed %llu\n", (unsigned long long)r.counts(1).spawned,
               (unsigned long long)r.counts(1).removed);
+}
+
+} // namespace
+
+// tests/data/refinement/dambreak-2d.yaml: the column and the surge in the refined box until the
+// front leaves it at x = 1.0 m (about 0.29 s); the front every 0.025 s against the uniform run at the
+// fine dp. In the box within 1 % (issue 24's tolerance; measured 0.04 %). Out of it the front runs
+// on the coarse level, which is slower (a uniform dp 0.02 run is 3.6 % behind at 0.25 s) and loses
+// more at the hand-over: measured -2.0, -3.9 and -7.0 % at 0.30, 0.325 and 0.35 s, bounded here at
+// 8 % (the 1 % target is not met once the front is on the coarse level).
+TEST(Refinement, DamBreakFrontCrossesTheInterfaces2D) {
+  expect_front_as_uniform("tests/data/refinement/dambreak-2d.yaml", 0.35, 0.98, 0.08);
+}
+
+// tests/data/refinement/dambreak-3d.yaml: the same in 3-D (a narrow tank, the box across its width
+// with the walls beside it on the fine level): in the box within 1 % (measured 0.07 %); out of it
+// (from about 0.21 s) on the coarse level, measured -3.5 and -8.4 % at 0.225 and 0.25 s (the thin
+// tongue on the coarse level; a uniform dp 0.02 run: -5.4 and -6.0 %), bounded at 10 %.
+TEST(Refinement, DamBreakFrontCrossesTheInterfaces3D) {
+  expect_front_as_uniform("tests/data/refinement/dambreak-3d.yaml", 0.25, 0.49, 0.10);
 }
 
 // tests/data/refinement/still-water-3-levels-2d.yaml: two nested boxes (dp 0.02, 0.01, 0.005), the
