@@ -127,6 +127,12 @@ void print_levels(const froude::CaseConfig& c) {
       const froude::sph::LevelRegion& r = l.regions[k - 1];
       std::printf(", box [%.6g, %.6g] x [%.6g, %.6g] x [%.6g, %.6g] m, shell %.6g m", r.lo[0], r.hi[0], r.lo[1],
                   r.hi[1], r.lo[2], r.hi[2], r.shell);
+      std::string open; // faces across a mirror plane or along a periodic axis: no interface there
+      for (int ax = 0; ax < 3; ++ax)
+        for (int side = 0; side < 2; ++side)
+          if (c.dim == 3 || ax != 1)
+            if (side == 0 ? r.open_lo[ax] : r.open_hi[ax]) open += fmt::format(" {}{}", "xyz"[ax], side == 0 ? "min" : "max");
+      if (!open.empty()) std::printf(", open faces (no interface):%s", open.c_str());
       const froude::LevelFollow& f = l.follows[k - 1];
       if (f.follows())
         std::printf(", following '%s' along%s%s%s", c.refinement[k - 1].follow.c_str(), f.axis[0] ? " x" : "", f.axis[1] ? " y" : "", f.axis[2] ? " z" : "");

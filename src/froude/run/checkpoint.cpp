@@ -182,6 +182,16 @@ std::vector<std::string> CheckpointFolder::list() const {
   return v;
 }
 
+void CheckpointFolder::set_aside(const std::string& path) {
+  std::error_code ec;
+  fs::rename(path, path + ".corrupt", ec);
+}
+
+std::string CheckpointFolder::skipped(const std::string& path, const std::string& error, bool renamed) {
+  if (!renamed) return fmt::format("skipping checkpoint {}", error);
+  return fmt::format("skipping checkpoint {} (renamed to {}.corrupt)", error, fs::path(path).filename().string());
+}
+
 std::string CheckpointFolder::write(const CaseSource& source, const Simulation& sim, const RunSchedule& schedule) const {
   fs::create_directories(dir_);
   const std::string path = path_for(sim.steps());

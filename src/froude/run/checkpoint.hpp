@@ -64,6 +64,10 @@ public:
   const std::string& dir() const { return dir_; }
   // Removes all but the newest `keep` (with a partitioned checkpoint's folder of parts).
   void prune() const;
+  // A checkpoint that did not read back: renamed PATH.corrupt (kept for inspection, no longer
+  // counted among the newest), and the warning that says it was skipped (`error`: why) and renamed.
+  static void set_aside(const std::string& path);
+  static std::string skipped(const std::string& path, const std::string& error, bool renamed);
 
 private:
   std::string dir_;

@@ -114,14 +114,8 @@ std::optional<LoadedCheckpoint> load_newest_checkpoint(const CheckpointFolder& f
     if (comm.max(error.empty() ? 0.0 : 1.0) == 0) return out;
     if (error.empty()) error = fmt::format("{}: a part did not read back on another rank", *it);
     comm.barrier();
-    if (comm.rank() == 0 && rename_corrupt) {
-      // Renamed, not deleted: kept for inspection, no longer counted among the newest.
-      std::error_code ec;
-      fs::rename(*it, *it + ".corrupt", ec);
-    }
-    warnings.push_back(rename_corrupt ? fmt::format("skipping checkpoint {} (renamed to {}.corrupt)", error,
-                                                    fs::path(*it).filename().string())
-                                      : fmt::format("skipping checkpoint {}", error));
+    if (comm.rank() == 0 && rename_corrupt) CheckpointFolder::set_aside(*it);
+    warnings.push_back(CheckpointFolder::skipped(*it, error, rename_corrupt));
   }
   return std::nullopt;
 }

@@ -106,9 +106,8 @@ std::optional<RefinedCheckpoint> load_newest_refined_checkpoint(const Checkpoint
     try {
       return read_refined_checkpoint(*it);
     } catch (const io::ArchiveError& e) {
-      warnings.push_back(fmt::format("skipping checkpoint {}: {}", *it, e.what()));
-      std::error_code ec;
-      fs::rename(*it, *it + ".corrupt", ec);
+      CheckpointFolder::set_aside(*it);
+      warnings.push_back(CheckpointFolder::skipped(*it, e.what(), true));
     }
   }
   return std::nullopt;
