@@ -89,7 +89,7 @@ private:
   BodySystemSpec bodies_; // on the finest level (level_builder.hpp)
   std::vector<CsvFile> files_;
   std::optional<RefinedSimulation> r_;
-  std::vector<std::uint8_t> held_ = std::vector<std::uint8_t>(4, 0); // per level (at most 4): box_held as last said
+  std::vector<std::uint8_t> held_; // per level: box_held as last said
   std::unique_ptr<RunOutput> out_;
   std::unique_ptr<CheckpointFolder> folder_;
   RunSchedule schedule_;
@@ -216,6 +216,7 @@ void RefinedRunner::checkpoint_if_due() {
 // A following box that the box around it stops (its body goes on): said once each time it starts
 // or stops being held, so that a body then stopping the run near the faces is no surprise.
 void RefinedRunner::report_held_boxes() {
+  held_.resize(r_->level_count(), 0);
   for (std::size_t k = 1; k < r_->level_count(); ++k) {
     const bool held = r_->box_held(k);
     if (held == (held_[k] != 0)) continue;
