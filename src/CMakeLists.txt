@@ -47,6 +47,8 @@ add_library(froude_core
   froude/setup/symmetry_check.cpp
   froude/levels/level_builder.cpp
   froude/levels/refined_simulation.cpp
+  froude/levels/partitioned_levels.cpp
+  froude/levels/refined_ranks.cpp
   froude/levels/refined_gauges.cpp
   froude/boundaries/fluid_sampling.cpp
   froude/boundaries/open_boundary.cpp

@@ -7,7 +7,7 @@ target_compile_definitions(froude_test_support PUBLIC FROUDE_SOURCE_DIR="${PROJE
 
 # Tests that run the solver on two threads: ctest -j2 must not run another beside them (OpenMP's
 # spinning threads made an oversubscribed tow 30 times slower).
-set(FROUDE_TWO_CORE_TESTS test_tow_chain test_device_backend test_partitioned_cli)
+set(FROUDE_TWO_CORE_TESTS test_tow_chain test_device_backend test_device_levels test_partitioned_cli)
 
 # Fast unit tests (label "unit") and physical validations (label "validation"); CI runs both.
 # The sanitizer build runs only unit and integration tests (run-tests.sh --sanitize), so it does
@@ -45,6 +45,7 @@ froude_test(test_periodic unit test_periodic.cpp)
 froude_test(test_near_point unit test_near_point.cpp)
 froude_test(test_particle_fields unit test_particle_fields.cpp)
 froude_test(test_device_backend unit test_device_backend.cpp)
+froude_test(test_device_levels unit test_device_levels.cpp)
 froude_test(test_backend_stages unit test_backend_stages.cpp)
 froude_test(test_device_backend_3d validation test_device_backend_3d.cpp)
 froude_test(test_symmetry unit test_symmetry.cpp)
@@ -93,11 +94,16 @@ set_tests_properties(bench_smoke PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION 
 froude_test(test_slabs unit test_slabs.cpp)
 add_executable(test_partitioned test_partitioned.cpp)
 target_link_libraries(test_partitioned PRIVATE froude_test_support froude_warnings)
+# Refinement levels cut into slabs: the same, on its own executable.
+add_executable(test_partitioned_levels test_partitioned_levels.cpp)
+target_link_libraries(test_partitioned_levels PRIVATE froude_test_support froude_warnings)
 if(NOT FROUDE_HAVE_MPI)
   # The sanitizer build: the partitioned code on one rank, the short 2-D cases (3-D ones are slow there).
   add_test(NAME partitioned_one_rank COMMAND test_partitioned
            --gtest_filter=*Poiseuille*:*MirrorPlane*:*FloatingBoxAcross*:*MdbcHalo*-*DevicePeriodic*)
   set_tests_properties(partitioned_one_rank PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
+  add_test(NAME partitioned_levels_one_rank COMMAND test_partitioned_levels --gtest_filter=*StillWater*:*Channel*)
+  set_tests_properties(partitioned_levels_one_rank PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
 if(FROUDE_HAVE_MPI)
   find_program(FROUDE_MPIEXEC NAMES mpiexec mpirun REQUIRED)
@@ -106,6 +112,10 @@ if(FROUDE_HAVE_MPI)
              COMMAND ${FROUDE_MPIEXEC} -np ${np} --oversubscribe --allow-run-as-root --bind-to none
                      -x OMP_NUM_THREADS=1 $<TARGET_FILE:test_partitioned>)
     set_tests_properties(partitioned_np${np} PROPERTIES LABELS "unit;mpi" PROCESSORS 2)
+    add_test(NAME partitioned_levels_np${np}
+             COMMAND ${FROUDE_MPIEXEC} -np ${np} --oversubscribe --allow-run-as-root --bind-to none
+                     -x OMP_NUM_THREADS=1 $<TARGET_FILE:test_partitioned_levels>)
+    set_tests_properties(partitioned_levels_np${np} PROPERTIES LABELS "unit;mpi" PROCESSORS 2)
   endforeach()
   # The CLI under mpirun: gauges, snapshots, checkpoints and resume across rank counts.
   froude_test(test_partitioned_cli integration test_partitioned_cli.cpp)

@@ -31,15 +31,16 @@ struct Difference {
   std::uint64_t cpu_pairs = 0, device_pairs = 0;
 };
 
-// The largest particle differences between two states of case b (the reference first), by id;
-// the counts too.
-inline void particle_difference(const BuiltCase& b, const ParticleStore& a, const ParticleStore& d, Difference& r) {
+// The largest particle differences between two states of a case of physics prm (the reference
+// first), by id; the counts too.
+inline void particle_difference(const PhysicsParams& prm, const ParticleStore& a, const ParticleStore& d,
+                                Difference& r) {
   r.cpu_n = a.size();
   r.device_n = d.size();
   std::unordered_map<std::uint32_t, std::size_t> at;
   for (std::size_t i = 0; i < d.size(); ++i) at[d.id[i]] = i;
   double vmax = 0, drho = 0;
-  const double rho0 = b.physics.eos.rho0;
+  const double rho0 = prm.eos.rho0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     vmax = std::max(vmax, std::sqrt(double(a.vx[i]) * a.vx[i] + double(a.vy[i]) * a.vy[i] + double(a.vz[i]) * a.vz[i]));
     drho = std::max(drho, std::fabs(double(a.rho[i]) - rho0));
@@ -54,32 +55,32 @@ inline void particle_difference(const BuiltCase& b, const ParticleStore& a, cons
     const std::size_t j = it->second;
     const double dx = std::hypot(a.x[i] - d.x[j], a.y[i] - d.y[j], a.z[i] - d.z[j]);
     const double dv = std::hypot(double(a.vx[i] - d.vx[j]), double(a.vy[i] - d.vy[j]), double(a.vz[i] - d.vz[j]));
-    r.position = std::max(r.position, dx / b.physics.dp);
+    r.position = std::max(r.position, dx / prm.dp);
     r.velocity = std::max(r.velocity, dv / vmax);
     r.density = std::max(r.density, std::fabs(double(a.rho[i]) - double(d.rho[j])) / drho);
   }
 }
 
 // The largest floating-body CoG difference over dp between two runs.
-inline double body_difference(const BuiltCase& b, const FloatingBodies* a, const FloatingBodies* d) {
+inline double body_difference(const PhysicsParams& prm, const FloatingBodies* a, const FloatingBodies* d) {
   double worst = 0;
   for (std::size_t k = 0; a && k < a->size(); ++k) {
     const bodies::BodyState bc = a->state(k), bd = d->state(k);
-    worst = std::max(worst, std::hypot(bc.x[0] - bd.x[0], bc.x[1] - bd.x[1], bc.x[2] - bd.x[2]) / b.physics.dp);
+    worst = std::max(worst, std::hypot(bc.x[0] - bd.x[0], bc.x[1] - bd.x[1], bc.x[2] - bd.x[2]) / prm.dp);
   }
   return worst;
 }
 
-// The largest differences between two runs of case b (the CPU backend's first), particle by id.
-inline Difference difference(const BuiltCase& b, const Simulation& cpu, const Simulation& dev) {
+// The largest differences between two runs of one case (the CPU backend's first), particle by id.
+inline Difference difference(const Simulation& cpu, const Simulation& dev) {
   Difference r;
   r.cpu_pairs = cpu.interactions();
   r.device_pairs = dev.interactions();
   r.time = std::fabs(dev.time() - cpu.time()) / cpu.time();
   r.cpu_mdbc = cpu.mdbc_counts();
   r.device_mdbc = dev.mdbc_counts();
-  r.body = body_difference(b, cpu.bodies(), dev.bodies());
-  particle_difference(b, cpu.particles(), dev.particles(), r);
+  r.body = body_difference(cpu.params(), cpu.bodies(), dev.bodies());
+  particle_difference(cpu.params(), cpu.particles(), dev.particles(), r);
   return r;
 }
 
@@ -100,7 +101,7 @@ inline Difference compare(const BuiltCase& b, int steps) {
   EXPECT_EQ(c.particles_out, d.particles_out);
   EXPECT_EQ(c.removed, d.removed);
   EXPECT_EQ(c.next_id, d.next_id);
-  return difference(b, cpu, dev);
+  return difference(cpu, dev);
 }
 
 // The tolerances of expect_equivalent, as fractions of each field's scale (see the top of

@@ -153,7 +153,6 @@ TEST(BadInput, Refinement) {
   expect_rejected(replace(refined, "min: [0.1, 0.1]", "min: [-0.5, 0.1]"), "key 'refinement.0': expected a box inside the domain");
   expect_rejected(std::string(kGood) + "refinement: []\n", "key 'refinement': expected a non-empty list");
   expect_rejected(replace(refined, "end_time: 0.01", "end_time: 0.01\nlattice: nodes"), "key 'refinement.0': the centred lattice");
-  expect_rejected(replace(refined, "end_time: 0.01", "end_time: 0.01\nbackend: device"), "key 'refinement.0': the CPU backend");
   expect_rejected(replace(refined, "end_time: 0.01", "end_time: 0.01\ncontinue_from: elsewhere"),
                   "key 'refinement': a refined run does not take a continued flow");
   // A floating body lives on the finest level, deep in its box: one across its face is refused.

@@ -198,7 +198,7 @@ TEST(DeviceBackend, ContinuesAcrossBackends) {
       for (int s = 0; s < 50; ++s) rest.step();
       ASSERT_FALSE(rest.instability());
       EXPECT_EQ(rest.steps(), whole.steps());
-      expect_within(what, first == BackendKind::cpu ? difference(c.b, whole, rest) : difference(c.b, rest, whole), c.tol);
+      expect_within(what, first == BackendKind::cpu ? difference(whole, rest) : difference(rest, whole), c.tol);
     }
 }
 

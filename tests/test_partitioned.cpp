@@ -14,38 +14,13 @@
 #include "froude/parallel/partitioned_simulation.hpp"
 #include "froude/setup/case_builder.hpp"
 #include "device_test_support.hpp"
+#include "partitioned_test_support.hpp"
 #include "test_support.hpp"
 
 namespace froude {
 namespace {
 
 parallel::Comm* g_comm = nullptr; // the world of this test process, made in main
-
-struct Mismatch {
-  std::size_t count = 0, missing = 0;
-  double worst_position = 0;
-};
-
-// Compares every particle of the gathered run with the whole-domain simulation by id.
-Mismatch compare(const ParticleStore& whole, const ParticleStore& gathered) {
-  Mismatch m;
-  std::unordered_map<std::uint32_t, std::size_t> at;
-  for (std::size_t i = 0; i < gathered.size(); ++i) at[gathered.id[i]] = i;
-  for (std::size_t i = 0; i < whole.size(); ++i) {
-    const auto it = at.find(whole.id[i]);
-    if (it == at.end()) { ++m.missing; continue; }
-    const std::size_t j = it->second;
-    const bool same = whole.x[i] == gathered.x[j] && whole.y[i] == gathered.y[j] && whole.z[i] == gathered.z[j] &&
-                      whole.vx[i] == gathered.vx[j] && whole.vy[i] == gathered.vy[j] &&
-                      whole.vz[i] == gathered.vz[j] && whole.rho[i] == gathered.rho[j];
-    if (!same) {
-      ++m.count;
-      m.worst_position = std::max(m.worst_position, std::fabs(whole.x[i] - gathered.x[j]) +
-                                                        std::fabs(whole.z[i] - gathered.z[j]));
-    }
-  }
-  return m;
-}
 
 // Steps the case `steps` times both ways (moving the cuts to `moved` half way when given) and
 // expects the same particles.
@@ -76,7 +51,7 @@ std::uint64_t expect_same_as_whole(const std::string& file, const std::vector<st
     }
   }
   const parallel::ParticleSet all = parallel::gather_all(comm, part.sim().particles(), part.sim().verlet_history());
-  const Mismatch m = compare(whole.particles(), all.store);
+  const test::Mismatch m = test::compare(whole.particles(), all.store);
   EXPECT_EQ(all.store.size(), whole.particles().size());
   EXPECT_EQ(all.store.boundary_count(), whole.particles().boundary_count());
   EXPECT_EQ(m.missing, 0u);
@@ -241,9 +216,9 @@ void expect_device_close_to_whole(const std::string& file, const std::vector<std
   }
   const parallel::ParticleSet all = parallel::gather_all(comm, part.sim().particles(), part.sim().verlet_history());
   test::Difference d;
-  test::particle_difference(b, whole.particles(), all.store, d);
+  test::particle_difference(b.physics, whole.particles(), all.store, d);
   d.time = std::fabs(part.sim().time() - whole.time()) / whole.time();
-  d.body = test::body_difference(b, whole.bodies(), part.sim().bodies());
+  d.body = test::body_difference(b.physics, whole.bodies(), part.sim().bodies());
   d.cpu_pairs = whole.interactions();
   d.device_pairs = part.global_clock().interactions;
   if (comm.rank() == 0)
@@ -290,16 +265,4 @@ TEST(Partitioned, DevicePeriodicPoiseuilleMdbcAcrossTheSeam) {
 } // namespace
 } // namespace froude
 
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  std::unique_ptr<froude::parallel::Comm> comm = froude::parallel::make_world_comm();
-  froude::g_comm = comm.get();
-  // Only rank 0 prints gtest's report; every rank runs every test (they are collective).
-  if (comm->rank() != 0) {
-    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
-    delete listeners.Release(listeners.default_result_printer());
-  }
-  const int rc = RUN_ALL_TESTS();
-  // One failing rank fails the run.
-  return comm->max(double(rc)) > 0 ? 1 : 0;
-}
+int main(int argc, char** argv) { return froude::test::run_tests_on_every_rank(argc, argv, froude::g_comm); }

@@ -20,6 +20,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using froude::test::json_number;
 using froude::test::read_file;
 using froude::test::run_process;
 
@@ -113,6 +114,58 @@ TEST(PartitionedCli, CheckpointOnTwoRanksResumesOnThree) {
   r = run_process(froude_run(0, split, 0.025, true));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(read_file(split + "/run.log").find("skipping checkpoint"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// Refinement levels on several ranks: the channel (inlet and outlet on the coarse level, daughters
+// crossing the cuts) on 2 ranks writes one rank's gauges, text for text, and its summary counts;
+// each level's snapshot is a .pvtp of the ranks' pieces, the levels the parts of one .pvd entry. A
+// checkpoint written on 2 ranks (one file, every level gathered) resumes on 3 and on 1 and ends
+// where the uninterrupted run does. The following wedge (its body on the fine level) on 2 ranks
+// moves as on one, to the bit.
+TEST(PartitionedCli, RefinedRunsOnRanksAsOnOne) {
+  const std::string dir = work_dir();
+  auto run = [&](int ranks, const char* file, const std::string& out, double end, bool resume) {
+    std::vector<std::string> a = {"run", froude::test::source_path(file), "--set", "output_interval=0.02", "--set",
+                                  "gauges=[{name: u_box, type: velocity, point: [1.4, 0.3], component: x}, "
+                                  "{name: level, type: level, position: [1.4]}, {name: vmax, type: max_velocity}]",
+                                  "--end-time", std::to_string(end), "-o", out};
+    if (ranks == 0) a.insert(a.end(), {"--threads", "1"});
+    if (resume) a.push_back("--resume");
+    const auto r = run_process(froude_on(ranks, a));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  };
+  const char* channel = "tests/data/refinement/channel-2d.yaml";
+  const std::string one = dir + "/refined_one", two = dir + "/refined_two";
+  run(0, channel, one, 0.08, false);
+  run(2, channel, two, 0.08, false);
+  auto same_gauges = [&](const std::string& other) {
+    for (const char* g : {"u_box", "level", "vmax"}) {
+      const std::string a = read_file(one + "/gauges/" + g + ".csv");
+      EXPECT_GT(a.size(), 50u) << g;
+      EXPECT_EQ(a, read_file(other + "/gauges/" + g + ".csv")) << other << ": gauge " << g;
+    }
+    const std::string a = read_file(one + "/summary.json"), b = read_file(other + "/summary.json");
+    for (const char* key : {"particle_steps", "level0_particles", "level1_particles", "level1_daughters",
+                            "level1_removed", "fluid_mass_end_kg", "particles_in", "particles_out"})
+      EXPECT_EQ(json_number(a, key), json_number(b, key)) << other << ": " << key;
+  };
+  same_gauges(two);
+  const std::string pvd = read_file(two + "/snapshots/particles.pvd");
+  EXPECT_NE(pvd.find("part=\"1\" file=\"particles_00004_level1.pvtp\""), std::string::npos) << pvd;
+  const froude::io::VtpData fine = froude::io::read_vtp(two + "/snapshots/particles_00004_level1.pvtp");
+  EXPECT_EQ(double(fine.points), json_number(read_file(two + "/summary.json"), "level1_particles"));
+  for (int ranks : {3, 0}) {
+    const std::string split = dir + "/refined_split" + std::to_string(ranks);
+    run(2, channel, split, 0.04, false);
+    run(ranks, channel, split, 0.08, true);
+    EXPECT_NE(read_file(split + "/run.log").find("resumed from"), std::string::npos);
+    same_gauges(split);
+  }
+  const char* wedge = "tests/data/refinement/wedge-drop-following-2d.yaml";
+  run(0, wedge, dir + "/wedge_one", 0.01, false);
+  run(2, wedge, dir + "/wedge_two", 0.01, false);
+  EXPECT_EQ(read_file(dir + "/wedge_one/bodies/wedge.csv"), read_file(dir + "/wedge_two/bodies/wedge.csv"));
   fs::remove_all(dir);
 }
 

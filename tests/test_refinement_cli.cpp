@@ -12,16 +12,7 @@
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// The number after "key": in summary.json.
-double json_number(const std::string& json, const std::string& key) {
-  const auto at = json.find("\"" + key + "\":");
-  if (at == std::string::npos) return -1;
-  return std::stod(json.substr(at + key.size() + 3));
-}
-
-} // namespace
+using froude::test::json_number;
 
 TEST(RefinementCli, RunWritesEveryLevelAndItsCounts) {
   const fs::path out = froude::test::process_scratch("froude_refinement_cli") / "channel";
@@ -110,7 +101,8 @@ std::size_t expect_same_files(const fs::path& a, const fs::path& b, const std::v
 
 // A refined run stopped and resumed from its checkpoint writes what the uninterrupted run writes,
 // byte for byte: the channel (open boundaries on the coarse level, daughters crossing into the
-// box) and the wedge drop (a floating body on the fine level, its box following it down).
+// box), on either backend, and the wedge drop (a floating body on the fine level, its box
+// following it down).
 TEST(RefinementCli, ResumeGoesOnBitForBit) {
   struct Case {
     const char* name;
@@ -121,6 +113,8 @@ TEST(RefinementCli, ResumeGoesOnBitForBit) {
   const std::vector<Case> cases = {
       {"channel", "tests/data/refinement/channel-2d.yaml", 0.04, 0.08,
        {"--set", "output_interval=0.02", "--set", "gauges=[{name: u_box, type: velocity, point: [1.4, 0.3], component: x}]"}},
+      {"channel_device", "tests/data/refinement/channel-2d.yaml", 0.04, 0.08,
+       {"--backend", "device", "--set", "output_interval=0.02"}},
       {"wedge", "tests/data/refinement/wedge-drop-following-2d.yaml", 0.008, 0.016, {"--set", "output_interval=0.004"}}};
   for (const Case& k : cases) {
     const fs::path dir = froude::test::process_scratch("froude_refinement_cli") / k.name;

@@ -22,6 +22,13 @@ inline CaseConfig load_case(const std::string& rel, const std::vector<std::strin
   return read_case(source_path(rel), overrides);
 }
 
+// The number after "key": in a summary.json's text (-1 where the key is missing).
+inline double json_number(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\":");
+  if (at == std::string::npos) return -1;
+  return std::stod(json.substr(at + key.size() + 3));
+}
+
 // This test program's own folder under the system's temporary folder, named prefix_PID, removed
 // with all it holds when the process ends (ctest runs each test as its own process, so no run
 // leaves folders behind). One prefix per test program: the first call names it.

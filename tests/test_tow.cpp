@@ -645,9 +645,9 @@ TEST(TankLayout, RefinedTankHoldsTheHullOnItsFineLevel) {
   EXPECT_GE(box.hi[0], xhi + s.clearance - 1e-9);
   EXPECT_GE(box.lo[0] - box.shell, 0.0);
   EXPECT_LE(box.hi[0] + box.shell, tank.length);
-  // An equilibrium search continuing its flow, or the device backend, is refused at once.
+  // An equilibrium search continuing its flow is refused at once; the device backend takes it.
   EXPECT_THROW((void)parse_tow(kTow, "t.yaml", {"tank.refinement=auto", "hull.mode=equilibrium"}), InputError);
-  EXPECT_THROW((void)parse_tow(kTow, "t.yaml", {"tank.refinement=auto", "backend=device"}), InputError);
+  EXPECT_NO_THROW((void)parse_tow(kTow, "t.yaml", {"tank.refinement=auto", "backend=device"}));
   EXPECT_THROW((void)parse_tow(kTow, "t.yaml", {"tank.refinement=fine"}), InputError);
   EXPECT_THROW((void)parse_tow(kTow, "t.yaml", {"tank.refinement.ratio=5"}), InputError);
 }

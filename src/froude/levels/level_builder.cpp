@@ -179,7 +179,6 @@ CaseConfig level_case(const CaseConfig& c, int k, double reference_depth) {
 
 BuiltLevels build_levels(const CaseConfig& c) {
   if (c.lattice != Lattice::centred) misfit(c, 0, "the centred lattice (key 'lattice'), whose cells the finer levels tile");
-  if (c.backend == BackendKind::device) misfit(c, 0, "the CPU backend (the levels' coupling runs on the host; key 'backend')");
   BuiltLevels out;
   out.levels.push_back(build_case(level_case(c, 0, c.reference_depth)));
   const double depth = out.levels[0].reference_depth;

@@ -53,16 +53,20 @@ RefinedSimulation::RefinedSimulation(std::vector<Simulation> levels, const Built
       within_(levels_.size()), samples_(levels_.size()), epoch_(levels_.size(), 0), next_id_(levels_.size()),
       counts_(levels_.size()), particle_steps_(levels_.size()) {
   check_levels();
-  for (std::size_t k = 0; k < levels_.size(); ++k) next_id_[k] = next_id_of(levels_[k].particles());
-  // Who is within the next finer level now (no daughters at the start: it has its own particles).
+  for (std::size_t k = 0; k < levels_.size(); ++k) next_id_[k] = std::uint32_t(max_over_ranks(next_id_of(levels_[k].particles())));
+  // Who is within the next finer level now (no daughters at the start: it has its own particles),
+  // known on every rank for every particle (one that moves to another rank takes it along so).
   for (std::size_t k = 0; k + 1 < levels_.size(); ++k) {
     const ParticleStore& s = levels_[k].particles();
     within_[k].assign(next_id_[k], 0);
+    std::vector<double> changed;
     for (std::size_t i = s.fluid_begin(); i < s.size(); ++i) {
       const double p[3] = {s.x[i], s.y[i], s.z[i]};
-      within_[k][s.id[i]] = sph::within_fine_level(regions_[k], sph::box_depth(regions_[k], p), levels_[k].params().dp,
-                                                   ratios_[k], false);
+      if (!s.is_ghost(i) && sph::within_fine_level(regions_[k], sph::box_depth(regions_[k], p), levels_[k].params().dp,
+                                                   ratios_[k], false))
+        changed.insert(changed.end(), {double(s.id[i]), 1.0});
     }
+    share_within(k, changed);
   }
   // Buffer and passive values consistent with the other levels from the start.
   for (std::size_t k = levels_.size(); k-- > 0;) {
@@ -131,6 +135,7 @@ RefinedState RefinedSimulation::state() const {
     const LevelCounts& n = counts_[k];
     st.counts.insert(st.counts.end(), {n.spawned, n.removed, n.dry_removed, n.entered, n.left});
     st.dt_limits.push_back(levels_[k].dt_limit());
+    merge_samples(k, st);
   }
   return st;
 }
@@ -193,7 +198,7 @@ void RefinedSimulation::advance(std::size_t k, double until, const Span* coarser
       instability_ = sim.instability();
       return;
     }
-    particle_steps_[k] += sim.owned_count();
+    particle_steps_[k] += std::uint64_t(sum_over_ranks(double(sim.owned_count())));
     if (finer) {
       refresh_samples(k + 1);
       const Span done{span.t0, sim.time()};
@@ -251,13 +256,24 @@ void RefinedSimulation::couple(std::size_t k, const Span* coarser, bool spawn) {
   const int dim = sim.params().dim;
   const double t = sim.time();
   const double w = coarser && coarser->t1 > coarser->t0 ? (t - coarser->t0) / (coarser->t1 - coarser->t0) : 1.0;
-  std::vector<ParticleRecord> mothers;
+  Mothers mothers;
   LevelCounts& cnt = counts_[k];
   std::optional<LevelFluid> coarse_now, fine_now;
   if (coarser) coarse_now.emplace(levels_[k - 1]);
   if (finer) fine_now.emplace(levels_[k + 1]);
   std::vector<BufferSample>* cache = k > 0 ? &samples_[k] : nullptr;
   const std::int64_t epoch = epoch_[k];
+  // A buffer particle's samples, taken now where it is new to the buffer since they were taken.
+  auto samples_of = [&](const ParticleStore& s, std::size_t i, const double p[3], BufferSample& fresh) {
+    BufferSample* c = s.id[i] < cache->size() ? &(*cache)[s.id[i]] : &fresh;
+    if (c->epoch != epoch) {
+      const sph::CorrectedSample g = coarse_now->at(p, det_[k - 1]);
+      for (int q = 0; q < 4; ++q) c->a[q] = c->b[q] = float(g.value[q]);
+      c->found_a = c->found_b = g.neighbours > 0;
+      c->epoch = epoch;
+    }
+    return c;
+  };
   sim.edit_fluid([&](ParticleStore& s, std::vector<std::uint8_t>&) {
     const std::size_t nb = s.boundary_count(), n = s.size();
     std::uint64_t removed = 0, dry = 0, entered = 0, left = 0;
@@ -266,19 +282,20 @@ void RefinedSimulation::couple(std::size_t k, const Span* coarser, bool spawn) {
       const std::uint8_t kind = s.kind[i];
       if (kind == kLevelLeaving || (is_buffer(kind) && kind != kLevelBuffer)) continue; // leaving; a zone's
       const double p[3] = {s.x[i], s.y[i], s.z[i]};
+      const sph::LevelRole role = sph::level_role(own, finer, p);
+      BufferSample fresh;
+      if (s.is_ghost(i)) {
+        // Its owner sorts it and sends its values; here only its samples, as the owner takes them,
+        // so that they are here when it crosses the cut.
+        if (role == sph::LevelRole::from_coarser) samples_of(s, i, p, fresh);
+        continue;
+      }
       const bool was_level = is_level_particle(kind);
-      switch (sph::level_role(own, finer, p)) {
+      switch (role) {
         case sph::LevelRole::outside: s.kind[i] = kLevelLeaving; ++removed; break;
         case sph::LevelRole::from_coarser: {
           left += was_level ? 0 : 1;
-          BufferSample fresh;
-          BufferSample* c = s.id[i] < cache->size() ? &(*cache)[s.id[i]] : &fresh;
-          if (c->epoch != epoch) { // new to the buffer since the samples were taken
-            const sph::CorrectedSample g = coarse_now->at(p, det_[k - 1]);
-            for (int q = 0; q < 4; ++q) c->a[q] = c->b[q] = float(g.value[q]);
-            c->found_a = c->found_b = g.neighbours > 0;
-            c->epoch = epoch;
-          }
+          const BufferSample* c = samples_of(s, i, p, fresh);
           s.kind[i] = kLevelBuffer;
           if (!c->found_a && !c->found_b) { s.kind[i] = kLevelLeaving; ++dry; break; }
           const double wb = !c->found_a ? 1.0 : !c->found_b ? 0.0 : w;
@@ -301,15 +318,17 @@ void RefinedSimulation::couple(std::size_t k, const Span* coarser, bool spawn) {
           break;
       }
     }
-    cnt.removed += removed;
-    cnt.dry_removed += dry;
-    cnt.entered += entered;
-    cnt.left += left;
+    const std::vector<double> all = sum_over_ranks({double(removed), double(dry), double(entered), double(left)});
+    cnt.removed += std::uint64_t(all[0]);
+    cnt.dry_removed += std::uint64_t(all[1]);
+    cnt.entered += std::uint64_t(all[2]);
+    cnt.left += std::uint64_t(all[3]);
     // Serial, in particle order: the coarser particles that came into the finer level's shell.
     if (finer) {
       std::vector<std::uint8_t>& within = within_[k];
+      std::vector<double> changed;
       for (std::size_t i = nb; i < n; ++i) {
-        if (s.kind[i] == kLevelLeaving || (is_buffer(s.kind[i]) && s.kind[i] != kLevelBuffer)) continue;
+        if (s.kind[i] == kLevelLeaving || (is_buffer(s.kind[i]) && s.kind[i] != kLevelBuffer) || s.is_ghost(i)) continue;
         const double p[3] = {s.x[i], s.y[i], s.z[i]};
         if (s.id[i] >= within.size()) within.resize(std::size_t(s.id[i]) + 1, 0);
         const bool now = sph::within_fine_level(*finer, sph::box_depth(*finer, p), sim.params().dp, ratios_[k],
@@ -319,14 +338,16 @@ void RefinedSimulation::couple(std::size_t k, const Span* coarser, bool spawn) {
           m.x = p[0]; m.y = p[1]; m.z = p[2];
           m.vx = s.vx[i]; m.vy = s.vy[i]; m.vz = s.vz[i];
           m.rho = s.rho[i];
-          mothers.push_back(m);
+          mothers.records.push_back(m);
+          mothers.ids.push_back(s.id[i]);
         }
-        within[s.id[i]] = now;
+        if (now != bool(within[s.id[i]])) changed.insert(changed.end(), {double(s.id[i]), now ? 1.0 : 0.0});
       }
+      share_within(k, changed);
     }
     return false; // the leaving go at the next sort
   });
-  if (mothers.empty()) return;
+  if (!finer) return;
   spawn_daughters(k + 1, mothers);
   // The finer level's guard looks at the daughters as they are sorted in.
   if (levels_[k + 1].instability()) instability_ = levels_[k + 1].instability();
@@ -334,36 +355,45 @@ void RefinedSimulation::couple(std::size_t k, const Span* coarser, bool spawn) {
 
 // Each mother's ratio^dim daughters on level j, at the fine lattice's sites of its cell, with its
 // velocity and density (a buffer's are set from the coarser level at the next coupling).
-void RefinedSimulation::spawn_daughters(std::size_t j, const std::vector<ParticleRecord>& mothers) {
+void RefinedSimulation::spawn_daughters(std::size_t j, const Mothers& mothers) {
+  // The daughters' ids by their mothers' ids over every rank (the whole-domain run's numbering on
+  // any rank count, and the order each cell keeps its particles in).
+  std::vector<double> ids(mothers.ids.begin(), mothers.ids.end());
+  std::vector<double> every;
+  for (const std::vector<double>& part : from_every_rank(ids)) every.insert(every.end(), part.begin(), part.end());
+  if (every.empty()) return;
+  std::sort(every.begin(), every.end());
   Simulation& sim = levels_[j];
   const sph::LevelRegion* own = &regions_[j - 1];
   const sph::LevelRegion* finer = j + 1 < levels_.size() ? &regions_[j] : nullptr;
   const int dim = sim.params().dim, ratio = ratios_[j - 1];
   const double dp = levels_[j - 1].params().dp;
-  std::uint64_t spawned = 0;
+  const int per = sph::daughter_count(ratio, dim);
   sim.edit_fluid([&](ParticleStore& s, std::vector<std::uint8_t>& remove) {
-    for (const ParticleRecord& m : mothers) {
+    for (std::size_t q_m = 0; q_m < mothers.ids.size(); ++q_m) {
+      const ParticleRecord& m = mothers.records[q_m];
       const double p[3] = {m.x, m.y, m.z};
-      for (int d = 0; d < sph::daughter_count(ratio, dim); ++d) {
+      const auto rank_of = std::uint32_t(std::lower_bound(every.begin(), every.end(), double(mothers.ids[q_m])) - every.begin());
+      for (int d = 0; d < per; ++d) {
         double q[3];
         sph::daughter_position(p, dp, ratio, dim, d, q);
         const sph::LevelRole role = sph::level_role(own, finer, q);
         s.x.push_back(q[0]); s.y.push_back(q[1]); s.z.push_back(q[2]);
         s.vx.push_back(m.vx); s.vy.push_back(m.vy); s.vz.push_back(m.vz);
         s.rho.push_back(m.rho);
-        s.id.push_back(next_id_[j]++);
+        s.id.push_back(next_id_[j] + rank_of * std::uint32_t(per) + std::uint32_t(d));
         s.kind.push_back(role == sph::LevelRole::fluid        ? std::uint8_t(ParticleKind::fluid)
                          : role == sph::LevelRole::from_finer ? kLevelPassive
                          : role == sph::LevelRole::outside    ? kLevelLeaving
                                                               : kLevelBuffer);
         if (!s.ghost.empty()) s.ghost.push_back(0);
         remove.push_back(0);
-        ++spawned;
       }
     }
     return true;
   });
-  counts_[j].spawned += spawned;
+  next_id_[j] += std::uint32_t(every.size()) * std::uint32_t(per);
+  counts_[j].spawned += every.size() * std::uint64_t(per);
 }
 
 std::size_t RefinedSimulation::finest_level_at(const double p[3]) const {
@@ -382,11 +412,12 @@ double RefinedSimulation::fluid_mass() const {
   double m = 0;
   for (const Simulation& l : levels_) {
     const ParticleStore& s = l.particles();
-    const auto fluid = std::count(s.kind.begin() + std::ptrdiff_t(s.fluid_begin()), s.kind.end(),
-                                  std::uint8_t(ParticleKind::fluid));
+    std::size_t fluid = 0;
+    for (std::size_t i = s.fluid_begin(); i < s.size(); ++i)
+      fluid += s.kind[i] == std::uint8_t(ParticleKind::fluid) && !s.is_ghost(i) ? 1 : 0;
     m += double(fluid) * double(l.params().mass_fluid);
   }
-  return m;
+  return sum_over_ranks(m);
 }
 
 RefinedSimulation make_refined_simulation(const CaseConfig& c) {

@@ -49,6 +49,7 @@ public:
   RefinedSimulation(std::vector<Simulation> levels, const BuiltLevels& built);
   // Levels restored from a checkpoint (Simulation's restoring constructor) and the coupling's state.
   RefinedSimulation(std::vector<Simulation> levels, const BuiltLevels& built, const RefinedState& state);
+  // (Collective on several ranks: every rank gets the whole run's.)
   RefinedState state() const;
 
   // One step of the coarsest level, the finer levels sub-stepping to its end, then the following
@@ -72,6 +73,8 @@ public:
   std::uint64_t particle_steps() const;
   std::uint64_t particle_steps(std::size_t k) const { return particle_steps_[k]; }
   // The fluid's mass: every level's particles of kind fluid (no buffer or passive particle).
+  // On several ranks (levels with links: levels/partitioned_levels.hpp) the counts, particle-steps
+  // and this are the whole run's, and this is collective.
   double fluid_mass() const;
 
 private:
@@ -87,8 +90,19 @@ private:
   void move_boxes();
   void advance(std::size_t k, double until, const Span* coarser);
   void refresh_samples(std::size_t j);
+  // The coarser particles that came into a shell this coupling (this rank's), and their ids.
+  struct Mothers {
+    std::vector<ParticleRecord> records;
+    std::vector<std::uint32_t> ids;
+  };
   void couple(std::size_t k, const Span* coarser, bool spawn);
-  void spawn_daughters(std::size_t k, const std::vector<ParticleRecord>& mothers);
+  void spawn_daughters(std::size_t k, const Mothers& mothers);
+  std::vector<std::vector<double>> from_every_rank(const std::vector<double>& mine) const;
+  std::vector<double> sum_over_ranks(std::vector<double> v) const;
+  double sum_over_ranks(double v) const;
+  double max_over_ranks(double v) const;
+  void share_within(std::size_t k, const std::vector<double>& changed);
+  void merge_samples(std::size_t k, RefinedState& st) const;
 
   std::vector<Simulation> levels_;
   std::vector<sph::LevelRegion> regions_; // regions_[k - 1]: level k's, where it is now

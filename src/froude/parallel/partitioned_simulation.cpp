@@ -10,12 +10,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-CellGrid grid_of(const PhysicsParams& prm, const Domain& d) {
-  return CellGrid::make(prm.dim, d.lo, d.hi, prm.min_cell_side(), d.periodic, d.mirror_lo, d.mirror_hi);
-}
+} // namespace
 
-// What every rank starts from: the whole run's counters on rank 0 only, so that sums over ranks
-// stay the whole run's.
 SimulationClock share_of(const SimulationClock& c, int rank) {
   SimulationClock s = c;
   if (rank != 0) {
@@ -26,6 +22,10 @@ SimulationClock share_of(const SimulationClock& c, int rank) {
   return s;
 }
 
+CellGrid grid_of(const PhysicsParams& prm, const Domain& d) {
+  return CellGrid::make(prm.dim, d.lo, d.hi, prm.min_cell_side(), d.periodic, d.mirror_lo, d.mirror_hi);
+}
+
 // mDBC's ghost nodes lie up to twice the largest interface distance from their particles.
 int halo_of(Comm& comm, const PhysicsParams& prm, const ParticleStore& s, const CellGrid& grid) {
   double reach = 0;
@@ -33,7 +33,23 @@ int halo_of(Comm& comm, const PhysicsParams& prm, const ParticleStore& s, const 
   return halo_columns_for(prm.boundary == BoundaryModel::mdbc, comm.max(reach), prm.support(), grid.cell[0]);
 }
 
-} // namespace
+// Each zone's columns from three supports behind its threshold to three supports (plus its
+// velocity smoothing) inside: its buffer (at most a support or `layers` dp deep), the ghost nodes
+// mirrored into the fluid and the fluid around them, and the line its level is measured on.
+std::vector<std::pair<int, int>> zone_columns(const std::vector<OpenBoundarySpec>& zones, const PhysicsParams& prm,
+                                              const CellGrid& grid) {
+  std::vector<std::pair<int, int>> out;
+  for (const OpenBoundarySpec& z : zones) {
+    if (std::fabs(std::fabs(z.normal[0]) - 1.0) > 1e-9)
+      throw std::invalid_argument("open boundary '" + z.name + "' does not face along x: on several ranks every "
+                                  "zone must (the slabs are cut along x)");
+    const double depth = std::max(3.0 * prm.support(), (z.layers + 1) * prm.dp);
+    const double reach = depth + 3.0 * prm.support() + z.smoothing;
+    const double behind = z.point[0] - depth * z.normal[0], inside = z.point[0] + reach * z.normal[0];
+    out.emplace_back(grid.coord(0, std::min(behind, inside)), grid.coord(0, std::max(behind, inside)));
+  }
+  return out;
+}
 
 PartitionedSimulation::PartitionedSimulation(Comm& comm, const PhysicsParams& prm, const ParticleStore& whole,
                                              const Domain& domain, const BodySystemSpec* bodies,
@@ -78,21 +94,9 @@ void PartitionedSimulation::build(const PhysicsParams& prm, ParticleSet part, co
                                       body_state, link_.get());
 }
 
-// Each zone's columns from three supports behind its threshold to three supports (plus its
-// velocity smoothing) inside: its buffer (at most a support or `layers` dp deep), the ghost nodes
-// mirrored into the fluid and the fluid around them, and the line its level is measured on.
 void PartitionedSimulation::set_zones(std::vector<OpenBoundarySpec> zones, const PhysicsParams& prm) {
   zones_ = std::move(zones);
-  keep_whole_.clear();
-  for (const OpenBoundarySpec& z : zones_) {
-    if (std::fabs(std::fabs(z.normal[0]) - 1.0) > 1e-9)
-      throw std::invalid_argument("open boundary '" + z.name + "' does not face along x: on several ranks every "
-                                  "zone must (the slabs are cut along x)");
-    const double depth = std::max(3.0 * prm.support(), (z.layers + 1) * prm.dp);
-    const double reach = depth + 3.0 * prm.support() + z.smoothing;
-    const double behind = z.point[0] - depth * z.normal[0], inside = z.point[0] + reach * z.normal[0];
-    keep_whole_.emplace_back(grid_.coord(0, std::min(behind, inside)), grid_.coord(0, std::max(behind, inside)));
-  }
+  keep_whole_ = zone_columns(zones_, prm, grid_);
 }
 
 void PartitionedSimulation::step() {
@@ -148,27 +152,31 @@ void PartitionedSimulation::repartition(const Slabs& given) {
   ++rebalances_;
 }
 
-SimulationClock PartitionedSimulation::global_clock() const {
-  SimulationClock c = sim_->clock();
+SimulationClock whole_clock(Comm& comm, const Simulation& sim) {
+  SimulationClock c = sim.clock();
   OpenBoundaryCounters& ob = c.open_boundaries;
   double v[5] = {double(c.excluded), double(c.interactions), double(ob.particles_in), double(ob.particles_out),
                  double(ob.removed)};
-  comm_->sum(v);
+  comm.sum(v);
   c.excluded = std::uint64_t(v[0]);
   c.interactions = std::uint64_t(v[1]);
   ob.particles_in = std::uint64_t(v[2]);
   ob.particles_out = std::uint64_t(v[3]);
   ob.removed = std::uint64_t(v[4]);
-  if (sim_->open_boundaries().empty()) ob.next_id = global_count(); // else the zones' counter, the same everywhere
+  if (sim.open_boundaries().empty()) ob.next_id = owned_count(comm, sim); // else the zones' counter, the same everywhere
   return c;
 }
 
-std::uint64_t PartitionedSimulation::global_count() const {
-  const ParticleStore& s = sim_->particles();
+std::uint64_t owned_count(Comm& comm, const Simulation& sim) {
+  const ParticleStore& s = sim.particles();
   std::uint64_t n = 0;
   for (std::size_t i = 0; i < s.size(); ++i) n += s.is_ghost(i) ? 0 : 1;
-  return comm_->sum(n);
+  return comm.sum(n);
 }
+
+SimulationClock PartitionedSimulation::global_clock() const { return whole_clock(*comm_, *sim_); }
+
+std::uint64_t PartitionedSimulation::global_count() const { return owned_count(*comm_, *sim_); }
 
 ParticleSet PartitionedSimulation::owned() const { return owned_part(sim_->particles(), sim_->verlet_history()); }
 

@@ -39,6 +39,22 @@ struct RankLoad {
   double halo_bytes = 0, messages = 0;
 };
 
+// What every rank starts from: the whole run's counters on rank 0 only, so that sums over ranks
+// stay the whole run's.
+SimulationClock share_of(const SimulationClock& c, int rank);
+// A sub-domain's clock with the whole run's counters (excluded particles, pairs, the open
+// boundaries' counts), and the particles the ranks own (collective).
+SimulationClock whole_clock(Comm& comm, const Simulation& sim);
+std::uint64_t owned_count(Comm& comm, const Simulation& sim);
+// The whole domain's cells for a case's physics (every rank uses the same).
+CellGrid grid_of(const PhysicsParams& prm, const Domain& d);
+// The halo columns a store's boundary model needs (collective: mDBC's ghost reach over all ranks).
+int halo_of(Comm& comm, const PhysicsParams& prm, const ParticleStore& s, const CellGrid& grid);
+// The column ranges no cut may split: each open boundary's zone with the fluid its buffer reads
+// stays whole on one rank. Throws std::invalid_argument for a zone that does not face along x.
+std::vector<std::pair<int, int>> zone_columns(const std::vector<OpenBoundarySpec>& zones, const PhysicsParams& prm,
+                                              const CellGrid& grid);
+
 class PartitionedSimulation {
 public:
   // Every rank passes the whole store (a fresh case, or a checkpoint merged); each keeps its slab.

@@ -111,6 +111,7 @@ void SlabLink::refresh_ghosts(ParticleStore& s) {
       put(out[r], s.id[i]);
       put(out[r], s.x[i]); put(out[r], s.y[i]); put(out[r], s.z[i]);
       put(out[r], s.vx[i]); put(out[r], s.vy[i]); put(out[r], s.vz[i]); put(out[r], s.rho[i]);
+      put(out[r], s.kind[i]); // a refinement level's coupling changes kinds between exchanges
     }
     stats_.ghost_values_sent += send_[r].size();
   }
@@ -129,6 +130,7 @@ void SlabLink::refresh_ghosts(ParticleStore& s) {
       s.x[i] = get<double>(b, at); s.y[i] = get<double>(b, at); s.z[i] = get<double>(b, at);
       s.vx[i] = get<float>(b, at); s.vy[i] = get<float>(b, at); s.vz[i] = get<float>(b, at);
       s.rho[i] = get<float>(b, at);
+      s.kind[i] = get<std::uint8_t>(b, at);
     }
     take_wall_densities(b, at, nw, s);
   }

@@ -31,6 +31,12 @@ FROUDE_HD bool is_buffer(std::uint8_t kind) { return kind >= 2 && kind != std::u
 FROUDE_HD bool is_level_particle(std::uint8_t kind) { return kind >= std::uint8_t(ParticleKind::level_passive); }
 // Any of a refinement level's kinds (leaving ones too): not the level's own fluid.
 FROUDE_HD bool is_level_kind(std::uint8_t kind) { return kind >= std::uint8_t(ParticleKind::level_leaving); }
+// A fluid particle the next sort drops without counting it excluded: an open boundary removed it
+// (zone_remove, by fluid index; null: none), or a level's coupling left it past its shell. Both
+// backends' flag loops read the kind where it lies, so a device level needs no host copy for it.
+FROUDE_HD bool dropped_at_sort(const std::uint8_t* zone_remove, std::size_t fluid_index, std::uint8_t kind) {
+  return (zone_remove && zone_remove[fluid_index]) || kind == std::uint8_t(ParticleKind::level_leaving);
+}
 
 struct ParticleRecord {
   double x = 0, y = 0, z = 0;

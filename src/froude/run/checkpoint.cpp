@@ -103,12 +103,15 @@ void check_sum(io::Hdf5Reader& r, const std::string& path) {
 }
 
 void write_simulation_state(io::Hdf5Writer& w, const std::string& at, const Simulation& sim) {
-  const std::vector<double> bodies = sim.bodies() ? sim.bodies()->saved_state() : std::vector<double>{};
-  const std::uint64_t nb = sim.particles().boundary_count();
+  write_simulation_state(w, at, sim.particles(), sim.clock(), sim.verlet_history(),
+                         sim.bodies() ? sim.bodies()->saved_state() : std::vector<double>{});
+}
+
+void write_simulation_state(io::Hdf5Writer& w, const std::string& at, const ParticleStore& s,
+                            const SimulationClock& clock, const VerletHistory& history, const std::vector<double>& bodies) {
+  const std::uint64_t nb = s.boundary_count();
   w.scalar(at + "particles/boundary_count", nb);
-  const SimulationClock clock = sim.clock();
-  const VerletHistory history = sim.verlet_history();
-  visit_simulation(w, at, sim.particles(), clock, history, bodies);
+  visit_simulation(w, at, s, clock, history, bodies);
 }
 
 void read_simulation_state(io::Hdf5Reader& r, const std::string& at, CheckpointData& d) {

@@ -79,6 +79,9 @@ private:
 // output schedule with the case's overrides, and the checksum of everything before it (its
 // reader throws io::ArchiveError where it does not match).
 void write_simulation_state(io::Hdf5Writer& w, const std::string& at, const Simulation& sim);
+// The same from its parts (a partitioned run's level gathered).
+void write_simulation_state(io::Hdf5Writer& w, const std::string& at, const ParticleStore& s,
+                            const SimulationClock& clock, const VerletHistory& history, const std::vector<double>& bodies);
 void read_simulation_state(io::Hdf5Reader& r, const std::string& at, CheckpointData& into);
 void write_schedule(io::Hdf5Writer& w, const CaseSource& source, const RunSchedule& schedule);
 void read_schedule(io::Hdf5Reader& r, CheckpointData& into);

@@ -34,10 +34,27 @@ void visit_coupling(Ar& ar, St& st, std::size_t levels) {
 
 } // namespace
 
-std::string write_refined_checkpoint(const CheckpointFolder& folder, const CaseSource& source, const RefinedSimulation& r,
-                                     const RunSchedule& schedule, double fluid_mass_start) {
+std::vector<LevelState> level_states(const RefinedSimulation& r) {
+  std::vector<LevelState> out;
+  for (std::size_t k = 0; k < r.level_count(); ++k) {
+    const Simulation& s = r.level(k);
+    out.push_back({&s.particles(), s.clock(), s.verlet_history(),
+                   s.bodies() ? s.bodies()->saved_state() : std::vector<double>{}});
+  }
+  return out;
+}
+
+std::vector<LevelState> level_states(const std::vector<LevelStart>& whole) {
+  std::vector<LevelState> out;
+  for (const LevelStart& l : whole) out.push_back({&l.particles, l.clock, l.history, l.body_state});
+  return out;
+}
+
+std::string write_refined_checkpoint(const CheckpointFolder& folder, const CaseSource& source,
+                                     const std::vector<LevelState>& levels, const RefinedState& st,
+                                     std::int64_t step, const RunSchedule& schedule, double fluid_mass_start) {
   fs::create_directories(folder.dir());
-  const std::string path = folder.path_for(r.level(0).steps());
+  const std::string path = folder.path_for(step);
   {
     io::Hdf5Writer w(path);
     w.text("format", kFormatName);
@@ -45,11 +62,13 @@ std::string write_refined_checkpoint(const CheckpointFolder& folder, const CaseS
     w.text("froude_version", froude_version());
     w.text("case/file", source.file);
     w.text("case/text", source.text);
-    const std::uint32_t n = std::uint32_t(r.level_count());
+    const std::uint32_t n = std::uint32_t(levels.size());
     w.scalar("levels", n);
     w.scalar("fluid_mass_start", fluid_mass_start);
-    for (std::size_t k = 0; k < n; ++k) write_simulation_state(w, level_at(k), r.level(k));
-    const RefinedState st = r.state();
+    for (std::size_t k = 0; k < n; ++k) {
+      const LevelState& l = levels[k];
+      write_simulation_state(w, level_at(k), *l.particles, l.clock, l.history, l.body_state);
+    }
     visit_coupling(w, st, n);
     write_schedule(w, source, schedule);
     const std::vector<std::uint32_t> parts(schedule.snapshot_parts.begin(), schedule.snapshot_parts.end());

@@ -20,9 +20,23 @@ struct RefinedCheckpoint {
   double fluid_mass_start = 0; // kg: the run's fluid at t = 0 (summary.json's fluid_mass_start_kg)
 };
 
-// Throws io::OutputError.
-std::string write_refined_checkpoint(const CheckpointFolder& folder, const CaseSource& source, const RefinedSimulation& r,
-                                     const RunSchedule& schedule, double fluid_mass_start);
+// A level as a checkpoint writes it: its particles where they are (no copy), its clock with the
+// whole run's counters, Verlet's history and the bodies' state.
+struct LevelState {
+  const ParticleStore* particles = nullptr;
+  SimulationClock clock;
+  VerletHistory history;
+  std::vector<double> body_state;
+};
+// A whole-domain run's levels as they are.
+std::vector<LevelState> level_states(const RefinedSimulation& r);
+// A partitioned run's levels gathered (PartitionedLevels::whole_levels).
+std::vector<LevelState> level_states(const std::vector<LevelStart>& whole);
+
+// The checkpoint of coarsest step `step`. Throws io::OutputError.
+std::string write_refined_checkpoint(const CheckpointFolder& folder, const CaseSource& source,
+                                     const std::vector<LevelState>& levels, const RefinedState& state,
+                                     std::int64_t step, const RunSchedule& schedule, double fluid_mass_start);
 // Throws io::ArchiveError for anything that does not check out.
 RefinedCheckpoint read_refined_checkpoint(const std::string& path);
 // The newest checkpoint in the folder that reads back; one that does not adds a line to

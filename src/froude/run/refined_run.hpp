@@ -6,13 +6,16 @@
 // where the finest level holds it, levels/refined_gauges.hpp), the floating bodies' series (on the
 // finest level), checkpoints on the case's schedule (run/refined_checkpoint.hpp; --resume goes on
 // bit for bit), run.log and summary.json with each level's particles, steps, particle-steps and
-// interface counts.
+// interface counts. Under mpirun every level is cut into slabs (levels/partitioned_levels.hpp):
+// each level's snapshot a .pvtp of the ranks' pieces, the checkpoint one file as on one rank (it
+// resumes on any rank count), the results those of one rank to the bit.
 #include "froude/run/run_loop.hpp"
 
 namespace froude {
 
 // run_case's path for a refined case. Throws InputError, before writing anything, for what a
-// refined run does not do yet: several ranks, a continued flow (and build_levels' own refusals).
+// refined run does not do yet: a continued flow (and build_levels' own refusals, and what a
+// partitioned run cannot take on several ranks).
 RunReport run_refined_case(const CaseConfig& c, const RunOptions& o);
 
 } // namespace froude

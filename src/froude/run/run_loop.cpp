@@ -322,15 +322,7 @@ void Runner::step_loop() {
 
 // Which rank found the instability: its message is the run's (collective).
 void Runner::gather_instability() {
-  const bool found_here = sim().instability()->what != Instability::elsewhere;
-  parallel::Bytes b;
-  parallel::put(b, std::uint8_t(found_here));
-  for (char ch : r_.message) parallel::put(b, ch);
-  for (const parallel::Bytes& m : comm_->all_gather(b)) {
-    if (m.empty() || m[0] == std::byte{0}) continue;
-    r_.message.assign(reinterpret_cast<const char*>(m.data()) + 1, m.size() - 1);
-    break;
-  }
+  r_.message = message_of_finder(*comm_, sim().instability()->what != Instability::elsewhere, r_.message);
 }
 
 void Runner::on_instability() {

@@ -105,7 +105,10 @@ std::vector<T> gathered(const std::vector<T>& v, const std::vector<std::size_t>&
 
 } // namespace
 
-std::string snapshot_piece_name(std::int64_t k, int rank) { return fmt::format("particles_{:05d}_r{:04d}.vtp", k, rank); }
+std::string snapshot_piece_name(std::int64_t k, int rank, int level) {
+  return level < 0 ? fmt::format("particles_{:05d}_r{:04d}.vtp", k, rank)
+                   : fmt::format("particles_{:05d}_level{}_r{:04d}.vtp", k, level, rank);
+}
 
 std::string snapshot_path(const std::string& run_dir, const std::string& name) {
   return (fs::path(run_dir) / "snapshots" / name).string();
@@ -119,12 +122,15 @@ void RunOutput::snapshot(const Simulation& sim, const SnapshotOptions& o) {
 
 void RunOutput::add_snapshot(double time, const std::string& name, int part) { pvd_->add(time, name, part); }
 
-void RunOutput::add_pieces(double time, std::int64_t k, int ranks) {
-  const std::string name = fmt::format("particles_{:05d}.pvtp", k);
+void RunOutput::add_pieces(double time, std::int64_t k, int ranks, int level) {
+  const std::string name = level < 0 ? fmt::format("particles_{:05d}.pvtp", k)
+                                     : fmt::format("particles_{:05d}_level{}.pvtp", k, level);
   std::vector<std::string> pieces;
-  for (int r = 0; r < ranks; ++r) pieces.push_back(snapshot_piece_name(k, r));
-  io::write_pvtp(snapshot_path(dir_, name), pieces, {{"free_surface", {}, {1}, {}}});
-  pvd_->add(time, name);
+  for (int r = 0; r < ranks; ++r) pieces.push_back(snapshot_piece_name(k, r, level));
+  std::vector<io::VtpField> extra{{"free_surface", {}, {1}, {}}};
+  if (level >= 0) extra.push_back({"level", {}, {1}, {}});
+  io::write_pvtp(snapshot_path(dir_, name), pieces, extra);
+  pvd_->add(time, name, std::max(level, 0));
 }
 
 SnapshotOptions snapshot_options(const CaseConfig& c) {

@@ -47,8 +47,9 @@ SnapshotOptions snapshot_options(const CaseConfig& c);
 // Writes one snapshot of the simulation's particles (with their pressure and free-surface flag)
 // as `o` says. Throws io::OutputError.
 void write_snapshot_file(const std::string& path, const Simulation& sim, const SnapshotOptions& o);
-// Snapshot k's piece from `rank`, and where snapshots go in a run folder.
-std::string snapshot_piece_name(std::int64_t k, int rank);
+// Snapshot k's piece from `rank` (of refinement level `level`; -1: a uniform run), and where
+// snapshots go in a run folder.
+std::string snapshot_piece_name(std::int64_t k, int rank, int level = -1);
 std::string snapshot_path(const std::string& run_dir, const std::string& name);
 
 class RunOutput {
@@ -65,8 +66,9 @@ public:
   // A snapshot file written by the caller (snapshots/NAME), as a part of the series' entry at `time`
   // (a refined run's levels).
   void add_snapshot(double time, const std::string& name, int part);
-  // A partitioned run's snapshot k, written by `ranks` ranks in pieces: its .pvtp and .pvd entry.
-  void add_pieces(double time, std::int64_t k, int ranks);
+  // A partitioned run's snapshot k, written by `ranks` ranks in pieces: its .pvtp and .pvd entry
+  // (of a refinement level: its part of the entry, the pieces' `level` field declared).
+  void add_pieces(double time, std::int64_t k, int ranks, int level = -1);
   void flush();
   // Records the files' state (CSV lengths, snapshot list) into a schedule for a checkpoint;
   // flushes the CSVs first so what is recorded is on disk.

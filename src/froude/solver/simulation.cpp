@@ -166,9 +166,8 @@ void Simulation::assign_buffers() {
 }
 
 void Simulation::flag_excluded() {
-  if (edited_) mark_leaving();
-  // Open-boundary removals, set on the host copy by update_open_boundaries, and the particles an
-  // edit marked leaving.
+  // Open-boundary removals, set on the host copy by update_open_boundaries (the particles an edit
+  // marked leaving the backend finds by their kind).
   const std::uint8_t* zone_remove =
       !zone_remove_.empty() && zone_remove_.size() == particles().fluid_count() ? zone_remove_.data() : nullptr;
   if (backend_->flag_particles(zone_remove)) report_first_flagged();
@@ -242,7 +241,7 @@ void Simulation::hand_over(bool carry_start) {
 void Simulation::refresh_ghosts() {
   if (!link_) return;
   link_->refresh_ghosts(*host().store);
-  backend_->take_host(fluid_states | wall_values);
+  backend_->take_host(fluid_states | fluid_values | wall_values);
 }
 
 void Simulation::report_dt_below_min(double dt) {
@@ -433,18 +432,6 @@ void Simulation::take_step() {
   after_step();
 }
 
-// The particles an edit_fluid marked leaving join the removals of this sort.
-void Simulation::mark_leaving() {
-  const HostArrays h = host();
-  const ParticleStore& s = *h.store;
-  const std::size_t nb = s.boundary_count(), n = s.size();
-  const auto leaving = std::uint8_t(ParticleKind::level_leaving);
-  if (std::find(s.kind.begin() + std::ptrdiff_t(nb), s.kind.end(), leaving) == s.kind.end()) return;
-  if (zone_remove_.size() != n - nb) zone_remove_.assign(n - nb, 0);
-  for (std::size_t i = nb; i < n; ++i)
-    if (s.kind[i] == leaving) zone_remove_[i - nb] = 1;
-}
-
 void Simulation::edit_fluid(const FluidEdit& edit) {
   if (instability_) throw std::logic_error("Simulation::edit_fluid after an instability");
   edited_ = true; // the edit may have made buffer particles (held from the next pass on)
@@ -454,11 +441,13 @@ void Simulation::edit_fluid(const FluidEdit& edit) {
   if (remove.size() != h.store->fluid_count()) throw std::logic_error("Simulation::edit_fluid: remove does not cover the fluid");
   if (!membership) {
     backend_->take_host(fluid_values);
+    refresh_ghosts(); // the next force pass reads the edited values (and kinds) on every rank
     return;
   }
   backend_->take_host(fluid_appended | fluid_values);
   zone_remove_ = std::move(remove);
   flag_excluded();
+  agree_on_instability(); // every sub-domain leaves here together (the hand-over is collective)
   if (instability_) return;
   hand_over(false);
   sort_fluid(false);

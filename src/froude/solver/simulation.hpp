@@ -129,6 +129,8 @@ public:
   const CellRanges& fluid_cells() const { return *host().fluid_cells; }
   const CellRanges& wall_cells() const { return *host().wall_cells; }
   const OpenBoundaries& open_boundaries() const { return zones_; }
+  // One sub-domain's link to the others (null: the whole domain).
+  SubdomainLink* link() const { return link_; }
   const FloatingBodies* bodies() const { return bodies_.get(); }
   // mDBC: the ghost nodes of the last force pass (corrected, Shepard, dry), and the boundary
   // velocities the pair terms saw (empty with DBC).
@@ -154,7 +156,6 @@ private:
   void update_open_boundaries();
   void assign_buffers();
   void flag_excluded();
-  void mark_leaving();
   void report_first_flagged();
   void report_dt_below_min(double dt);
   double max_over_all(double v) const { return link_ ? link_->max_over_all(v) : v; }

@@ -28,8 +28,9 @@ public:
   // The largest value over all sub-domains: every one gets the same number, so all take the same
   // decisions (the time step, the skin test, stopping on an instability).
   virtual double max_over_all(double v) = 0;
-  // Ghosts take their owners' current position, velocity and density, wall ghosts their density
-  // (between the two force passes of a Symplectic step).
+  // Ghosts take their owners' current position, velocity, density and kind, wall ghosts their
+  // density (between the two force passes of a Symplectic step, and after a refinement level's
+  // coupling edited the owners).
   virtual void refresh_ghosts(ParticleStore& s) = 0;
   // Before a re-sort: flags (per fluid particle, from the first) every ghost and every owned
   // particle that now lies in another sub-domain with `handed_off`, so the sort drops them, and

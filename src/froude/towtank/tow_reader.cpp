@@ -256,14 +256,11 @@ TowConfig parse_root(const YAML::Node& root, const std::string& file) {
   c.nu = f.positive("nu", c.nu);
   c.device = f.choice("backend", "cpu", {"cpu", "device"}) == "device";
   f.reject_unknown();
-  // A refined run neither continues another's flow nor runs on the device (levels/ says why).
+  // A refined run does not continue another's flow (levels/ says why).
   if (c.tank.refinement.on && c.hull.mode == HullMode::equilibrium && c.hull.continue_flow)
     throw InputError(fmt::format("{}: key 'tank.refinement': an equilibrium search continues each run's flow, which a "
                                  "refined tank does not take yet; set hull.continue_flow: false or tank.refinement: none",
                                  file));
-  if (c.tank.refinement.on && c.device)
-    throw InputError(fmt::format("{}: key 'tank.refinement': a refined tank runs on the CPU backend; set backend: cpu or "
-                                 "tank.refinement: none", file));
   return c;
 }
 

@@ -75,8 +75,9 @@ bool CpuBackend::flag_particles(const std::uint8_t* zone_remove) {
 #pragma omp parallel for schedule(static) reduction(| : bad)
   for (std::size_t i = nb; i < n; ++i) {
     const bool finite = sph::all_finite(p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i], p.rho[i]);
-    const std::uint8_t f = zone_remove && zone_remove[i - nb] ? open_boundary
-                                                              : guard.flag(p.x[i], p.y[i], p.z[i], p.rho[i], finite);
+    const std::uint8_t f = dropped_at_sort(zone_remove, i - nb, store_.kind[i])
+                               ? open_boundary
+                               : guard.flag(p.x[i], p.y[i], p.z[i], p.rho[i], finite);
     exclude_[i - nb] = f;
     bad |= int(guard.stops(f) && !store_.is_ghost(i));
   }

@@ -43,7 +43,7 @@ public:
     const bool removals = zone_remove || zones_flagged_; // the host's, or update_zones' own
     zones_flagged_ = false;
     const FlagParticle f{raw(f_.x), raw(f_.y), raw(f_.z), raw(cell_), Corners{grid_}, raw(f_.vx), raw(f_.vy), raw(f_.vz), raw(f_.rho),
-                         raw(flag_), removals ? raw(zone_remove_) : nullptr, nb_,
+                         raw(flag_), removals ? raw(zone_remove_) : nullptr, raw(f_.kind), nb_,
                          sph::particle_guard(prm_, grid_.plane_lo, grid_.plane_hi, grid_.periodic), ghost()};
     const int bad = thrust::transform_reduce(thrust::device, thrust::counting_iterator<Index>(0),
                                              thrust::counting_iterator<Index>(n_), f, 0, thrust::plus<int>());
@@ -365,7 +365,7 @@ private:
     thrust::sequence(thrust::device, perm_.begin(), perm_.end());
     thrust::stable_sort_by_key(thrust::device, key_.begin(), key_.end(), perm_.begin());
     const bool carry_x0 = x0_.size() == n_;
-    permute_particles(0, perm_, true, true);
+    permute_particles(Range::walls, perm_, true, true);
     thrust::for_each_n(thrust::device, thrust::counting_iterator<Index>(0), nb_,
                        Rebase{Corners{grid_}, raw(f_.x), raw(f_.y), raw(f_.z), carry_x0 ? raw(x0_) : nullptr,
                               carry_x0 ? raw(y0_) : nullptr, carry_x0 ? raw(z0_) : nullptr, raw(cell_), raw(key_), 0});
@@ -386,7 +386,7 @@ private:
     thrust::stable_sort_by_key(thrust::device, key_.begin(), key_.end(), perm_.begin());
     // The cells go along as they were: the offsets are rebased from them below.
     const bool carry_x0 = carry_start && x0_.size() == n_;
-    permute_particles(nb_, perm_, carry_x0, carry_start || prm_.integrator == IntegratorType::verlet);
+    permute_particles(Range::fluid, perm_, carry_x0, carry_start || prm_.integrator == IntegratorType::verlet);
     fluid_begin_.resize(ncell + 1);
     thrust::lower_bound(thrust::device, key_.begin(), key_.end(), thrust::counting_iterator<std::uint32_t>(0),
                         thrust::counting_iterator<std::uint32_t>(ncell + 1), fluid_begin_.begin());

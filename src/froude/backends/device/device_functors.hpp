@@ -84,13 +84,14 @@ struct FlagParticle {
   const float *vx, *vy, *vz, *rho;
   std::uint8_t* flag;               // indexed from nb
   const std::uint8_t* zone_remove;  // indexed from nb: an open boundary removes it (null: none)
+  const std::uint8_t* kind;         // a level's leaving particles go too
   Index nb;
   sph::ParticleGuard guard;
   const std::uint8_t* ghost; // a partitioned run's ghosts: flagged, never a reason to stop (null: none)
   FROUDE_HD int operator()(Index i) const {
     const bool copy = ghost && ghost[i];
     if (i < nb) return std::isfinite(rho[i]) || copy ? 0 : 1;
-    if (zone_remove && zone_remove[i - nb]) {
+    if (dropped_at_sort(zone_remove, i - nb, kind[i])) {
       flag[i - nb] = open_boundary;
       return 0;
     }

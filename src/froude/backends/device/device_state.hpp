@@ -38,12 +38,16 @@ protected:
             &host_vx0_, &host_vy0_, &host_vz0_, &host_rho0_, &host_ax_, &host_ay_, &host_az_, &host_drho_, &host_wall_v_};
   }
 
-  // Reorders [begin, begin + perm.size()) of every array that follows a particle: slot begin + k
-  // takes old slot begin + perm[k]. Walls (begin 0) carry their own fields and mDBC's
-  // velocities; both carry their cells (the offsets' origin, rebased by the caller) and, where
-  // held, the start-of-step positions (carry_x0) and the previous step (carry_v0).
-  void permute_particles(Index begin, const dvec<std::uint32_t>& perm, bool carry_x0, bool carry_v0) {
-    const bool walls = begin == 0;
+  // Reorders the walls' range or the fluid's, [begin, begin + perm.size()), of every array that
+  // follows a particle: slot begin + k takes old slot begin + perm[k]. Walls carry their own
+  // fields and mDBC's velocities; both carry their cells (the offsets' origin, rebased by the
+  // caller) and, where held, the start-of-step positions (carry_x0) and the previous step
+  // (carry_v0). The range is named, not told by begin == 0: a level without walls (a fine box
+  // inside the water) has its fluid from 0, and its sort must not touch the walls' arrays.
+  enum class Range { walls, fluid };
+  void permute_particles(Range range, const dvec<std::uint32_t>& perm, bool carry_x0, bool carry_v0) {
+    const bool walls = range == Range::walls;
+    const Index begin = walls ? 0 : nb_;
     for_each_held_field(f_, [&](const FieldInfo& info, auto& v) {
       if (walls || !walls_only(info.set)) permute(v, begin, perm);
     });
@@ -71,14 +75,9 @@ protected:
   void take_from_host(unsigned edits) {
     if (edits & fluid_appended) append_from_host();
     if (edits & marks) marks_from_host();
-    if (edits & fluid_states) {
-      positions_from_host(host_.x, host_.y, host_.z, f_.x, f_.y, f_.z, nb_);
-      put_states(nb_, n_);
-    }
-    if (edits & fluid_values) {
-      put_states(nb_, n_);
-      put(f_.kind, host_.kind, nb_, n_);
-    }
+    if (edits & fluid_states) positions_from_host(host_.x, host_.y, host_.z, f_.x, f_.y, f_.z, nb_);
+    if (edits & (fluid_states | fluid_values)) put_states(nb_, n_);
+    if (edits & fluid_values) put(f_.kind, host_.kind, nb_, n_);
     if (edits & wall_values) {
       put(f_.rho, host_.rho, 0, nb_);
       const BoundaryVelocities& w = host_wall_v_;
