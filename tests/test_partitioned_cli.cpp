@@ -169,6 +169,32 @@ TEST(PartitionedCli, RefinedRunsOnRanksAsOnOne) {
   fs::remove_all(dir);
 }
 
+// A refined tank (`tank.refinement: auto`: the Fridsma hull, its rig and its loads on the fine
+// level, inlet and outlet on the coarse one; dp 0.025 / 0.05, the hydrostatic run and one speed cut
+// short) on 2 ranks: results.csv, with the wetted surface read from the fine level's snapshot
+// pieces, and the rig's reactions equal to the one-rank sweep's, text for text (7 s each here).
+TEST(PartitionedCli, RefinedTowOnTwoRanksGivesTheOneRankResults) {
+  const std::string dir = work_dir();
+  auto tow = [&](int ranks, const std::string& out) {
+    std::vector<std::string> a = {"tow", froude::test::source_path("tows/fridsma.yaml"), "-o", out, "--no-plots",
+                                  "--only-speed", "4.493", "--set", "resolutions=[0.025]", "--set",
+                                  "tank.refinement=auto", "--set", "time.end=0.02", "--set", "time.average_from=0.01",
+                                  "--set", "time.hydrostatic_end=0.01", "--set", "time.hydrostatic_average_from=0.005"};
+    if (ranks == 0) a.insert(a.end(), {"--threads", "1"});
+    return run_process(froude_on(ranks, a));
+  };
+  ASSERT_EQ(tow(0, dir + "/refined_one").exit_code, 0);
+  const auto r = tow(2, dir + "/refined_two");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string a = read_file(dir + "/refined_one/results.csv");
+  EXPECT_NE(froude::test::first_row(a)["wetted_area_m2"], "");
+  EXPECT_EQ(a, read_file(dir + "/refined_two/results.csv"));
+  const std::string run = "/runs/V4.4930-dp0.025/";
+  EXPECT_EQ(read_file(dir + "/refined_one" + run + "joints/rig.csv"), read_file(dir + "/refined_two" + run + "joints/rig.csv"));
+  EXPECT_NE(read_file(dir + "/refined_two" + run + "summary.json").find("\"levels\": 2"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 // The numbers of a CSV file, row by row (the header skipped).
 std::vector<std::vector<double>> csv_numbers(const std::string& path) {
   std::vector<std::vector<double>> rows;
