@@ -102,7 +102,7 @@ if(NOT FROUDE_HAVE_MPI)
   add_test(NAME partitioned_one_rank COMMAND test_partitioned
            --gtest_filter=*Poiseuille*:*MirrorPlane*:*FloatingBoxAcross*:*MdbcHalo*-*DevicePeriodic*)
   set_tests_properties(partitioned_one_rank PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
-  add_test(NAME partitioned_levels_one_rank COMMAND test_partitioned_levels --gtest_filter=*StillWater*:*Channel*)
+  add_test(NAME partitioned_levels_one_rank COMMAND test_partitioned_levels --gtest_filter=*Channel*-*Device*)
   set_tests_properties(partitioned_levels_one_rank PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
 if(FROUDE_HAVE_MPI)

@@ -77,10 +77,11 @@ TEST(DeviceLevels, ChannelMatchesTheCpuBackend) {
   expect_levels_equivalent("channel 2-D, two levels", "tests/data/refinement/channel-2d.yaml", {}, 100, tol);
 }
 
-// A floating body on the fine level, its loads summed on the device, with mDBC on both levels (the
-// DBC wedge measured the same: positions 1.9e-5 dp, velocity 8.1e-6, density 3.7e-6 on the fine
-// level).
+// A floating body on the fine level, its loads summed on the device, with mDBC on both levels; 50
+// coarsest steps (CI's sanitizer stage: 100 took 27 s there). At 100 steps it measured positions
+// 2.1e-5 dp, velocity 7.6e-6, density 4.4e-5 on the fine level, and the DBC wedge the same
+// (1.9e-5, 8.1e-6, 3.7e-6).
 TEST(DeviceLevels, WedgeDropMatchesTheCpuBackend) {
   expect_levels_equivalent("wedge drop 2-D, two levels, mDBC", "tests/data/refinement/wedge-drop-2d.yaml",
-                           {"physics.boundary=mdbc"}, 100);
+                           {"physics.boundary=mdbc"}, 50);
 }
