@@ -66,8 +66,9 @@ public:
   // Continues from a checkpoint: the store in the order it was saved (body particles with their
   // body coordinates), its counters and the bodies' state (FloatingBodies::saved_state).
   // With a link (not owned; it must outlive the simulation) the simulation is one sub-domain of a
-  // partitioned run: the store holds the particles it owns and its ghosts (ParticleStore::ghost);
-  // no floating bodies, open boundaries or device backend (std::invalid_argument).
+  // partitioned run: the store holds the particles it owns and its ghosts (ParticleStore::ghost;
+  // std::invalid_argument where it does not mark them); floating bodies, open boundaries, either
+  // backend and a refinement level's coupling (edit_fluid refreshes the ghosts) all work there.
   Simulation(const PhysicsParams& prm, ParticleStore store, const Domain& domain, const SimulationClock& clock,
              VerletHistory history, std::vector<OpenBoundarySpec> zones = {}, const BodySystemSpec* bodies = nullptr,
              const std::vector<double>& body_state = {}, SubdomainLink* link = nullptr);
