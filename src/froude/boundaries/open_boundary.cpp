@@ -1,6 +1,7 @@
 #include "froude/boundaries/open_boundary.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -164,20 +165,38 @@ void OpenBoundaries::assign_buffers(ParticleStore& s, const CellGrid& grid, cons
   const std::vector<sph::BufferZone> zones = buffer_zones(t);
   const sph::BufferConstants c = buffer_constants();
   const std::size_t nb = s.boundary_count(), n = s.size();
-#pragma omp parallel for schedule(dynamic, 64)
-  for (std::size_t i = nb; i < n; ++i) {
-    if (!is_buffer(s.kind[i]) || s.is_ghost(i)) continue; // a ghost's values come from its owner
-    if (std::size_t(s.kind[i] - 2) >= zones.size()) continue; // a refinement level's: set by its coupling
-    const sph::BufferZone& z = zones[std::size_t(s.kind[i] - 2)];
-    const double p[3] = {s.x[i], s.y[i], s.z[i]};
-    const double d = sph::signed_distance(z, p);
-    sph::CorrectedSample g;
-    double ghost[3] = {p[0], p[1], p[2]};
-    if (sph::needs_ghost(z, d)) {
-      sph::ghost_node(z, p, d, ghost);
-      g = corrected_interpolation(s, grid, cells, prm_, ghost, z.det_threshold);
+  // The buffers of each zone (a ghost's values come from its owner; a refinement level's buffers
+  // are set by its coupling), their ghost nodes sampled at once, zone by zone (each its threshold).
+  for (std::size_t k = 0; k < zones.size(); ++k) {
+    const sph::BufferZone& z = zones[k];
+    std::vector<std::size_t> mine;
+    std::vector<std::array<double, 3>> ghosts;
+    std::vector<std::uint8_t> sampled;
+    for (std::size_t i = nb; i < n; ++i) {
+      if (!is_buffer(s.kind[i]) || s.is_ghost(i) || std::size_t(s.kind[i] - 2) != k) continue;
+      const double p[3] = {s.x[i], s.y[i], s.z[i]};
+      const double d = sph::signed_distance(z, p);
+      std::array<double, 3> ghost = {p[0], p[1], p[2]};
+      if (sph::needs_ghost(z, d)) sph::ghost_node(z, p, d, ghost.data());
+      mine.push_back(i);
+      ghosts.push_back(ghost);
+      sampled.push_back(sph::needs_ghost(z, d) ? 1 : 0);
     }
-    sph::buffer_state(z, c, profile_table_.data(), p, d, g, ghost, s.vx[i], s.vy[i], s.vz[i], s.rho[i]);
+    // Only the ghost nodes that need it are summed (the others keep an empty sample).
+    std::vector<std::array<double, 3>> asked;
+    for (std::size_t q = 0; q < mine.size(); ++q)
+      if (sampled[q]) asked.push_back(ghosts[q]);
+    const std::vector<sph::CorrectedSample> got = corrected_interpolation(s, grid, cells, prm_, asked, z.det_threshold);
+    std::vector<std::size_t> at(mine.size());
+    for (std::size_t q = 0, a = 0; q < mine.size(); ++q) at[q] = sampled[q] ? a++ : got.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t q = 0; q < mine.size(); ++q) {
+      const std::size_t i = mine[q];
+      const double p[3] = {s.x[i], s.y[i], s.z[i]};
+      const double d = sph::signed_distance(z, p);
+      const sph::CorrectedSample g = at[q] < got.size() ? got[at[q]] : sph::CorrectedSample{};
+      sph::buffer_state(z, c, profile_table_.data(), p, d, g, ghosts[q].data(), s.vx[i], s.vy[i], s.vz[i], s.rho[i]);
+    }
   }
 }
 

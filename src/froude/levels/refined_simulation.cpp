@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <memory>
 
 #include "froude/boundaries/corrected_interpolation.hpp"
@@ -30,7 +31,17 @@ struct LevelFluid {
   sph::CorrectedSample at(const double p[3], double det) const {
     return corrected_interpolation(store, sim.grid(), cells, sim.params(), p, det, true);
   }
+  std::vector<sph::CorrectedSample> at(const std::vector<std::array<double, 3>>& points, double det) const {
+    return corrected_interpolation(store, sim.grid(), cells, sim.params(), points, det, true);
+  }
 };
+
+// The positions of a store's particles i (its samples' points).
+std::vector<std::array<double, 3>> positions_of(const ParticleStore& s, const std::vector<std::size_t>& which) {
+  std::vector<std::array<double, 3>> p(which.size());
+  for (std::size_t q = 0; q < which.size(); ++q) p[q] = {s.x[which[q]], s.y[which[q]], s.z[which[q]]};
+  return p;
+}
 
 void set_values(ParticleStore& s, std::size_t i, const float v[4], int dim) {
   s.vx[i] = v[0];
@@ -227,13 +238,15 @@ void RefinedSimulation::refresh_samples(std::size_t j) {
   std::uint32_t top = 0;
   for (std::size_t i = s.fluid_begin(); i < s.size(); ++i) top = std::max(top, s.id[i] + 1);
   if (cache.size() < top) cache.resize(top);
-  const std::size_t nb = s.boundary_count(), n = s.size();
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::size_t i = nb; i < n; ++i) {
-    if (s.kind[i] != kLevelBuffer) continue;
+  std::vector<std::size_t> buffers;
+  for (std::size_t i = s.boundary_count(); i < s.size(); ++i)
+    if (s.kind[i] == kLevelBuffer) buffers.push_back(i);
+  const std::vector<sph::CorrectedSample> samples = coarse.at(positions_of(s, buffers), det);
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < buffers.size(); ++b) {
+    const std::size_t i = buffers[b];
     BufferSample& c = cache[s.id[i]];
-    const double p[3] = {s.x[i], s.y[i], s.z[i]};
-    const sph::CorrectedSample g = coarse.at(p, det);
+    const sph::CorrectedSample& g = samples[b];
     const bool continued = c.epoch == epoch - 1 && c.found_b;
     for (int q = 0; q < 4; ++q) {
       c.a[q] = continued ? c.b[q] : float(g.value[q]);
@@ -274,15 +287,35 @@ void RefinedSimulation::couple(std::size_t k, const Span* coarser, bool spawn) {
     }
     return c;
   };
+  const auto skipped = [](std::uint8_t kind) { // leaving; an open boundary's buffer
+    return kind == kLevelLeaving || (is_buffer(kind) && kind != kLevelBuffer);
+  };
   sim.edit_fluid([&](ParticleStore& s, std::vector<std::uint8_t>&) {
     const std::size_t nb = s.boundary_count(), n = s.size();
+    // The roles first, and the finer level sampled at every passive particle at once.
+    std::vector<sph::LevelRole> roles(n, sph::LevelRole::fluid);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = nb; i < n; ++i) {
+      const double p[3] = {s.x[i], s.y[i], s.z[i]};
+      if (!skipped(s.kind[i])) roles[i] = sph::level_role(own, finer, p);
+    }
+    std::vector<std::size_t> passive;
+    std::vector<std::uint32_t> slot(fine_now ? n : 0);
+    if (fine_now)
+      for (std::size_t i = nb; i < n; ++i)
+        if (!skipped(s.kind[i]) && !s.is_ghost(i) && roles[i] == sph::LevelRole::from_finer) {
+          slot[i] = std::uint32_t(passive.size());
+          passive.push_back(i);
+        }
+    const std::vector<sph::CorrectedSample> from_fine =
+        fine_now ? fine_now->at(positions_of(s, passive), det_[k]) : std::vector<sph::CorrectedSample>{};
     std::uint64_t removed = 0, dry = 0, entered = 0, left = 0;
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : removed, dry, entered, left)
     for (std::size_t i = nb; i < n; ++i) {
       const std::uint8_t kind = s.kind[i];
-      if (kind == kLevelLeaving || (is_buffer(kind) && kind != kLevelBuffer)) continue; // leaving; a zone's
+      if (skipped(kind)) continue;
       const double p[3] = {s.x[i], s.y[i], s.z[i]};
-      const sph::LevelRole role = sph::level_role(own, finer, p);
+      const sph::LevelRole role = roles[i];
       BufferSample fresh;
       if (s.is_ghost(i)) {
         // Its owner sorts it and sends its values; here only its samples, as the owner takes them,
@@ -306,7 +339,7 @@ void RefinedSimulation::couple(std::size_t k, const Span* coarser, bool spawn) {
         }
         case sph::LevelRole::from_finer: {
           s.kind[i] = kLevelPassive;
-          const sph::CorrectedSample g = fine_now->at(p, det_[k]);
+          const sph::CorrectedSample& g = from_fine[slot[i]];
           if (g.neighbours > 0) {
             const float v[4] = {float(g.value[0]), float(g.value[1]), float(g.value[2]), float(g.value[3])};
             set_values(s, i, v, dim);
@@ -328,7 +361,7 @@ void RefinedSimulation::couple(std::size_t k, const Span* coarser, bool spawn) {
       std::vector<std::uint8_t>& within = within_[k];
       std::vector<double> changed;
       for (std::size_t i = nb; i < n; ++i) {
-        if (s.kind[i] == kLevelLeaving || (is_buffer(s.kind[i]) && s.kind[i] != kLevelBuffer) || s.is_ghost(i)) continue;
+        if (skipped(s.kind[i]) || s.is_ghost(i)) continue;
         const double p[3] = {s.x[i], s.y[i], s.z[i]};
         if (s.id[i] >= within.size()) within.resize(std::size_t(s.id[i]) + 1, 0);
         const bool now = sph::within_fine_level(*finer, sph::box_depth(*finer, p), sim.params().dp, ratios_[k],

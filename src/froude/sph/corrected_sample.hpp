@@ -53,6 +53,19 @@ public:
     ++neighbours_;
   }
 
+  // Moments summed elsewhere (the host's lanes over many neighbours): a and b as add() forms
+  // them, over `count` neighbours.
+  FROUDE_HD void add_moments(const double a[4][4], const double b[kSampleFields][4], int count) {
+    for (int p = 0; p < 4; ++p)
+      for (int q = 0; q < 4; ++q) a_[p][q] += a[p][q];
+    for (int q = 0; q < kSampleFields; ++q) {
+      for (int p = 0; p < 4; ++p) b_[q][p] += b[q][p];
+      shepard_[q] += b[q][0];
+    }
+    wsum_ += a[0][0];
+    neighbours_ += count;
+  }
+
   // The sample (solves in place: call once). neighbours = 0 and zeros where none was added.
   FROUDE_HD CorrectedSample solve(double det_threshold) {
     CorrectedSample out;

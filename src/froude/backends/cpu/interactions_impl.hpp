@@ -386,6 +386,12 @@ InteractionStats run(const PhysicsParams& prm, const Kernel& kern, const Interac
       if (f1 > f0 && nb > 0)
         fill_block<Dim>(wall_blk, grid, ic, *in.wall_cells, 0, pw, k.eos, o, surfaces ? &in.walls : nullptr);
       for (std::size_t a = f0; a < f1; ++a) {
+        // Buffers (open boundaries', refinement levels') are held at given values: their sums
+        // would be thrown away (they stay in the blocks as neighbours). The device skips them too.
+        if (is_buffer(p.kind[a])) {
+          out.ax[a] = out.ay[a] = out.az[a] = out.drho[a] = 0.f;
+          continue;
+        }
         const Target t = make_target<Dim>(p, a, o, k.eos);
         Sums s;
         fluid_from_block<Dim, Laminar, false, false, false>(k, kern, fluid_blk, t, reach, s);

@@ -252,7 +252,7 @@ private:
                       surfaces_ ? raw(f_.wall_nx) : nullptr, surfaces_ ? raw(f_.wall_ny) : nullptr,
                       surfaces_ ? raw(f_.wall_nz) : nullptr, surfaces_ ? raw(f_.wall_dist) : nullptr, raw(cell_),
                       mdbc ? raw(wvx_) : nullptr, mdbc ? raw(wvy_) : nullptr, mdbc ? raw(wvz_) : nullptr,
-                      bodies_ > 0 ? raw(f_.body) : nullptr};
+                      bodies_ > 0 ? raw(f_.body) : nullptr, raw(f_.kind)};
     return {k, kern, grid_, nb_, p, raw(fluid_begin_), raw(wall_begin_), wm, prm_.boundary == BoundaryModel::dbc,
             float(skin_), raw(ax_), raw(ay_), raw(az_), raw(drho_), visc(), pairs_per(),
             skip_.empty() ? nullptr : raw(skip_)};

@@ -13,6 +13,7 @@ struct Particles {
   const std::uint32_t* cell;      // per particle: the cell it was sorted into
   const float *wvx, *wvy, *wvz;   // mDBC: the walls' velocities in the pair terms (null: their own)
   const std::uint16_t* body;      // per wall: body index + 1, 0 for a fixed wall (null: no bodies)
+  const std::uint8_t* kind;       // per particle: its kind (held buffers take no sums)
   // The walls' velocity as the pair terms see it.
   FROUDE_HD float wall_u(const float* own, const float* mdbc, Index b) const { return mdbc ? mdbc[b] : own[b]; }
 };
@@ -138,7 +139,9 @@ struct PairPass {
 
   FROUDE_HD void operator()(Index a) const {
     const std::uint32_t c = p.cell[a];
-    if (skip_column && skip_column[c % std::uint32_t(g.n[0])]) {
+    // A partitioned run's ghost columns are their owners' work; buffers (open boundaries',
+    // refinement levels') are held at given values, their sums would be thrown away.
+    if ((skip_column && skip_column[c % std::uint32_t(g.n[0])]) || (a >= nb && is_buffer(p.kind[a]))) {
       ax[a] = ay[a] = az[a] = drho[a] = visc[a] = 0.f;
       pairs[a] = 0;
       return;
